@@ -1,0 +1,23 @@
+cmake_minimum_required(VERSION 3.20)
+project(stripcheck VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STRIPCHECK_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(STRIPCHECK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# Each folder is a small library with one public header.
+add_subdirectory(bem)
+add_subdirectory(compare)
+
+if(STRIPCHECK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

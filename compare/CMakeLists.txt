@@ -1,0 +1,20 @@
+# compare: solver-neutral profiles and outputs (no solver, no deal.II).
+add_library(stripcheck_compare STATIC output.cc)
+target_include_directories(stripcheck_compare PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(stripcheck_compare PRIVATE -Wall -Wextra)
+
+# The front end: the only place that wires solvers to the comparator. Scene parsing is
+# the only translation unit that needs deal.II.
+find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} /usr/share/cmake/deal.II)
+add_library(stripcheck_scene STATIC app/scene.cc)
+target_include_directories(stripcheck_scene PUBLIC ${PROJECT_SOURCE_DIR})
+deal_ii_setup_target(stripcheck_scene)
+
+add_library(stripcheck_app STATIC app/run_bem.cc app/paper.cc)
+target_include_directories(stripcheck_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(stripcheck_app PUBLIC stripcheck_bem stripcheck_compare stripcheck_scene)
+target_compile_options(stripcheck_app PRIVATE -Wall -Wextra)
+
+add_executable(stripcheck app/main.cc)
+target_link_libraries(stripcheck PRIVATE stripcheck_app)
+set_target_properties(stripcheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

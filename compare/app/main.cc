@@ -1,0 +1,208 @@
+// stripcheck: the command-line front end. Exit codes: 0 success, 1 a comparison outside
+// its tolerance, 2 bad input (scene, option or value), 3 a solver did not converge.
+#include "bem/bem.h"
+#include "compare/app/paper.h"
+#include "compare/app/run_bem.h"
+#include "compare/app/scene.h"
+#include "compare/compare.h"
+
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+  using namespace stripcheck;
+
+  const char *usage = R"(stripcheck — cross-check of two solutions of the roller/elastic-strip contact problem
+
+Usage:
+  stripcheck solve SCENE.prm [--solver bem|fem] [--out DIR] [--set "path/entry=value"]...
+      Solve one scene. Writes DIR/summary.json, DIR/tractions.csv, DIR/parameters.prm
+      (the fully resolved scene) and DIR/tractions.png, only when the solve succeeds.
+      DIR defaults to ./out/<scene name>/. --set overrides one scene entry, e.g.
+      --set "load/b over a=0.343" or --set regime=sliding (repeatable).
+  stripcheck paper [--figure N] [--out DIR]
+      Regenerate figure N of the source paper (data CSV and PNG plot) with the paper's S
+      and parameters; without --figure, every figure this build has, with an index page.
+      DIR defaults to ./out/paper/ (./out/paper/fig-N/ for one figure).
+  stripcheck defaults
+      Print a complete scene file: every entry, its default, allowed values and meaning.
+  stripcheck --help
+      This text.
+
+Exit codes: 0 success; 2 bad input (the message names the entry, its value and the rule);
+3 a solver did not converge (iterations and residual are reported).
+)";
+
+  struct Args
+  {
+    std::string              command, scene, solver = "bem", out;
+    int                      figure = 0;
+    std::vector<std::string> overrides;
+  };
+
+  Args parse_args(int argc, char **argv)
+  {
+    Args a;
+    if (argc < 2)
+      throw app::InputError("no command given: see 'stripcheck --help'");
+    a.command = argv[1];
+    auto value = [&](int &i, const std::string &opt) -> std::string {
+      if (i + 1 >= argc)
+        throw app::InputError("option " + opt + ": needs a value");
+      return argv[++i];
+    };
+    for (int i = 2; i < argc; ++i)
+      {
+        const std::string s = argv[i];
+        if (s == "--solver")
+          a.solver = value(i, s);
+        else if (s == "--out")
+          a.out = value(i, s);
+        else if (s == "--set")
+          a.overrides.push_back(value(i, s));
+        else if (s == "--figure")
+          {
+            const std::string v = value(i, s);
+            try
+              {
+                std::size_t used = 0;
+                a.figure         = std::stoi(v, &used);
+                if (used != v.size())
+                  throw std::invalid_argument(v);
+              }
+            catch (const std::exception &)
+              {
+                throw app::InputError("option --figure = " + v + ": must be a figure number");
+              }
+          }
+        else if (!s.empty() && s[0] == '-')
+          throw app::InputError("option " + s + ": unknown (see 'stripcheck --help')");
+        else if (a.scene.empty())
+          a.scene = s;
+        else
+          throw app::InputError("argument '" + s + "': unexpected (one scene file per command)");
+      }
+    return a;
+  }
+
+  int solve(const Args &args)
+  {
+    if (args.scene.empty())
+      throw app::InputError("solve: needs a scene file (stripcheck solve SCENE.prm)");
+    if (args.solver != "bem" && args.solver != "fem")
+      throw app::InputError("option --solver = " + args.solver + ": must be bem or fem");
+    const app::Scene scene = app::read_scene(args.scene, args.overrides);
+    if (args.solver == "fem")
+      throw app::InputError("option --solver = fem: this build has no finite-element solver; use --solver bem");
+    compare::TractionProfile profile = app::run_bem(scene);
+    compare::check_finite(profile);
+
+    const std::string out = args.out.empty() ? "out/" + scene.name : args.out;
+    compare::OutputFolder folder(out);
+    folder.write("summary.json", compare::summary_json(profile));
+    folder.write("tractions.csv", compare::tractions_csv(profile));
+    folder.write("parameters.prm", scene.resolved_prm);
+    const bool plotted = compare::run_gnuplot(folder, "tractions.gp",
+                                              compare::traction_plot_script(profile, "tractions.png"));
+    folder.commit();
+
+    std::cout << "stripcheck solve " << args.scene << " (" << profile.solver << ", " << profile.regime << ")\n"
+              << "  b/a          = " << profile.b_over_a << "\n"
+              << "  a/a_H        = " << profile.a_over_aH << "\n"
+              << "  p_max/p_H    = " << profile.pmax_over_pH() << "\n"
+              << "  e/a          = " << profile.e_over_a << "\n"
+              << "  q_max/p_H    = " << profile.qmax_over_pH() << "\n"
+              << "  max |q|/p    = " << profile.max_q_over_p() << "\n"
+              << "  stick zones  = ";
+    if (profile.stick_zones.empty())
+      std::cout << "none";
+    for (const auto &[x1, x2] : profile.stick_zones)
+      std::cout << "[" << x1 << ", " << x2 << "] ";
+    std::cout << "\n  normal load P = " << profile.normal_load << ", contact half-width a = "
+              << profile.contact_half_width << "\n"
+              << "  unknowns     = " << profile.n_unknowns << ", wall time " << profile.wall_seconds << " s\n"
+              << "  outputs in   " << out << "/" << (plotted ? "" : " (gnuplot failed: tractions.gp kept, no PNG)") << "\n";
+    return 0;
+  }
+
+  int paper(const Args &args)
+  {
+    if (!args.scene.empty())
+      throw app::InputError("paper: takes no scene file");
+    if (args.figure != 0)
+      {
+        bool known = false;
+        for (int f : app::paper_figures())
+          known = known || f == args.figure;
+        if (!known)
+          {
+            std::string list;
+            for (int f : app::paper_figures())
+              list += (list.empty() ? "" : "|") + std::to_string(f);
+            throw app::InputError("option --figure = " + std::to_string(args.figure) + ": must be one of " + list);
+          }
+        const std::string out = args.out.empty() ? "out/paper/fig-" + std::to_string(args.figure) : args.out;
+        std::cout << "Fig. " << args.figure << ": " << app::write_paper_figure(args.figure, out) << "\n"
+                  << "  written to " << out << "/\n";
+        return 0;
+      }
+    const std::string out = args.out.empty() ? "out/paper" : args.out;
+    app::write_all_paper_figures(out);
+    std::cout << "all figures written to " << out << "/ (index.md)\n";
+    return 0;
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  try
+    {
+      if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 ||
+                        std::strcmp(argv[1], "help") == 0))
+        {
+          std::cout << usage;
+          return 0;
+        }
+      const Args args = parse_args(argc, argv);
+      if (args.command == "solve")
+        return solve(args);
+      if (args.command == "paper")
+        return paper(args);
+      if (args.command == "defaults")
+        {
+          std::cout << app::default_scene_text();
+          return 0;
+        }
+      throw app::InputError("command '" + args.command + "': unknown (solve | paper | defaults | --help)");
+    }
+  catch (const app::InputError &e)
+    {
+      std::cerr << "stripcheck: error: " << e.what() << "\n";
+      return 2;
+    }
+  catch (const bem::InvalidArgument &e)
+    {
+      std::cerr << "stripcheck: error: " << e.what() << "\n";
+      return 2;
+    }
+  catch (const bem::NoConvergence &e)
+    {
+      std::cerr << "stripcheck: no convergence: " << e.what() << " (iterations " << e.n_iterations
+                << ", residual " << e.residual << ", stick nodes " << e.n_stick_nodes << ", slip nodes "
+                << e.n_slip_nodes << "); nothing written\n";
+      return 3;
+    }
+  catch (const compare::NonFiniteResult &e)
+    {
+      std::cerr << "stripcheck: no convergence: " << e.what() << "\n";
+      return 3;
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "stripcheck: error: " << e.what() << "\n";
+      return 4;
+    }
+}

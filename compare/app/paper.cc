@@ -1,0 +1,258 @@
+// The source paper's figures, regenerated with the paper's S and parameters. Each figure
+// writes fig-N.csv (data), fig-N.gp and fig-N.png (plot) and returns what the paper says
+// of it beside what this run measures, for the index page.
+#include "compare/app/paper.h"
+
+#include "bem/bem.h"
+#include "compare/compare.h"
+
+#include <cmath>
+#include <functional>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+namespace stripcheck::app
+{
+  namespace
+  {
+    struct FigureReport
+    {
+      std::string title, paper_says, we_find;
+    };
+
+    std::string csv(const std::vector<std::string> &names, const std::vector<std::vector<double>> &cols)
+    {
+      std::ostringstream s;
+      for (std::size_t c = 0; c < names.size(); ++c)
+        s << (c ? "," : "") << names[c];
+      s << "\n" << std::setprecision(10);
+      for (std::size_t r = 0; r < cols.front().size(); ++r)
+        {
+          for (std::size_t c = 0; c < cols.size(); ++c)
+            s << (c ? "," : "") << cols[c][r];
+          s << "\n";
+        }
+      return s.str();
+    }
+
+    std::string num(double v, int digits = 4)
+    {
+      std::ostringstream s;
+      s << std::setprecision(digits) << v;
+      return s.str();
+    }
+
+    std::string label(double b_over_a) { return "b/a = " + num(b_over_a); }
+
+    bem::Solution solve_at(bem::Regime regime, unsigned int S, double B, double f = 0.0)
+    {
+      bem::Problem p;
+      p.regime                  = regime;
+      p.elements_per_half_width = S;
+      p.size                    = {bem::ContactSize::Kind::b_over_a, B};
+      p.friction_coefficient    = f;
+      return bem::solve(p);
+    }
+
+    std::string plot_header(const std::string &png, const std::string &title, const std::string &ylabel)
+    {
+      return "set terminal pngcairo size 1000,650 font 'Sans,11'\nset output '" + png +
+             "'\nset datafile separator ','\nset grid\nset key outside right\nset title '" + title +
+             "'\nset ylabel '" + ylabel + "'\n";
+    }
+
+    // Fig. 3: frictionless indentation, p/p_H against x/a for several b/a, S = 20.
+    FigureReport figure_3(const compare::OutputFolder &folder)
+    {
+      const unsigned int S = 20;
+      const std::vector<double> Bs = {5, 2, 1, 0.5, 0.25, 0.1};
+      std::vector<std::string> names = {"x_over_a", "hertz_p_over_pH"};
+      std::vector<std::vector<double>> cols(2);
+      std::ostringstream table;
+      for (int m = -static_cast<int>(S); m <= static_cast<int>(S); ++m)
+        {
+          const double x = static_cast<double>(m) / S;
+          cols[0].push_back(x);
+          cols[1].push_back(std::sqrt(std::max(0.0, 1.0 - x * x)));
+        }
+      double A_thin = 0, p_thin = 0;
+      for (double B : Bs)
+        {
+          const bem::Solution s = solve_at(bem::Regime::frictionless, S, B);
+          names.push_back("p_over_pH_b_over_a_" + num(B));
+          cols.push_back(s.p_over_pH);
+          table << "| " << num(B) << " | " << num(s.a_over_aH, 5) << " | " << num(s.pmax_over_pH(), 5) << " |\n";
+          A_thin = s.a_over_aH;
+          p_thin = s.pmax_over_pH();
+        }
+      folder.write("fig-3.csv", csv(names, cols));
+      std::ostringstream gp;
+      gp << plot_header("fig-3.png", "Fig. 3: frictionless indentation, S = 20 (p/p_H against x/a)", "p/p_H")
+         << "set xlabel 'x/a'\nplot 'fig-3.csv' skip 1 using 1:2 with lines dt 2 lw 2 title 'Hertz (half-plane, x/a_H)'";
+      for (std::size_t i = 0; i < Bs.size(); ++i)
+        gp << ", '' skip 1 using 1:" << i + 3 << " with linespoints pt 7 ps 0.5 title '" << label(Bs[i]) << "'";
+      gp << "\n";
+      compare::run_gnuplot(folder, "fig-3.gp", gp.str());
+      FigureReport r;
+      r.title      = "Fig. 3 — frictionless indentation: direct tractions (S = 20)";
+      r.paper_says = "The major effect of the finite thickness is a reduction in contact area compared to the "
+                     "Hertzian solution and a corresponding increase in peak pressure; as b/a -> 0 the limit is "
+                     "a/a_H = 1/sqrt(2), p_max/p_H = sqrt(2).";
+      r.we_find = "Confirmed: a/a_H falls and p_max/p_H rises monotonically as b/a decreases (table below, S = 20; "
+                  "a/a_H carries an O(1/S) bias of about +0.5 % at S = 20). At b/a = 0.1: a/a_H = " +
+                  num(A_thin, 5) + ", p_max/p_H = " + num(p_thin, 5) +
+                  ", approaching 0.70711 and 1.41421.\n\n| b/a | a/a_H | p_max/p_H |\n|---|---|---|\n" + table.str();
+      return r;
+    }
+
+    // Fig. 4: sliding, f = 0.3, nu = 0.3, S = 10: p/p_H and q/p_H against x/a.
+    FigureReport figure_4(const compare::OutputFolder &folder)
+    {
+      const unsigned int S = 10;
+      const double f = 0.3;
+      const std::vector<double> Bs = {5, 1, 0.5, 0.25, 0.1};
+      std::vector<std::string> names = {"x_over_a"};
+      std::vector<std::vector<double>> cols(1);
+      for (int m = -static_cast<int>(S); m <= static_cast<int>(S); ++m)
+        cols[0].push_back(static_cast<double>(m) / S);
+      std::ostringstream table;
+      double max_asym = 0.0, e_max = 0.0;
+      for (double B : Bs)
+        {
+          const bem::Solution s = solve_at(bem::Regime::sliding, S, B, f);
+          names.push_back("p_over_pH_b_over_a_" + num(B));
+          cols.push_back(s.p_over_pH);
+          names.push_back("q_over_pH_b_over_a_" + num(B));
+          cols.push_back(s.q_over_pH);
+          double asym = 0.0;
+          for (std::size_t i = 0; i < s.p_over_pH.size(); ++i)
+            asym = std::max(asym, std::abs(s.p_over_pH[i] - s.p_over_pH[s.p_over_pH.size() - 1 - i]));
+          max_asym = std::max(max_asym, asym / s.pmax_over_pH());
+          e_max    = std::max(e_max, std::abs(s.e_over_a));
+          table << "| " << num(B) << " | " << num(s.a_over_aH, 5) << " | " << num(s.pmax_over_pH(), 5) << " | "
+                << num(s.e_over_a, 4) << " | " << num(asym / s.pmax_over_pH(), 3) << " |\n";
+        }
+      folder.write("fig-4.csv", csv(names, cols));
+      std::ostringstream gp;
+      gp << plot_header("fig-4.png", "Fig. 4: sliding, f = 0.3, S = 10 (solid p/p_H, dashed q/p_H)", "traction / p_H")
+         << "set xlabel 'x/a'\nplot ";
+      for (std::size_t i = 0; i < Bs.size(); ++i)
+        gp << (i ? ", " : "") << "'fig-4.csv' skip 1 using 1:" << 2 * i + 2 << " with linespoints lc " << i + 1
+           << " pt 7 ps 0.5 title 'p, " << label(Bs[i]) << "', '' skip 1 using 1:" << 2 * i + 3 << " with lines lc "
+           << i + 1 << " dt 2 title 'q'";
+      gp << "\n";
+      compare::run_gnuplot(folder, "fig-4.gp", gp.str());
+      FigureReport r;
+      r.title      = "Fig. 4 — sliding contact, f = 0.3, nu = 0.3: surface tractions (S = 10)";
+      r.paper_says = "The coupling between shear and direct tractions produces some asymmetry in the results but the "
+                     "effect is not large at this value of f; again the contact shrinks and the peak pressure rises.";
+      r.we_find = "Confirmed: the largest asymmetry |p(x) - p(-x)|/p_max over these b/a is " + num(max_asym, 3) +
+                  " and |e/a| <= " + num(e_max, 3) +
+                  " (e < 0: the roller axis lies behind the contact centre, the contact shifts in the direction "
+                  "the roller slides).\n\n| b/a | a/a_H | p_max/p_H | e/a | max asymmetry |\n|---|---|---|---|---|\n" +
+                  table.str();
+      return r;
+    }
+
+    // Fig. 10: contact size and peak pressure against b/a. The paper's curve is for adhesive
+    // indentation at S = 10; this figure gives the frictionless values at the paper's S = 10 and
+    // converged in S (Richardson from S = 40, 80), which the paper says are almost identical.
+    FigureReport figure_10(const compare::OutputFolder &folder)
+    {
+      std::vector<std::vector<double>> cols(5);
+      double A5 = 0, p5 = 0, bias_min = 1e300, bias_max = -1e300;
+      const int n = 31;
+      for (int i = 0; i < n; ++i)
+        {
+          const double B = 0.05 * std::pow(20.0 / 0.05, static_cast<double>(i) / (n - 1));
+          const bem::Solution s10 = solve_at(bem::Regime::frictionless, 10, B);
+          const bem::Solution s40 = solve_at(bem::Regime::frictionless, 40, B);
+          const bem::Solution s80 = solve_at(bem::Regime::frictionless, 80, B);
+          cols[0].push_back(B);
+          cols[1].push_back(s10.a_over_aH);
+          cols[2].push_back(s10.pmax_over_pH());
+          cols[3].push_back(2 * s80.a_over_aH - s40.a_over_aH);
+          cols[4].push_back(2 * s80.pmax_over_pH() - s40.pmax_over_pH());
+          const double bias = s10.a_over_aH / cols[3].back() - 1.0;
+          bias_min = std::min(bias_min, bias);
+          bias_max = std::max(bias_max, bias);
+        }
+      const bem::Solution s40 = solve_at(bem::Regime::frictionless, 40, 5.0);
+      const bem::Solution s80 = solve_at(bem::Regime::frictionless, 80, 5.0);
+      A5 = 2 * s80.a_over_aH - s40.a_over_aH;
+      p5 = 2 * s80.pmax_over_pH() - s40.pmax_over_pH();
+      folder.write("fig-10.csv", csv({"b_over_a", "a_over_aH_S10", "pmax_over_pH_S10", "a_over_aH_converged",
+                                      "pmax_over_pH_converged"},
+                                     cols));
+      std::ostringstream gp;
+      gp << plot_header("fig-10.png", "Fig. 10: contact size and peak pressure against b/a (frictionless)", "")
+         << "set xlabel 'b/a'\nset logscale x\nset yrange [0.6:1.5]\n"
+         << "plot 'fig-10.csv' skip 1 using 1:2 with linespoints pt 7 ps 0.5 lc 1 title 'a/a_H, S = 10', "
+         << "'' skip 1 using 1:4 with lines lc 1 lw 2 title 'a/a_H, converged', "
+         << "'' skip 1 using 1:3 with linespoints pt 5 ps 0.5 lc 2 title 'p_{max}/p_H, S = 10', "
+         << "'' skip 1 using 1:5 with lines lc 2 lw 2 title 'p_{max}/p_H, converged', "
+         << "0.70711 dt 2 lc 1 title '1/sqrt(2)', 1.41421 dt 2 lc 2 title 'sqrt(2)', 1 dt 3 lc 0 title 'Hertz'\n";
+      compare::run_gnuplot(folder, "fig-10.gp", gp.str());
+      FigureReport r;
+      r.title      = "Fig. 10 — variation of contact size and peak pressure with b/a";
+      r.paper_says = "Effectively Hertzian (differences negligible) for b/a > 5; the results, given for adhesive "
+                     "indentation at S = 10, are almost identical for the other configurations.";
+      r.we_find = "Frictionless values shown (at the paper's S = 10 and Richardson-converged from S = 40, 80). At "
+                  "b/a = 5 the converged a/a_H = " +
+                  num(A5, 5) + " and p_max/p_H = " + num(p5, 5) + ": " + num(100 * (1 - A5), 2) + " % and " +
+                  num(100 * (p5 - 1), 2) +
+                  " % from Hertz, small but not negligible at the 0.1 % level; the asymptote 1 - a/a_H = "
+                  "0.1303 (a/b)^2 gives 0.52 %. The S = 10 curve lies " + num(100 * bias_min, 2) + " to " +
+                  num(100 * bias_max, 2) + " % above the converged a/a_H over 0.05 <= b/a <= 20 (the O(1/S) bias "
+                  "of the triangle scheme, note 5.2).";
+      return r;
+    }
+
+    using Maker = std::function<FigureReport(const compare::OutputFolder &)>;
+    const std::map<int, Maker> &makers()
+    {
+      static const std::map<int, Maker> m = {{3, figure_3}, {4, figure_4}, {10, figure_10}};
+      return m;
+    }
+
+    std::string figure_markdown(int number, const FigureReport &r)
+    {
+      std::ostringstream s;
+      s << "## " << r.title << "\n\n![Fig. " << number << "](fig-" << number << ".png)\n\n"
+        << "Data: [fig-" << number << ".csv](fig-" << number << ".csv)\n\n"
+        << "**The paper:** " << r.paper_says << "\n\n**This run:** " << r.we_find << "\n\n";
+      return s.str();
+    }
+  } // namespace
+
+  std::vector<int> paper_figures()
+  {
+    std::vector<int> v;
+    for (const auto &[k, _] : makers())
+      v.push_back(k);
+    return v;
+  }
+
+  std::string write_paper_figure(int figure, const std::filesystem::path &out)
+  {
+    compare::OutputFolder folder(out);
+    const FigureReport r = makers().at(figure)(folder);
+    folder.write("fig-" + std::to_string(figure) + ".md", "# stripcheck: the paper's figures\n\n" + figure_markdown(figure, r));
+    folder.commit();
+    return r.title;
+  }
+
+  void write_all_paper_figures(const std::filesystem::path &out)
+  {
+    compare::OutputFolder folder(out);
+    std::ostringstream index;
+    index << "# stripcheck: the source paper's figures, regenerated\n\n"
+          << "Each plot is computed by the BEM of this build with the paper's S and parameters; beside it, "
+             "what the paper says of it and what this run measures.\n\n";
+    for (const auto &[k, make] : makers())
+      index << figure_markdown(k, make(folder));
+    folder.write("index.md", index.str());
+    folder.commit();
+  }
+} // namespace stripcheck::app

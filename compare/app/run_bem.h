@@ -1,0 +1,21 @@
+// Front-end wiring of the BEM: scene -> bem::Problem -> solver-neutral TractionProfile.
+#pragma once
+
+#include "bem/bem.h"
+#include "compare/app/scene.h"
+#include "compare/compare.h"
+
+namespace stripcheck::app
+{
+  bem::Regime parse_regime(const std::string &name);
+
+  /// The dimensionless BEM problem of a scene (b/a, or b/a_H from the load).
+  bem::Problem bem_problem(const Scene &scene);
+
+  /// Express a BEM solution in the scene's units as a solver-neutral profile.
+  compare::TractionProfile bem_profile(const Scene &scene, const bem::Solution &solution,
+                                       double wall_seconds);
+
+  /// Solve the scene with the BEM (timed).
+  compare::TractionProfile run_bem(const Scene &scene);
+} // namespace stripcheck::app

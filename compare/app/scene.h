@@ -1,0 +1,49 @@
+// Scene files: deal.II ParameterHandler .prm files, parsed here into a plain struct so
+// that nothing else in the front end needs deal.II.
+//
+// Units: any consistent set. Lengths (roller radius R, strip semi-thickness b) in one unit,
+// shear modulus mu in force/length^2, normal load P per unit length of roller (force/length).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace stripcheck::app
+{
+  /// Bad input: names the entry, its value and the rule. Exit code 2.
+  class InputError : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+  struct Scene
+  {
+    std::string name;   // file stem of the scene, used for the default output folder
+    std::string regime; // frictionless | sliding | adhesive | frictional | mindlin
+
+    double poisson_ratio = 0.3;
+    double shear_modulus = 1.0;
+    double roller_radius = 1000.0;
+    double strip_semi_thickness = 1.0;
+
+    double b_over_a = 1.0;     // target b/a; 0: use normal load
+    double normal_load = 0.0;  // P per unit length; 0: use b over a
+    double friction_coefficient = 0.2;
+    double tangential_load_ratio = 0.0;
+
+    unsigned int elements_per_half_width = 20;
+    double initial_b_over_a = 20.0;   // history regimes: where the march starts
+    double b_over_a_step = 0.01;      // history regimes: relative growth of a per step
+
+    std::string resolved_prm; // the fully resolved parameters, as a .prm file
+  };
+
+  /// Parse SCENE.prm, then apply overrides ("path/entry=value"), then check every rule.
+  Scene read_scene(const std::string &file, const std::vector<std::string> &overrides);
+
+  /// A complete scene file with every entry, its default, allowed values and meaning.
+  std::string default_scene_text();
+} // namespace stripcheck::app

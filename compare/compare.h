@@ -1,0 +1,89 @@
+// stripcheck::compare — the solver-neutral side of the tool: a traction profile that any
+// solver can produce, the output folder contract (summary.json, tractions.csv,
+// parameters.prm, plot), and (later) the discrepancy metrics between two profiles.
+// It knows neither solver; only the front end (compare/app) wires solvers to it.
+//
+// Normalisation (same for every solver): x by the contact half-width a; tractions by the
+// Hertz peak pressure p_H = 2P/(pi a_H), with a_H = sqrt(4(1-nu)PR/(pi mu)) the Hertz
+// half-width of the same load P on a half-plane. Signs: p > 0 compression; q is the shear
+// traction the roller exerts on the strip, positive in +x; e is the roller axis position
+// relative to the contact centre.
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace stripcheck::compare
+{
+  struct TractionProfile
+  {
+    std::string solver; // "bem" | "fem"
+    std::string regime;
+    std::vector<double>      x_over_a;
+    std::vector<double>      p_over_pH;
+    std::vector<double>      q_over_pH;
+    std::vector<std::string> state; // "stick" | "slip" | "open"
+    std::vector<std::pair<double, double>> stick_zones; // [x1/a, x2/a]
+
+    double b_over_a = 0, a_over_aH = 0, e_over_a = 0;
+    double normal_load = 0;        // P per unit length (scene units)
+    double contact_half_width = 0; // a (scene length unit)
+    unsigned int n_unknowns = 0;
+    double wall_seconds = 0;
+
+    /// Solver-specific scalars for summary.json (e.g. iteration counts).
+    std::vector<std::pair<std::string, double>> extra_numbers;
+    /// Extra per-node columns for tractions.csv (e.g. u_rel in the history regimes).
+    std::vector<std::pair<std::string, std::vector<double>>> extra_columns;
+
+    double pmax_over_pH() const;
+    double qmax_over_pH() const; // max |q|/p_H
+    double max_q_over_p() const; // max |q|/p over nodes with p > 0
+  };
+
+  /// Thrown when a result holds a non-finite number: nothing is written.
+  class NonFiniteResult : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+  /// A folder written in full or not at all: files go to a hidden sibling, which commit()
+  /// renames onto `final_path` (replacing an older folder of that name). Dropped
+  /// uncommitted, the sibling is removed.
+  class OutputFolder
+  {
+  public:
+    explicit OutputFolder(std::filesystem::path final_path);
+    ~OutputFolder();
+    OutputFolder(const OutputFolder &) = delete;
+    OutputFolder &operator=(const OutputFolder &) = delete;
+    const std::filesystem::path &path() const { return tmp_; }
+    void write(const std::string &file_name, const std::string &content) const;
+    void commit();
+
+  private:
+    std::filesystem::path final_, tmp_;
+    bool                  committed_ = false;
+  };
+
+  /// Throws NonFiniteResult naming the first non-finite entry.
+  void check_finite(const TractionProfile &profile);
+
+  std::string summary_json(const TractionProfile &profile);
+  std::string tractions_csv(const TractionProfile &profile);
+
+  /// Run gnuplot on `script` inside `folder` (the script writes its PNG there). Returns
+  /// false, leaving the script in place, when gnuplot is missing or fails.
+  bool run_gnuplot(const OutputFolder &folder, const std::string &script_name,
+                   const std::string &script);
+
+  /// The gnuplot script for p/p_H and q/p_H against x/a of one profile (tractions.csv).
+  std::string traction_plot_script(const TractionProfile &profile, const std::string &png);
+
+  /// A number in JSON form (finite numbers only; check_finite first).
+  std::string json_number(double v);
+} // namespace stripcheck::compare

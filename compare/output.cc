@@ -1,0 +1,182 @@
+#include "compare/compare.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <random>
+#include <sstream>
+
+namespace stripcheck::compare
+{
+  namespace fs = std::filesystem;
+
+  double TractionProfile::pmax_over_pH() const
+  {
+    return p_over_pH.empty() ? 0.0 : *std::max_element(p_over_pH.begin(), p_over_pH.end());
+  }
+
+  double TractionProfile::qmax_over_pH() const
+  {
+    double m = 0.0;
+    for (double q : q_over_pH)
+      m = std::max(m, std::abs(q));
+    return m;
+  }
+
+  double TractionProfile::max_q_over_p() const
+  {
+    double m = 0.0;
+    for (std::size_t i = 0; i < p_over_pH.size(); ++i)
+      if (p_over_pH[i] > 0.0)
+        m = std::max(m, std::abs(q_over_pH[i]) / p_over_pH[i]);
+    return m;
+  }
+
+  OutputFolder::OutputFolder(fs::path final_path)
+    : final_(std::move(final_path))
+  {
+    if (final_.filename().empty())
+      final_ = final_.parent_path();
+    const fs::path parent = final_.parent_path().empty() ? fs::path(".") : final_.parent_path();
+    fs::create_directories(parent);
+    std::random_device rd;
+    std::ostringstream tag;
+    tag << "." << final_.filename().string() << ".partial-" << std::hex << rd();
+    tmp_ = parent / tag.str();
+    fs::create_directories(tmp_);
+  }
+
+  OutputFolder::~OutputFolder()
+  {
+    if (!committed_)
+      {
+        std::error_code ec;
+        fs::remove_all(tmp_, ec);
+      }
+  }
+
+  void OutputFolder::write(const std::string &name, const std::string &content) const
+  {
+    std::ofstream f(tmp_ / name);
+    f << content;
+    if (!f)
+      throw std::runtime_error("cannot write " + (tmp_ / name).string());
+  }
+
+  void OutputFolder::commit()
+  {
+    std::error_code ec;
+    fs::remove_all(final_, ec);
+    fs::rename(tmp_, final_);
+    committed_ = true;
+  }
+
+  void check_finite(const TractionProfile &p)
+  {
+    auto check = [](double v, const std::string &what) {
+      if (!std::isfinite(v))
+        throw NonFiniteResult("the " + what + " is not finite (" + std::to_string(v) + "): nothing written");
+    };
+    check(p.b_over_a, "b/a");
+    check(p.a_over_aH, "a/a_H");
+    check(p.e_over_a, "e/a");
+    check(p.normal_load, "normal load");
+    check(p.contact_half_width, "contact half-width");
+    for (std::size_t i = 0; i < p.x_over_a.size(); ++i)
+      {
+        check(p.x_over_a[i], "x/a of node " + std::to_string(i));
+        check(p.p_over_pH[i], "p/p_H of node " + std::to_string(i));
+        check(p.q_over_pH[i], "q/p_H of node " + std::to_string(i));
+      }
+    for (const auto &[name, v] : p.extra_numbers)
+      check(v, name);
+    for (const auto &[name, col] : p.extra_columns)
+      for (std::size_t i = 0; i < col.size(); ++i)
+        check(col[i], name + " of node " + std::to_string(i));
+    for (const auto &[x1, x2] : p.stick_zones)
+      {
+        check(x1, "stick-zone start");
+        check(x2, "stick-zone end");
+      }
+  }
+
+  std::string json_number(double v)
+  {
+    std::ostringstream s;
+    s << std::setprecision(12) << v;
+    return s.str();
+  }
+
+  std::string summary_json(const TractionProfile &p)
+  {
+    std::ostringstream s;
+    s << "{\n";
+    s << "  \"solver\": \"" << p.solver << "\",\n";
+    s << "  \"regime\": \"" << p.regime << "\",\n";
+    auto num = [&](const std::string &k, double v) { s << "  \"" << k << "\": " << json_number(v) << ",\n"; };
+    num("b_over_a", p.b_over_a);
+    num("a_over_aH", p.a_over_aH);
+    num("pmax_over_pH", p.pmax_over_pH());
+    num("e_over_a", p.e_over_a);
+    num("qmax_over_pH", p.qmax_over_pH());
+    num("max_q_over_p", p.max_q_over_p());
+    s << "  \"stick_zones\": [";
+    for (std::size_t i = 0; i < p.stick_zones.size(); ++i)
+      s << (i ? ", " : "") << "[" << json_number(p.stick_zones[i].first) << ", "
+        << json_number(p.stick_zones[i].second) << "]";
+    s << "],\n";
+    num("normal_load", p.normal_load);
+    num("contact_half_width", p.contact_half_width);
+    s << "  \"n_unknowns\": " << p.n_unknowns << ",\n";
+    for (const auto &[k, v] : p.extra_numbers)
+      num(k, v);
+    s << "  \"wall_seconds\": " << json_number(p.wall_seconds) << "\n";
+    s << "}\n";
+    return s.str();
+  }
+
+  std::string tractions_csv(const TractionProfile &p)
+  {
+    std::ostringstream s;
+    s << "x_over_a,p_over_pH,q_over_pH,state";
+    for (const auto &c : p.extra_columns)
+      s << "," << c.first;
+    s << "\n" << std::setprecision(12);
+    for (std::size_t i = 0; i < p.x_over_a.size(); ++i)
+      {
+        s << p.x_over_a[i] << "," << p.p_over_pH[i] << "," << p.q_over_pH[i] << "," << p.state[i];
+        for (const auto &c : p.extra_columns)
+          s << "," << c.second[i];
+        s << "\n";
+      }
+    return s.str();
+  }
+
+  bool run_gnuplot(const OutputFolder &folder, const std::string &script_name, const std::string &script)
+  {
+    folder.write(script_name, script);
+    const std::string cmd = "cd '" + folder.path().string() + "' && gnuplot '" + script_name + "' >/dev/null 2>&1";
+    return std::system(cmd.c_str()) == 0;
+  }
+
+  std::string traction_plot_script(const TractionProfile &p, const std::string &png)
+  {
+    std::ostringstream s;
+    s << "set terminal pngcairo size 900,600 font 'Sans,11'\n"
+      << "set output '" << png << "'\n"
+      << "set datafile separator ','\n"
+      << "set key top right\n"
+      << "set grid\n"
+      << "set xlabel 'x/a'\n"
+      << "set ylabel 'traction / p_H'\n"
+      << "set title '" << p.solver << ", " << p.regime << ": b/a = " << json_number(p.b_over_a)
+      << ", a/a_H = " << json_number(p.a_over_aH) << "'\n"
+      << "plot 'tractions.csv' skip 1 using 1:2 with linespoints pt 7 ps 0.6 title 'p/p_H', \\\n"
+      << "     '' skip 1 using 1:3 with linespoints pt 5 ps 0.6 title 'q/p_H', \\\n"
+      << "     '' skip 1 using 1:(strcol(4) eq 'stick' ? 0 : 1/0) with points pt 13 ps 1.2 lc rgb 'dark-green' title 'stick nodes'\n";
+    return s.str();
+  }
+} // namespace stripcheck::compare

@@ -1,0 +1,35 @@
+# Test programs, one per label; every *.cc in a label's folder belongs to it.
+#   ctest -L unit | verification | regression | cli | heavy
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(stripcheck_test_program label)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${label}/*.cc)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${label} ${sources})
+  target_link_libraries(test_${label} PRIVATE stripcheck_app GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_${label} PRIVATE
+    STRIPCHECK_EXE="$<TARGET_FILE:stripcheck>"
+    STRIPCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_${label} stripcheck)
+  # Tests named *Heavy* carry the extra label `heavy`.
+  gtest_discover_tests(test_${label}
+    TEST_FILTER "-*Heavy*"
+    PROPERTIES LABELS ${label}
+    DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(test_${label}
+    TEST_FILTER "*Heavy*"
+    TEST_SUFFIX ".heavy"
+    PROPERTIES LABELS "${label};heavy"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(label unit verification regression cli)
+  stripcheck_test_program(${label})
+endforeach()
+
+if(STRIPCHECK_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

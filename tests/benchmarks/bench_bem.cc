@@ -1,0 +1,94 @@
+// BEM half of the speed/accuracy trade (a benchmark, not a test): for S = 5 .. 640 the time
+// to build the kernel table and to assemble+solve, the dense-system memory, and the error in
+// a/a_H and p_max/p_H against the finest result (S = 640) and against the Richardson
+// extrapolation 2 X(640) - X(320) (the error is O(1/S), note 5.2).
+//   build/tests/benchmarks/bench_bem [--b_over_a=1]
+#include "bem/bem.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <sys/resource.h>
+
+using namespace stripcheck::bem;
+
+namespace
+{
+  double B_arg = 1.0;
+
+  struct Reference
+  {
+    double A_finest, p_finest, A_rich, p_rich;
+  };
+  const Reference &reference()
+  {
+    static const Reference r = [] {
+      const Solution s640 = solve_frictionless_or_sliding(InfluenceTable(640, B_arg), 0.0);
+      const Solution s320 = solve_frictionless_or_sliding(InfluenceTable(320, B_arg), 0.0);
+      return Reference{s640.a_over_aH, s640.pmax_over_pH(), 2 * s640.a_over_aH - s320.a_over_aH,
+                       2 * s640.pmax_over_pH() - s320.pmax_over_pH()};
+    }();
+    return r;
+  }
+
+  void BM_kernels(benchmark::State &state)
+  {
+    const unsigned S = state.range(0);
+    for (auto _ : state)
+      {
+        InfluenceTable t(S, B_arg);
+        benchmark::DoNotOptimize(t.kp(0));
+      }
+    state.counters["quadrature_points"] = InfluenceTable(S, B_arg).n_quadrature_points();
+  }
+
+  void BM_solve(benchmark::State &state)
+  {
+    const unsigned S = state.range(0);
+    const InfluenceTable table(S, B_arg);
+    Solution s;
+    for (auto _ : state)
+      {
+        s = solve_frictionless_or_sliding(table, 0.0);
+        benchmark::DoNotOptimize(s.a_over_aH);
+      }
+    const Reference &r          = reference();
+    const double     n          = s.n_unknowns;
+    state.counters["n_unknowns"]    = n;
+    state.counters["matrix_MiB"]    = n * n * 8.0 * 2 / (1024.0 * 1024.0); // matrix + LU factors
+    state.counters["errA_finest"]   = std::abs(s.a_over_aH - r.A_finest);
+    state.counters["errP_finest"]   = std::abs(s.pmax_over_pH() - r.p_finest);
+    state.counters["errA_richardson"] = std::abs(s.a_over_aH - r.A_rich);
+    state.counters["errP_richardson"] = std::abs(s.pmax_over_pH() - r.p_rich);
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    state.counters["peak_rss_MiB"] = u.ru_maxrss / 1024.0;
+  }
+
+  void BM_full_solve(benchmark::State &state)
+  {
+    Problem p;
+    p.elements_per_half_width = state.range(0);
+    p.size                    = {ContactSize::Kind::b_over_a, B_arg};
+    for (auto _ : state)
+      benchmark::DoNotOptimize(solve(p).a_over_aH);
+  }
+} // namespace
+
+BENCHMARK(BM_kernels)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_solve)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_full_solve)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
+
+int main(int argc, char **argv)
+{
+  for (int i = 1; i < argc; ++i)
+    if (std::strncmp(argv[i], "--b_over_a=", 11) == 0)
+      B_arg = std::atof(argv[i] + 11);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+}

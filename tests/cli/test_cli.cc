@@ -1,0 +1,180 @@
+// The command line as a user meets it: exit codes, error messages that name the entry,
+// its value and the rule, and no output folder after a failure.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <algorithm>
+#include <unistd.h>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+  struct RunResult
+  {
+    int         exit_code;
+    std::string out, err;
+  };
+
+  std::string slurp(const fs::path &p)
+  {
+    std::ifstream f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+  }
+
+  fs::path scratch(const std::string &name)
+  {
+    const fs::path d = fs::temp_directory_path() / ("stripcheck-cli-" + std::to_string(::getpid())) / name;
+    fs::create_directories(d.parent_path());
+    return d;
+  }
+
+  RunResult run(const std::string &args)
+  {
+    const fs::path o = scratch("stdout.txt"), e = scratch("stderr.txt");
+    const std::string cmd = std::string(STRIPCHECK_EXE) + " " + args + " >" + o.string() + " 2>" + e.string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
+  }
+
+  const std::string default_scene = std::string(STRIPCHECK_SOURCE_DIR) + "/compare/scenes/default.prm";
+
+  // A bad value must give exit 2, a message with the entry, the value and the rule, and
+  // leave no output folder behind.
+  void expect_rejected(const std::string &set, const std::string &entry, const std::string &value,
+                       const std::string &rule_fragment)
+  {
+    const fs::path out = scratch("rejected");
+    fs::remove_all(out);
+    const RunResult r = run("solve " + default_scene + " --out " + out.string() + " --set \"" + set + "\"");
+    EXPECT_EQ(r.exit_code, 2) << set << "\n" << r.err;
+    EXPECT_NE(r.err.find(entry), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(value), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(rule_fragment), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << set;
+    // No half-written sibling either.
+    for (const auto &e : fs::directory_iterator(out.parent_path()))
+      EXPECT_EQ(e.path().filename().string().find(".rejected.partial"), std::string::npos);
+  }
+} // namespace
+
+TEST(Cli, PoissonRatioOutsideRange)
+{
+  expect_rejected("material/poisson ratio=0.5", "material/poisson ratio", "0.5", "0 <= nu < 0.5");
+  expect_rejected("material/poisson ratio=-0.1", "material/poisson ratio", "-0.1", "0 <= nu < 0.5");
+}
+
+TEST(Cli, NegativeThicknessOrRadius)
+{
+  expect_rejected("geometry/strip semi-thickness=-1", "geometry/strip semi-thickness", "-1", "must be > 0");
+  expect_rejected("geometry/roller radius=-2", "geometry/roller radius", "-2", "must be > 0");
+}
+
+TEST(Cli, UnknownRegimeOrEntry)
+{
+  expect_rejected("regime=rolling", "regime", "rolling", "frictionless|sliding|adhesive|frictional|mindlin");
+  expect_rejected("load/colour=3", "load/colour", "colour", "not yet declared");
+}
+
+TEST(Cli, BothLoadEntriesSet)
+{
+  expect_rejected("load/normal load=2", "load/normal load", "2", "give one of the two");
+}
+
+TEST(Cli, TooFewElements)
+{
+  expect_rejected("bem/elements per half-width=1", "bem/elements per half-width", "1", "2 <= S");
+}
+
+TEST(Cli, UnknownEntryInSceneFile)
+{
+  const fs::path scene = scratch("bad.prm");
+  std::ofstream(scene) << "set regime = sliding\nsubsection load\n  set colour = 3\nend\n";
+  const fs::path out = scratch("bad-out");
+  const RunResult r = run("solve " + scene.string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("colour"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Line <3>"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, BadOptions)
+{
+  EXPECT_EQ(run("solve " + default_scene + " --solver xyz").exit_code, 2);
+  EXPECT_EQ(run("solve " + default_scene + " --frobnicate").exit_code, 2);
+  EXPECT_EQ(run("solve /nonexistent/scene.prm").exit_code, 2);
+  EXPECT_EQ(run("nonsense").exit_code, 2);
+  EXPECT_EQ(run("paper --figure 99").exit_code, 2);
+}
+
+TEST(Cli, HelpAndDefaults)
+{
+  const RunResult h = run("--help");
+  EXPECT_EQ(h.exit_code, 0);
+  for (const char *cmd : {"solve", "paper", "defaults"})
+    EXPECT_NE(h.out.find(cmd), std::string::npos) << cmd;
+  const RunResult d = run("defaults");
+  EXPECT_EQ(d.exit_code, 0);
+  for (const char *entry : {"set regime", "set poisson ratio", "set shear modulus", "set roller radius",
+                            "set strip semi-thickness", "set b over a", "set normal load",
+                            "set friction coefficient", "set tangential load ratio",
+                            "set elements per half-width"})
+    EXPECT_NE(d.out.find(entry), std::string::npos) << entry;
+  // The printed defaults are themselves a valid scene that solves.
+  const fs::path scene = scratch("defaults.prm");
+  std::ofstream(scene) << d.out;
+  EXPECT_EQ(run("solve " + scene.string() + " --out " + scratch("defaults-out").string()).exit_code, 0);
+}
+
+TEST(Cli, SolveWritesTheOutputContract)
+{
+  const fs::path out = scratch("default-out");
+  fs::remove_all(out);
+  const RunResult r = run("solve " + default_scene + " --out " + out.string() + " --set regime=sliding");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char *f : {"summary.json", "tractions.csv", "parameters.prm", "tractions.png"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const std::string summary = slurp(out / "summary.json");
+  for (const char *key : {"solver", "regime", "b_over_a", "a_over_aH", "pmax_over_pH", "e_over_a", "qmax_over_pH",
+                          "max_q_over_p", "stick_zones", "normal_load", "contact_half_width", "n_unknowns",
+                          "wall_seconds"})
+    EXPECT_NE(summary.find(std::string("\"") + key + "\""), std::string::npos) << key;
+  EXPECT_NE(summary.find("\"regime\": \"sliding\""), std::string::npos);
+  const std::string csv = slurp(out / "tractions.csv");
+  EXPECT_EQ(csv.rfind("x_over_a,p_over_pH,q_over_pH,state", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 41); // header + 2S+1 nodes, S = 20
+  for (const std::string &text : {summary, csv})
+    {
+      EXPECT_EQ(text.find("nan"), std::string::npos);
+      EXPECT_EQ(text.find("inf"), std::string::npos);
+    }
+  EXPECT_NE(slurp(out / "parameters.prm").find("set regime = sliding"), std::string::npos);
+}
+
+TEST(Cli, NuChangesTheLoadButNotTheNormalisedResult)
+{
+  // Note 2.3: normalised results are nu-independent; P at fixed b/a scales with 1/(1-nu).
+  double P[2] = {0, 0};
+  std::string A[2];
+  int i = 0;
+  for (const char *nu : {"0", "0.45"})
+    {
+      const fs::path out = scratch(std::string("nu-") + nu);
+      ASSERT_EQ(run("solve " + default_scene + " --out " + out.string() + " --set \"material/poisson ratio=" + nu + "\"")
+                  .exit_code,
+                0);
+      const std::string s = slurp(out / "summary.json");
+      A[i] = s.substr(s.find("\"a_over_aH\""), 30);
+      P[i] = std::stod(s.substr(s.find("\"normal_load\": ") + 15));
+      ++i;
+    }
+  EXPECT_EQ(A[0], A[1]);
+  EXPECT_NEAR(P[0] / P[1], (1.0 - 0.45) / 1.0, 1e-9);
+}
