@@ -15,6 +15,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # Each folder is a small library with one public header.
 add_subdirectory(bem)
+add_subdirectory(meshes)
+add_subdirectory(fem)
 add_subdirectory(compare)
 
 if(STRIPCHECK_BUILD_TESTS)

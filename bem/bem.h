@@ -157,7 +157,25 @@ namespace stripcheck::bem
     double       tangential_load_ratio   = 0.0; // Q/(fP), mindlin only
     double       initial_b_over_a        = 20.0; // history regimes: start of the march
     double       b_over_a_step           = 0.01; // history regimes: relative growth of a per step
+    double       load_ratio_step         = 0.02; // mindlin: increment of Q/(fP)
     QuadratureOptions quadrature;
+  };
+
+  /// One converged load step of a history regime (adhesive, frictional, mindlin): the
+  /// sweeps the paper plots against b/a (Figs. 5b, 7, 10) or Q/(fP) (Fig. 9) come from these.
+  struct StepRecord
+  {
+    double b_over_a;
+    double a_over_aH;
+    double pmax_over_pH;
+    double qmax_over_pH;
+    double max_q_over_p;        // over nodes with p > 0
+    double x_of_max_q_over_p;   // x/a of that node
+    double load_ratio;          // Q/(fP) (mindlin; 0 otherwise)
+    double stick_start, stick_end; // stick zone [x1/a, x2/a] (rule: see Solution)
+    double tangential_shift;    // delta_t 2R/a_H^2 (mindlin; convention in the note of Solution)
+    unsigned int n_solves;      // linear solves spent on this step's stick/slip search
+    unsigned int n_slip_against_traction; // slip nodes whose slip increment opposes q
   };
 
   struct Solution
@@ -177,6 +195,8 @@ namespace stripcheck::bem
     unsigned int n_size_iterations = 0; // iterations on b/a for a prescribed load (0 if none)
     double size_residual = 0.0;    // |B A - b/a_H| / (b/a_H) at the end of that iteration
     double equilibrium_residual = 0.0; // |sum P_n - 2S| / (2S)
+    /// History regimes: every converged step, in order.
+    std::vector<StepRecord> steps;
     /// Regime-specific scalars and per-node columns (reported as they are).
     std::vector<std::pair<std::string, double>> extra_numbers;
     std::vector<std::pair<std::string, std::vector<double>>> extra_columns;

@@ -1,10 +1,710 @@
-// Load-history regimes (adhesive, frictional, mindlin): note sections 7-9.
+// Load-history regimes (note sections 7-9): adhesive (full stick), frictional (stick/slip
+// with Coulomb friction) and Mindlin (tangential force after frictional indentation).
+//
+// Fixed scales (note 7) so that the frozen relative displacements keep their meaning from
+// step to step: lengths by b, tractions by p* = pi mu b/(2(1-nu)R), displacements by
+// b^2/(2R). With h~ = h/b = 1/(S B) and x~_m = m h~:
+//   normal     : h~ sum_n [P_n kp(m-n) + Q_n kq(m-n)] - D' - 2 x~_m e~ = -x~_m^2
+//   tangential : u~_m = h~ sum_n [P_n kq(m-n) + Q_n ku(m-n)] - delta~  (= U(x_m) at stick)
+//   slip       : Q_n = s_n f P_n
+//   equilibrium: sum Q_n - r f sum P_n = 0,   r = Q/(fP)
+// The load is an output: P/(p* b) = h~ sum P_n, so a_H/b = sqrt(2 h~ sum P_n).
 #include "bem/bem.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <sstream>
 
 namespace stripcheck::bem
 {
-  Solution solve_history(const Problem &problem)
+  namespace
   {
-    throw InvalidArgument("regime = " + to_string(problem.regime) + ": the BEM has no solver for it in this build");
+    // ------------------------------------------------------------------ history of U(x)
+    // U at stick points, one branch per side (x~ > 0 and x~ < 0, stored by |x~|). The first
+    // record comes from the first step, whose U is linear in x (note 7), so U is linear on
+    // [0, x_0]; beyond, once four records exist, a local C1 cubic Hermite interpolant with
+    // three-point derivatives (the paper's "cubic spline", note 7 correction 2), else linear.
+    class Branch
+    {
+    public:
+      double eval(double x) const
+      {
+        const std::size_t n = x_.size();
+        if (n == 0)
+          return 0.0;
+        if (x <= x_[0])
+          return U_[0] * x / x_[0];
+        if (x >= x_.back())
+          return U_.back(); // not used beyond the last record (callers stay inside)
+        const std::size_t i =
+          static_cast<std::size_t>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin()) - 1;
+        const double h = x_[i + 1] - x_[i], t = (x - x_[i]) / h;
+        if (n < 4)
+          return U_[i] + t * (U_[i + 1] - U_[i]);
+        const double d0 = slope(i), d1 = slope(i + 1);
+        const double t2 = t * t, t3 = t2 * t;
+        return (2 * t3 - 3 * t2 + 1) * U_[i] + (t3 - 2 * t2 + t) * h * d0 + (-2 * t3 + 3 * t2) * U_[i + 1] +
+               (t3 - t2) * h * d1;
+      }
+      double last_x() const { return x_.empty() ? 0.0 : x_.back(); }
+      void append(double x, double U)
+      {
+        if (!x_.empty() && x <= x_.back() * (1 + 1e-14))
+          {
+            U_.back() = U; // same point: the newer value wins
+            return;
+          }
+        x_.push_back(x);
+        U_.push_back(U);
+      }
+      // The stick zone receded to c: forget records beyond it, keeping U(c).
+      void truncate(double c)
+      {
+        if (x_.empty() || c >= x_.back())
+          return;
+        const double Uc = eval(c);
+        while (!x_.empty() && x_.back() > c)
+          {
+            x_.pop_back();
+            U_.pop_back();
+          }
+        append(c, Uc);
+      }
+
+    private:
+      // Three-point (non-uniform) derivative at record i; one-sided at the ends.
+      double slope(std::size_t i) const
+      {
+        const std::size_t n = x_.size();
+        std::size_t a = i == 0 ? 0 : (i == n - 1 ? n - 3 : i - 1);
+        const double x0 = x_[a], x1 = x_[a + 1], x2 = x_[a + 2];
+        const double y0 = U_[a], y1 = U_[a + 1], y2 = U_[a + 2];
+        const double x = x_[i];
+        return y0 * (2 * x - x1 - x2) / ((x0 - x1) * (x0 - x2)) + y1 * (2 * x - x0 - x2) / ((x1 - x0) * (x1 - x2)) +
+               y2 * (2 * x - x0 - x1) / ((x2 - x0) * (x2 - x1));
+      }
+      std::vector<double> x_, U_;
+    };
+
+    struct History
+    {
+      Branch pos, neg; // neg holds U at x~ = -|x~|, indexed by |x~|
+      double eval(double x) const { return x >= 0 ? pos.eval(x) : neg.eval(-x); }
+    };
+
+    // ------------------------------------------------------------------ one linear solve
+    enum class Row
+    {
+      none,           // edge node with no tangential condition
+      stick_known,    // u~_m = U
+      stick_new,      // u~_m = constant + alpha U_side (U_side an unknown edge value)
+      slip,           // Q_m = s f P_m
+      stick_new_limit // stick_new and slip at once: the advancing stick boundary
+    };
+
+    struct NodeCondition
+    {
+      Row    row       = Row::none;
+      double U         = 0.0; // stick_known: U; stick_new: the constant part
+      double alpha     = 0.0;
+      int    side      = 0;   // stick_new: +1 or -1
+      double slip_sign = 0.0; // slip: q = slip_sign f p
+    };
+
+    struct Config
+    {
+      std::vector<NodeCondition> node; // m = -S..S at index m + S
+      double load_ratio = 0.0;
+    };
+
+    struct State
+    {
+      double B = 0, h = 0;                 // b/a and h/b
+      std::vector<double> P, Q, u;         // m = -S..S (P = Q = 0 at the edges)
+      double Dp = 0, e = 0, delta = 0, U_pos = 0, U_neg = 0;
+      bool   has_U_pos = false, has_U_neg = false;
+      double load() const
+      {
+        double s = 0;
+        for (double p : P)
+          s += p;
+        return h * s; // P/(p* b)
+      }
+    };
+
+    State solve_config(const InfluenceTable &t, const Config &c, double f)
+    {
+      const int S = static_cast<int>(t.elements_per_half_width());
+      const int ni = 2 * S - 1;
+      bool use_pos = false, use_neg = false;
+      int n_rows_t = 0;
+      for (const auto &nc : c.node)
+        {
+          if (nc.row == Row::stick_new || nc.row == Row::stick_new_limit)
+            (nc.side > 0 ? use_pos : use_neg) = true;
+          n_rows_t += (nc.row == Row::none) ? 0 : (nc.row == Row::stick_new_limit ? 2 : 1);
+        }
+      const int iP = 0, iQ = ni, iD = 2 * ni, ie = iD + 1, id = iD + 2;
+      const int iUp = id + 1, iUn = iUp + (use_pos ? 1 : 0);
+      const int n = iUn + (use_neg ? 1 : 0);
+      const int n_rows = (2 * S + 1) + n_rows_t + 1;
+      if (n_rows != n)
+        throw NoConvergence("internal: stick/slip configuration gives " + std::to_string(n_rows) +
+                              " equations for " + std::to_string(n) + " unknowns",
+                            0, 0.0);
+      const double h = 1.0 / (S * t.b_over_a());
+      Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
+      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+      int row = 0;
+      for (int m = -S; m <= S; ++m, ++row)
+        {
+          for (int k = -(S - 1); k <= S - 1; ++k)
+            {
+              K(row, iP + k + S - 1) = h * t.kp(m - k);
+              K(row, iQ + k + S - 1) = h * t.kq(m - k);
+            }
+          const double x = m * h;
+          K(row, iD) = -1.0;
+          K(row, ie) = -2.0 * x;
+          rhs(row) = -x * x;
+        }
+      auto u_row = [&](int m) {
+        for (int k = -(S - 1); k <= S - 1; ++k)
+          {
+            K(row, iP + k + S - 1) = h * t.kq(m - k);
+            K(row, iQ + k + S - 1) = h * t.ku(m - k);
+          }
+        K(row, id) = -1.0;
+      };
+      for (int m = -S; m <= S; ++m)
+        {
+          const NodeCondition &nc = c.node[m + S];
+          if (nc.row == Row::stick_known)
+            {
+              u_row(m);
+              rhs(row++) = nc.U;
+            }
+          if (nc.row == Row::stick_new || nc.row == Row::stick_new_limit)
+            {
+              u_row(m);
+              K(row, nc.side > 0 ? iUp : iUn) = -nc.alpha;
+              rhs(row++) = nc.U;
+            }
+          if (nc.row == Row::slip || nc.row == Row::stick_new_limit)
+            {
+              if (std::abs(m) == S)
+                throw NoConvergence("internal: slip condition at an edge node", 0, 0.0);
+              K(row, iQ + m + S - 1) = 1.0;
+              K(row, iP + m + S - 1) = -nc.slip_sign * f;
+              ++row;
+            }
+        }
+      for (int k = 0; k < ni; ++k)
+        {
+          K(row, iQ + k) = 1.0;
+          K(row, iP + k) = -c.load_ratio * f;
+        }
+      ++row;
+
+      const Eigen::PartialPivLU<Eigen::MatrixXd> lu(K);
+      const Eigen::VectorXd x = lu.solve(rhs);
+      const double residual = (K * x - rhs).norm() / std::max(1.0, rhs.norm());
+      if (!x.allFinite() || residual > 1e-8)
+        throw NoConvergence("stick/slip collocation system is singular at b/a = " + std::to_string(t.b_over_a()),
+                            1, residual);
+      State s;
+      s.B = t.b_over_a();
+      s.h = h;
+      s.P.assign(2 * S + 1, 0.0);
+      s.Q.assign(2 * S + 1, 0.0);
+      for (int k = -(S - 1); k <= S - 1; ++k)
+        {
+          s.P[k + S] = x(iP + k + S - 1);
+          s.Q[k + S] = x(iQ + k + S - 1);
+        }
+      s.Dp = x(iD);
+      s.e = x(ie);
+      s.delta = x(id);
+      s.has_U_pos = use_pos;
+      s.has_U_neg = use_neg;
+      if (use_pos)
+        s.U_pos = x(iUp);
+      if (use_neg)
+        s.U_neg = x(iUn);
+      s.u.assign(2 * S + 1, 0.0);
+      for (int m = -S; m <= S; ++m)
+        {
+          double v = -s.delta;
+          for (int k = -(S - 1); k <= S - 1; ++k)
+            v += h * (s.P[k + S] * t.kq(m - k) + s.Q[k + S] * t.ku(m - k));
+          s.u[m + S] = v;
+        }
+      return s;
+    }
+
+    // ------------------------------------------------------------------ checks and records
+    // Coulomb bound at the stick nodes: |Q| <= f P, with a round-off allowance.
+    bool violates(const State &s, int m, double f)
+    {
+      const std::size_t i = static_cast<std::size_t>(m + (static_cast<int>(s.P.size()) - 1) / 2);
+      return std::abs(s.Q[i]) > f * std::max(s.P[i], 0.0) * (1.0 + 1e-9) + 1e-12;
+    }
+
+    // The previous step's u~ at x~ (linear between its nodes); nullopt outside its contact.
+    std::optional<double> previous_u(const State &prev, double x)
+    {
+      const int S = (static_cast<int>(prev.u.size()) - 1) / 2;
+      const double r = x / prev.h;
+      if (std::abs(r) > S)
+        return std::nullopt;
+      const int k = std::min(S - 1, static_cast<int>(std::floor(r)));
+      const double t = r - k;
+      return (1 - t) * prev.u[k + S] + t * prev.u[std::min(S, k + 1) + S];
+    }
+
+    // Slip nodes whose slip increment since the previous step opposes their traction
+    // (q = s f p needs s du_rel >= 0). Tolerance: round-off of u~ (kernel-sized values).
+    unsigned int count_slip_against(const State &now, const State &prev, const Config &c)
+    {
+      const int S = (static_cast<int>(now.u.size()) - 1) / 2;
+      unsigned int n = 0;
+      double scale = 0;
+      for (double v : now.u)
+        scale = std::max(scale, std::abs(v));
+      for (int m = -(S - 1); m <= S - 1; ++m)
+        {
+          const NodeCondition &nc = c.node[m + S];
+          if (nc.row != Row::slip)
+            continue;
+          const auto up = previous_u(prev, m * now.h);
+          if (!up)
+            continue;
+          const double du = now.u[m + S] - *up;
+          if (nc.slip_sign * du < -1e-10 * scale)
+            ++n;
+        }
+      return n;
+    }
+
+    struct Normalised
+    {
+      double A, pH; // a/a_H and p_H/p*
+      double aH_over_b;
+    };
+    Normalised normalise(const State &s)
+    {
+      const double load = s.load();
+      if (!(load > 0.0))
+        throw NoConvergence("non-positive load at b/a = " + std::to_string(s.B), 1, load);
+      const double aHb = std::sqrt(2.0 * load);
+      return {1.0 / (s.B * aHb), 2.0 * load / (M_PI * aHb), aHb};
+    }
+
+    StepRecord record(const State &s, double x1, double x2, double ratio, unsigned n_solves, unsigned n_against)
+    {
+      const int S = (static_cast<int>(s.P.size()) - 1) / 2;
+      const Normalised nm = normalise(s);
+      StepRecord r{};
+      r.b_over_a = s.B;
+      r.a_over_aH = nm.A;
+      for (int m = -S; m <= S; ++m)
+        {
+          const double p = s.P[m + S] / nm.pH, q = s.Q[m + S] / nm.pH;
+          r.pmax_over_pH = std::max(r.pmax_over_pH, p);
+          r.qmax_over_pH = std::max(r.qmax_over_pH, std::abs(q));
+          if (p > 0 && std::abs(q) / p > r.max_q_over_p)
+            {
+              r.max_q_over_p = std::abs(q) / p;
+              r.x_of_max_q_over_p = static_cast<double>(m) / S;
+            }
+        }
+      r.load_ratio = ratio;
+      r.stick_start = x1;
+      r.stick_end = x2;
+      r.tangential_shift = s.delta / (nm.aH_over_b * nm.aH_over_b);
+      r.n_solves = n_solves;
+      r.n_slip_against_traction = n_against;
+      return r;
+    }
+
+    // ------------------------------------------------------------------ normal loading
+    // One load step to b/a = B from the converged `prev`, with stick zone boundary c_prev
+    // (x~) and history `hist`. Symmetric stick zone |m| <= M. Returns the accepted state,
+    // the new boundary (x~) and its reporting position (x/a), and updates nothing.
+    struct NormalStep
+    {
+      State  state;
+      Config config;
+      int    M = 0;
+      bool   advancing = false;
+      double c = 0;         // new stick boundary, x~ (history)
+      double c_report = 0;  // stick zone half-width, x/a
+      unsigned n_solves = 0;
+    };
+
+    NormalStep normal_step(const InfluenceTable &t, const History &hist, double c_prev, double f, bool full_stick)
+    {
+      const int S = static_cast<int>(t.elements_per_half_width());
+      const double h = 1.0 / (S * t.b_over_a());
+      auto make = [&](int M, bool advancing) {
+        Config c;
+        c.node.resize(2 * S + 1);
+        const double xM = M * h;
+        for (int m = -S; m <= S; ++m)
+          {
+            NodeCondition &nc = c.node[m + S];
+            const int sgn = m > 0 ? 1 : -1;
+            const double x = m * h, ax = std::abs(x);
+            if (std::abs(m) <= M)
+              {
+                if (advancing && ax > c_prev * (1 + 1e-12))
+                  {
+                    // Newly stuck: U linear between U(c_prev) (known) and U(x_M) (unknown).
+                    nc.row = (std::abs(m) == M && M < S) ? Row::stick_new_limit : Row::stick_new;
+                    nc.side = sgn;
+                    nc.alpha = (ax - c_prev) / (xM - c_prev);
+                    nc.U = (1 - nc.alpha) * hist.eval(sgn * c_prev);
+                    nc.slip_sign = -sgn;
+                  }
+                else if (std::abs(m) < S)
+                  {
+                    nc.row = Row::stick_known;
+                    nc.U = hist.eval(x);
+                  }
+              }
+            else if (std::abs(m) < S)
+              {
+                nc.row = Row::slip;
+                nc.slip_sign = -sgn; // Q = 0: the strip is pulled towards the centre (note 8)
+              }
+          }
+        return c;
+      };
+      auto valid = [&](const State &s, int M) {
+        for (int m = -M; m <= M; ++m)
+          if (std::abs(m) < S && violates(s, m, f))
+            return false;
+        return true;
+      };
+
+      NormalStep best;
+      int M0 = 0;
+      while (M0 < S && (M0 + 1) * h <= c_prev * (1 + 1e-12))
+        ++M0;
+      if (full_stick)
+        {
+          best.config = make(S, true);
+          best.state = solve_config(t, best.config, f);
+          best.M = S;
+          best.advancing = true;
+          best.n_solves = 1;
+        }
+      else
+        {
+          // The stable reading of note 8: move the boundary from its previous position one
+          // node at a time; take the largest stick zone with no stick node above f p.
+          Config c0 = make(M0, false);
+          State s0 = solve_config(t, c0, f);
+          unsigned n_solves = 1;
+          bool found = valid(s0, M0);
+          best = {s0, c0, M0, false, 0, 0, 0};
+          if (found)
+            for (int M = M0 + 1; M <= S; ++M)
+              {
+                Config c = make(M, true);
+                State s = solve_config(t, c, f);
+                ++n_solves;
+                if (!valid(s, M))
+                  break;
+                best = {s, c, M, true, 0, 0, 0};
+              }
+          else
+            for (int M = M0 - 1; M >= 0 && !found; --M)
+              {
+                Config c = make(M, false);
+                State s = solve_config(t, c, f);
+                ++n_solves;
+                best = {s, c, M, false, 0, 0, 0};
+                found = valid(s, M);
+              }
+          if (!valid(best.state, best.M))
+            throw NoConvergence("no stick zone satisfies the Coulomb bound at b/a = " + std::to_string(t.b_over_a()),
+                                n_solves, 0.0, 1, 2 * S - 2);
+          best.n_solves = n_solves;
+        }
+      if (best.advancing)
+        {
+          best.c = best.M * h;
+          best.c_report = static_cast<double>(best.M) / S;
+        }
+      else
+        {
+          // Static or receding: the frozen zone ends at c_prev (static) or at the last stick
+          // node (receding); the reported boundary is half-way to the first slip node.
+          best.c = (best.M == M0) ? c_prev : best.M * h;
+          best.c_report = std::min(1.0, (best.M + 0.5) / S);
+        }
+      return best;
+    }
+
+    void append_to_history(History &hist, const NormalStep &st)
+    {
+      if (st.advancing)
+        {
+          hist.pos.append(st.c, st.state.U_pos);
+          hist.neg.append(st.c, st.state.U_neg);
+        }
+      else
+        {
+          hist.pos.truncate(st.c);
+          hist.neg.truncate(st.c);
+        }
+    }
+
+    std::vector<NodeState> node_states(const Config &c)
+    {
+      std::vector<NodeState> v;
+      for (const auto &nc : c.node)
+        v.push_back(nc.row == Row::slip || nc.row == Row::none ? NodeState::slip : NodeState::stick);
+      return v;
+    }
+
+    Solution make_solution(const Problem &p, const State &s, const Config &c, unsigned n_unknowns)
+    {
+      const int S = (static_cast<int>(s.P.size()) - 1) / 2;
+      const Normalised nm = normalise(s);
+      Solution sol;
+      sol.regime = p.regime;
+      sol.elements_per_half_width = S;
+      sol.b_over_a = s.B;
+      sol.a_over_aH = nm.A;
+      sol.e_over_a = s.e * s.B; // e~ = e/b
+      sol.approach_constant = s.Dp / (nm.aH_over_b * nm.aH_over_b);
+      std::vector<double> u;
+      for (int m = -S; m <= S; ++m)
+        {
+          sol.x_over_a.push_back(static_cast<double>(m) / S);
+          sol.p_over_pH.push_back(s.P[m + S] / nm.pH);
+          sol.q_over_pH.push_back(s.Q[m + S] / nm.pH);
+          u.push_back(s.u[m + S] / (nm.aH_over_b * nm.aH_over_b));
+        }
+      sol.state = node_states(c);
+      // Edge nodes: stick in full stick, slip otherwise (p = q = 0 there).
+      const bool edge_stick = c.node.front().row == Row::stick_new;
+      sol.state.front() = sol.state.back() = edge_stick ? NodeState::stick : NodeState::slip;
+      sol.n_unknowns = n_unknowns;
+      sol.extra_columns.emplace_back("u_rel_2R_over_aH2", u);
+      return sol;
+    }
+
+    unsigned count_unknowns(const Config &c, int S)
+    {
+      bool up = false, un = false;
+      for (const auto &nc : c.node)
+        if (nc.row == Row::stick_new || nc.row == Row::stick_new_limit)
+          (nc.side > 0 ? up : un) = true;
+      return 4 * S + 1 + up + un;
+    }
+
+    // The geometric march in a from b/a = B0 to B1 (B1 < B0), n steps of equal ratio.
+    std::vector<double> march(double B0, double B1, double step)
+    {
+      const int n = std::max(1, static_cast<int>(std::ceil(std::log(B0 / B1) / std::log1p(step) - 1e-9)));
+      std::vector<double> Bs;
+      for (int k = 0; k <= n; ++k)
+        Bs.push_back(B0 * std::pow(B1 / B0, static_cast<double>(k) / n));
+      Bs.back() = B1;
+      return Bs;
+    }
+  } // namespace
+
+  Solution solve_history(const Problem &p)
+  {
+    const unsigned S = p.elements_per_half_width;
+    const bool full_stick = p.regime == Regime::adhesive;
+    const double f = full_stick ? 0.0 : p.friction_coefficient;
+    if (!full_stick && !(f > 0.0))
+      throw InvalidArgument("friction coefficient = " + std::to_string(f) + ": must be > 0 for regime " +
+                            to_string(p.regime));
+    if (!(p.b_over_a_step > 0.0 && p.b_over_a_step <= 0.2))
+      throw InvalidArgument("b over a step = " + std::to_string(p.b_over_a_step) + ": must satisfy 0 < step <= 0.2");
+    if (p.regime == Regime::mindlin && !(p.tangential_load_ratio >= 0.0 && p.tangential_load_ratio < 1.0))
+      throw InvalidArgument("tangential load ratio = " + std::to_string(p.tangential_load_ratio) +
+                            ": Q/(fP) >= 1 is gross sliding; a Mindlin problem needs 0 <= Q/(fP) < 1");
+
+    // Target: b/a directly, or the b/a at which the load reaches b/a_H (found by bisection
+    // on the last step, each trial restarted from the previous converged step).
+    const bool by_load = p.size.kind == ContactSize::Kind::b_over_hertz_half_width;
+    const double load_target = by_load ? 1.0 / (2.0 * p.size.value * p.size.value) : 0.0;
+    // For a prescribed load, b/a ends in [b/a_H, sqrt(2) b/a_H] (+ the O(1/S) bias): march to
+    // 0.95 b/a_H and stop at the load.
+    const double B_end = by_load ? 0.95 * p.size.value : p.size.value;
+    if (!(p.initial_b_over_a > B_end))
+      throw InvalidArgument("initial b over a = " + std::to_string(p.initial_b_over_a) +
+                            ": must exceed the final b/a = " + std::to_string(B_end));
+
+    History hist;
+    double c = 0.0; // stick boundary, x~
+    std::optional<State> prev;
+    NormalStep last;
+    Solution sol;
+    const std::vector<double> Bs = march(p.initial_b_over_a, B_end, p.b_over_a_step);
+    auto take_step = [&](double B) {
+      const InfluenceTable t(S, B, p.quadrature);
+      NormalStep st = normal_step(t, hist, c, f, full_stick);
+      const unsigned against = prev ? count_slip_against(st.state, *prev, st.config) : 0;
+      return std::make_pair(st, against);
+    };
+    auto accept = [&](const NormalStep &st, unsigned against) {
+      append_to_history(hist, st);
+      c = st.c;
+      prev = st.state;
+      last = st;
+      sol.steps.push_back(record(st.state, -st.c_report, st.c_report, 0.0, st.n_solves, against));
+    };
+    for (double B : Bs)
+      {
+        auto [st, against] = take_step(B);
+        if (by_load && st.state.load() > load_target && prev)
+          {
+            // Bracket [B_prev, B]: the load is increasing as B falls. Bisection on ln B.
+            double lo = prev->B, hi = B; // load(lo) < target < load(hi)
+            for (int it = 0; it < 60 && std::abs(st.state.load() / load_target - 1) > 1e-12; ++it)
+              {
+                const double mid = std::sqrt(lo * hi);
+                auto trial = take_step(mid);
+                st = trial.first;
+                against = trial.second;
+                (st.state.load() > load_target ? hi : lo) = mid;
+              }
+            sol.size_residual = std::abs(st.state.load() / load_target - 1);
+            accept(st, against);
+            break;
+          }
+        accept(st, against);
+      }
+    if (by_load && !(std::abs(last.state.load() / load_target - 1) <= 1e-9))
+      throw NoConvergence("the load history did not reach the prescribed normal load", sol.steps.size(),
+                          std::abs(last.state.load() / load_target - 1));
+
+    if (p.regime != Regime::mindlin)
+      {
+        Solution out = make_solution(p, last.state, last.config, count_unknowns(last.config, S));
+        out.steps = std::move(sol.steps);
+        out.size_residual = sol.size_residual;
+        out.stick_zones = {{-last.c_report, last.c_report}};
+        unsigned against = 0;
+        for (const auto &r : out.steps)
+          against += r.n_slip_against_traction;
+        out.extra_numbers = {{"n_load_steps", static_cast<double>(out.steps.size())},
+                             {"n_slip_against_traction_total", static_cast<double>(against)},
+                             {"max_q_over_p_x_over_a", out.steps.back().x_of_max_q_over_p},
+                             {"friction_coefficient", f}};
+        return out;
+      }
+
+    // ------------------------------------------------------------------ Mindlin (note 9)
+    // Nodes fixed at the final a. Before Q: stick |m| <= M, q = +f p on the left slip zone,
+    // -f p on the right. The first dQ > 0 re-sticks the right slip zone (depleted), so the
+    // stick zone starts as [-M, S-1]; U_m0 = the pre-Q u~ at every node; stick: u~ = U_m0 +
+    // delta (delta an unknown, with sum Q = r f sum P). Then Q/(fP) is raised in increments;
+    // at each, stick nodes above f p make the end of the stick zone nearest to the largest
+    // violation slip, one node at a time (the stick zone only recedes).
+    const InfluenceTable t(S, last.state.B, p.quadrature);
+    const int Si = static_cast<int>(S);
+    const State pre = last.state;
+    const int M = last.M;
+    int m1 = -M, m2 = Si - 1;
+    std::vector<double> slip_sign(2 * S + 1, 1.0);
+    auto make = [&](double ratio) {
+      Config cfg;
+      cfg.load_ratio = ratio;
+      cfg.node.resize(2 * S + 1);
+      for (int m = -(Si - 1); m <= Si - 1; ++m)
+        {
+          NodeCondition &nc = cfg.node[m + Si];
+          if (m >= m1 && m <= m2)
+            {
+              nc.row = Row::stick_known;
+              nc.U = pre.u[m + Si];
+            }
+          else
+            {
+              nc.row = Row::slip;
+              nc.slip_sign = slip_sign[m + Si];
+            }
+        }
+      return cfg;
+    };
+    const double r_target = p.tangential_load_ratio;
+    const int n_inc = std::max(1, static_cast<int>(std::ceil(r_target / p.load_ratio_step - 1e-9)));
+    State s = pre;
+    Config cfg = make(0.0);
+    double sumP0 = 0;
+    for (double v : pre.P)
+      sumP0 += v;
+    auto report_zone = [&](double &x1, double &x2) {
+      x1 = std::max(-1.0, (m1 - 0.5) / S);
+      x2 = std::min(1.0, (m2 + 0.5) / S);
+    };
+    for (int k = 1; k <= n_inc && r_target > 0.0; ++k)
+      {
+        const double ratio = r_target * k / n_inc;
+        unsigned n_solves = 0;
+        for (;;)
+          {
+            cfg = make(ratio);
+            s = solve_config(t, cfg, f);
+            ++n_solves;
+            int worst = 0;
+            double excess = 0.0;
+            for (int m = m1; m <= m2; ++m)
+              if (violates(s, m, f))
+                {
+                  const double e = std::abs(s.Q[m + Si]) - f * s.P[m + Si];
+                  if (e > excess)
+                    {
+                      excess = e;
+                      worst = m;
+                    }
+                }
+            if (excess == 0.0)
+              break;
+            if (m1 == m2)
+              throw NoConvergence("Q/(fP) = " + std::to_string(ratio) + " leaves no stick node at S = " +
+                                    std::to_string(S) + " (the stick zone is narrower than a node spacing: raise S)",
+                                  n_solves, excess, 1, 2 * S - 2);
+            // Recede at the end nearer the worst violation; that node slips with the sign of
+            // its stick traction.
+            const int end = (worst - m1 <= m2 - worst) ? m1 : m2;
+            slip_sign[end + Si] = s.Q[end + Si] >= 0 ? 1.0 : -1.0;
+            (end == m1 ? m1 : m2) = (end == m1 ? m1 + 1 : m2 - 1);
+          }
+        double x1, x2;
+        report_zone(x1, x2);
+        sol.steps.push_back(record(s, x1, x2, ratio, n_solves, 0));
+      }
+    Solution out = make_solution(p, s, cfg, 4 * S + 1);
+    out.steps = std::move(sol.steps);
+    double x1 = -last.c_report, x2 = last.c_report;
+    if (r_target > 0.0)
+      report_zone(x1, x2);
+    out.stick_zones = {{x1, x2}};
+    double sumP = 0, sumQ = 0;
+    for (double v : s.P)
+      sumP += v;
+    for (double v : s.Q)
+      sumQ += v;
+    const Normalised nm = normalise(s);
+    out.extra_numbers = {{"n_load_steps", static_cast<double>(out.steps.size())},
+                         {"tangential_load_ratio", r_target},
+                         {"tangential_equilibrium_residual", std::abs(sumQ - r_target * f * sumP) / std::max(1e-300, f * sumP)},
+                         {"load_change_during_Q", sumP / sumP0 - 1.0},
+                         {"tangential_shift_2R_over_aH2", s.delta / (nm.aH_over_b * nm.aH_over_b)},
+                         {"friction_coefficient", f}};
+    return out;
   }
 } // namespace stripcheck::bem

@@ -38,6 +38,8 @@ namespace stripcheck::compare
     std::vector<std::pair<std::string, double>> extra_numbers;
     /// Extra per-node columns for tractions.csv (e.g. u_rel in the history regimes).
     std::vector<std::pair<std::string, std::vector<double>>> extra_columns;
+    /// Extra files for the output folder (name, content), e.g. the per-step log steps.csv.
+    std::vector<std::pair<std::string, std::string>> extra_files;
 
     double pmax_over_pH() const;
     double qmax_over_pH() const; // max |q|/p_H

@@ -105,6 +105,8 @@ Exit codes: 0 success; 2 bad input (the message names the entry, its value and t
     folder.write("summary.json", compare::summary_json(profile));
     folder.write("tractions.csv", compare::tractions_csv(profile));
     folder.write("parameters.prm", scene.resolved_prm);
+    for (const auto &[name, content] : profile.extra_files)
+      folder.write(name, content);
     const bool plotted = compare::run_gnuplot(folder, "tractions.gp",
                                               compare::traction_plot_script(profile, "tractions.png"));
     folder.commit();

@@ -16,6 +16,22 @@ namespace stripcheck::app
                      ": must be one of frictionless|sliding|adhesive|frictional|mindlin");
   }
 
+  std::string steps_csv(const std::vector<bem::StepRecord> &steps)
+  {
+    std::ostringstream c;
+    c << "step,b_over_a,a_over_aH,pmax_over_pH,qmax_over_pH,max_q_over_p,x_of_max_q_over_p,load_ratio,"
+         "stick_start,stick_end,tangential_shift_2R_over_aH2,n_solves,n_slip_against_traction\n";
+    c.precision(10);
+    for (std::size_t i = 0; i < steps.size(); ++i)
+      {
+        const auto &r = steps[i];
+        c << i << "," << r.b_over_a << "," << r.a_over_aH << "," << r.pmax_over_pH << "," << r.qmax_over_pH << ","
+          << r.max_q_over_p << "," << r.x_of_max_q_over_p << "," << r.load_ratio << "," << r.stick_start << ","
+          << r.stick_end << "," << r.tangential_shift << "," << r.n_solves << "," << r.n_slip_against_traction << "\n";
+      }
+    return c.str();
+  }
+
   bem::Problem bem_problem(const Scene &scene)
   {
     bem::Problem p;
@@ -73,12 +89,15 @@ namespace stripcheck::app
                        {"hertz_half_width", aH},
                        {"hertz_peak_pressure", bem::hertz_peak_pressure(t.normal_load, aH)},
                        {"n_size_iterations", s.n_size_iterations},
-                       {"size_residual", s.size_residual},
-                       {"equilibrium_residual", s.equilibrium_residual}};
+                       {"size_residual", s.size_residual}};
+    if (s.steps.empty()) // the load is an input: sum P_n = 2S is an equation (note 5.1)
+      t.extra_numbers.emplace_back("equilibrium_residual", s.equilibrium_residual);
     for (const auto &[k, v] : s.extra_numbers)
       t.extra_numbers.emplace_back(k, v);
     for (const auto &c : s.extra_columns)
       t.extra_columns.push_back(c);
+    if (!s.steps.empty())
+      t.extra_files.emplace_back("steps.csv", steps_csv(s.steps));
     return t;
   }
 

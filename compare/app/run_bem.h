@@ -16,6 +16,9 @@ namespace stripcheck::app
   compare::TractionProfile bem_profile(const Scene &scene, const bem::Solution &solution,
                                        double wall_seconds);
 
+  /// The per-step log of a history regime as CSV (steps.csv).
+  std::string steps_csv(const std::vector<bem::StepRecord> &steps);
+
   /// Solve the scene with the BEM (timed).
   compare::TractionProfile run_bem(const Scene &scene);
 } // namespace stripcheck::app

@@ -1,0 +1,676 @@
+// The deal.II model behind fem/fem.h, in the structure of the tutorial programs step-8
+// (elasticity), step-41 (active-set contact with constraints) and step-42 (contact by a
+// semismooth Newton method with Trilinos linear algebra).
+#include "fem/fem.h"
+
+#include "meshes/meshes.h"
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
+#include <deal.II/lac/vector_memory.h>
+#include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/data_postprocessor.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace stripcheck::fem
+{
+  using namespace dealii;
+
+  NoConvergence::NoConvergence(const std::string &what, unsigned int n_it, double res,
+                               unsigned int n_act, unsigned int n_op)
+    : std::runtime_error(what), n_iterations(n_it), residual(res), n_active(n_act), n_open(n_op)
+  {}
+
+  double hertz_half_width(double P, double R, double mu, double nu)
+  {
+    return std::sqrt(4.0 * (1.0 - nu) * P * R / (M_PI * mu));
+  }
+
+  namespace
+  {
+    // Trilinos needs MPI. A program that did not initialise it (the serial front end, the
+    // tests) gets it here, finalised at exit after deal.II's vector pools are released.
+    struct MpiSession
+    {
+      bool mine = false;
+      MpiSession()
+      {
+        int up = 0;
+        MPI_Initialized(&up);
+        if (!up)
+          {
+            int    argc = 0;
+            char **argv = nullptr;
+            MPI_Init(&argc, &argv);
+            mine = true;
+          }
+      }
+      ~MpiSession()
+      {
+        int done = 0;
+        MPI_Finalized(&done);
+        if (mine && !done)
+          {
+            GrowingVectorMemory<TrilinosWrappers::MPI::Vector>::release_unused_memory();
+            MPI_Finalize();
+          }
+      }
+    };
+    void ensure_mpi()
+    {
+      static MpiSession session;
+    }
+
+    std::string fmt(double v)
+    {
+      std::ostringstream s;
+      s << v;
+      return s.str();
+    }
+    void require(bool ok, const std::string &field, double value, const std::string &rule)
+    {
+      if (!ok)
+        throw InvalidArgument("fem '" + field + "' = " + fmt(value) + ": " + rule);
+    }
+
+    void check_material(const Material &m, const std::string &body)
+    {
+      require(std::isfinite(m.shear_modulus) && m.shear_modulus > 0, body + " shear modulus", m.shear_modulus,
+              "must be > 0");
+      require(std::isfinite(m.poisson_ratio) && m.poisson_ratio >= 0 && m.poisson_ratio < 0.5,
+              body + " poisson ratio", m.poisson_ratio, "must satisfy 0 <= nu < 0.5");
+    }
+
+    // Stresses (plane strain, with sigma_zz), von Mises, from the displacement gradient.
+    class StressPostprocessor : public DataPostprocessor<2>
+    {
+    public:
+      StressPostprocessor(Material strip, Material roller) : strip_(strip), roller_(roller) {}
+      void evaluate_vector_field(const DataPostprocessorInputs::Vector<2> &in,
+                                 std::vector<Vector<double>> &out) const override
+      {
+        const auto      cell = in.template get_cell<2>();
+        const Material &m    = cell->material_id() == meshes::roller_material ? roller_ : strip_;
+        const double    mu = m.shear_modulus, nu = m.poisson_ratio;
+        const double    lambda = 2 * mu * nu / (1 - 2 * nu);
+        for (unsigned int q = 0; q < in.solution_gradients.size(); ++q)
+          {
+            const auto  &g   = in.solution_gradients[q];
+            const double exx = g[0][0], eyy = g[1][1], exy = 0.5 * (g[0][1] + g[1][0]);
+            const double tr  = exx + eyy;
+            const double sxx = lambda * tr + 2 * mu * exx, syy = lambda * tr + 2 * mu * eyy;
+            const double sxy = 2 * mu * exy, szz = lambda * tr;
+            const double vm  = std::sqrt(0.5 * ((sxx - syy) * (sxx - syy) + (syy - szz) * (syy - szz) +
+                                               (szz - sxx) * (szz - sxx)) +
+                                        3 * sxy * sxy);
+            out[q](0) = sxx;
+            out[q](1) = syy;
+            out[q](2) = sxy;
+            out[q](3) = szz;
+            out[q](4) = vm;
+          }
+      }
+      std::vector<std::string> get_names() const override
+      {
+        return {"stress_xx", "stress_yy", "stress_xy", "stress_zz", "von_mises"};
+      }
+      std::vector<DataComponentInterpretation::DataComponentInterpretation>
+      get_data_component_interpretation() const override
+      {
+        return std::vector<DataComponentInterpretation::DataComponentInterpretation>(
+          5, DataComponentInterpretation::component_is_scalar);
+      }
+      UpdateFlags get_needed_update_flags() const override { return update_gradients; }
+
+    private:
+      Material strip_, roller_;
+    };
+  } // namespace
+
+  // ------------------------------------------------------------------ the model
+  struct StripRollerModel::Impl
+  {
+    // One matched pair of contact-surface nodes.
+    struct Pair
+    {
+      double                  x;
+      types::global_dof_index strip_y, roller_y, strip_x, roller_x;
+      double                  weight; // int phi ds over the strip top (tributary length)
+      double                  spring; // penalty / active-set constant k = eps * weight
+    };
+
+    explicit Impl(const Problem &p);
+    void make_grid();
+    void setup_system();
+    void assemble_system(const AffineConstraints<double> &c, double load_scale,
+                         TrilinosWrappers::SparseMatrix &matrix, Vector<double> &rhs) const;
+    void assemble_contact(double load_scale);
+    void solve();
+    void contact_state(std::vector<double> &lambda, std::vector<double> &gap) const;
+    void run();
+    void output_results(const std::string &dir, const std::string &stem) const;
+
+    Problem            prm;
+    Result             result;
+    double             aH = 0, pH = 0, h = 0, eps = 0;
+    Triangulation<2>   tria;
+    meshes::Info       mesh_info;
+    FESystem<2>        fe;
+    DoFHandler<2>      dof_handler;
+    AffineConstraints<double> fixed_constraints, constraints;
+    DynamicSparsityPattern    dsp;
+    IndexSet                  all_dofs;
+    TrilinosWrappers::SparseMatrix stiffness, system_matrix; // unconstrained K; the system
+    Vector<double>                 load, system_rhs, solution;  // far-boundary load f; rhs; u
+    std::vector<Pair>              pairs;
+    std::vector<bool>              active;
+    unsigned int                   linear_iterations = 0;
+    bool                           done = false;
+  };
+
+  StripRollerModel::Impl::Impl(const Problem &p)
+    : prm(p), fe(FE_Q<2>(std::max(1u, std::min(p.element_order, 4u))), 2), dof_handler(tria)
+  {
+    check_material(p.strip, "strip");
+    check_material(p.roller, "roller");
+    require(std::isfinite(p.roller_radius) && p.roller_radius > 0, "roller radius", p.roller_radius, "must be > 0");
+    require(std::isfinite(p.strip_semi_thickness) && p.strip_semi_thickness > 0, "strip semi-thickness",
+            p.strip_semi_thickness, "must be > 0");
+    require(std::isfinite(p.normal_load) && p.normal_load > 0, "normal load", p.normal_load, "must be > 0");
+    require(p.element_order >= 1 && p.element_order <= 4, "element order", p.element_order,
+            "must be 1, 2, 3 or 4");
+    require(std::isfinite(p.penalty_factor) && p.penalty_factor > 0, "penalty factor", p.penalty_factor,
+            "must be > 0");
+    require(std::isfinite(p.tolerance) && p.tolerance > 0 && p.tolerance < 1, "tolerance", p.tolerance,
+            "must satisfy 0 < tolerance < 1");
+    require(p.max_iterations >= 1 && p.max_iterations <= 10000, "max iterations", p.max_iterations,
+            "must satisfy 1 <= n <= 10000");
+    aH = hertz_half_width(p.normal_load, p.roller_radius, p.strip.shear_modulus, p.strip.poisson_ratio);
+    pH = 2 * p.normal_load / (M_PI * aH);
+    meshes::Spec s;
+    s.strip_semi_thickness          = p.strip_semi_thickness;
+    s.hertz_half_width              = aH;
+    s.elements_per_hertz_half_width = p.elements_per_hertz_half_width;
+    s.strip_length_factor           = p.strip_length_factor;
+    s.roller_size_factor            = p.roller_size_factor;
+    s.grading_ratio                 = p.grading_ratio;
+    try
+      {
+        meshes::check(s);
+      }
+    catch (const std::invalid_argument &e)
+      {
+        throw InvalidArgument(std::string("fem ") + e.what());
+      }
+  }
+
+  void StripRollerModel::Impl::make_grid()
+  {
+    meshes::Spec s;
+    s.strip_semi_thickness          = prm.strip_semi_thickness;
+    s.hertz_half_width              = aH;
+    s.elements_per_hertz_half_width = prm.elements_per_hertz_half_width;
+    s.strip_length_factor           = prm.strip_length_factor;
+    s.roller_size_factor            = prm.roller_size_factor;
+    s.grading_ratio                 = prm.grading_ratio;
+    mesh_info = meshes::build(s, tria);
+    h         = mesh_info.element_size;
+    eps       = prm.penalty_factor * prm.strip.youngs_modulus() / h;
+  }
+
+  void StripRollerModel::Impl::setup_system()
+  {
+    dof_handler.distribute_dofs(fe);
+    const unsigned int n = dof_handler.n_dofs();
+    all_dofs             = complete_index_set(n);
+
+    // Fixed constraints: symmetry (u_x = 0 on x = 0), base (u_y = 0), strip end (u_x = 0).
+    fixed_constraints.clear();
+    const FEValuesExtractors::Scalar ux(0), uy(1);
+    const Functions::ZeroFunction<2> zero(2);
+    for (auto id : {meshes::strip_symmetry, meshes::roller_symmetry, meshes::strip_end})
+      VectorTools::interpolate_boundary_values(dof_handler, id, zero, fixed_constraints, fe.component_mask(ux));
+    VectorTools::interpolate_boundary_values(dof_handler, meshes::strip_base, zero, fixed_constraints,
+                                             fe.component_mask(uy));
+    fixed_constraints.close();
+
+    // Contact pairs: strip-top and roller-bottom support points at the same x.
+    std::vector<Point<2>> support(n);
+    DoFTools::map_dofs_to_support_points(MappingQ1<2>(), dof_handler, support);
+    auto collect = [&](meshes::BoundaryId id, unsigned int comp) {
+      std::map<long long, types::global_dof_index> m;
+      const IndexSet s = DoFTools::extract_boundary_dofs(dof_handler, fe.component_mask(comp == 0 ? ux : uy), {id});
+      for (auto d : s)
+        m[std::llround(support[d][0] / h * 1e6)] = d;
+      return m;
+    };
+    const auto sy = collect(meshes::strip_top, 1), ry = collect(meshes::roller_bottom, 1);
+    const auto sx = collect(meshes::strip_top, 0), rx = collect(meshes::roller_bottom, 0);
+    pairs.clear();
+    for (const auto &[key, d] : sy)
+      {
+        const auto r = ry.find(key);
+        if (r == ry.end())
+          continue;
+        Pair p;
+        p.x        = support[d][0];
+        p.strip_y  = d;
+        p.roller_y = r->second;
+        p.strip_x  = sx.at(key);
+        p.roller_x = rx.at(key);
+        p.weight   = 0;
+        pairs.push_back(p);
+      }
+    // Tributary weights w_i = int_top phi_i ds (positive for Lagrange elements on
+    // equispaced/Gauss–Lobatto points up to degree 4).
+    std::map<types::global_dof_index, double> w;
+    const QGauss<1>   fq(fe.degree + 1);
+    FEFaceValues<2>   fv(fe, fq, update_values | update_JxW_values);
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == meshes::strip_top)
+          {
+            fv.reinit(cell, f);
+            cell->get_dof_indices(dofs);
+            for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+              if (fe.system_to_component_index(i).first == 1)
+                for (unsigned int q = 0; q < fq.size(); ++q)
+                  w[dofs[i]] += fv.shape_value(i, q) * fv.JxW(q);
+          }
+    for (auto &p : pairs)
+      {
+        p.weight = w[p.strip_y];
+        p.spring = eps * p.weight;
+      }
+
+    // Sparsity: K plus everything that condensing any pair (or a penalty spring) couples.
+    AffineConstraints<double> all_pairs;
+    all_pairs.merge(fixed_constraints);
+    for (const auto &p : pairs)
+      {
+        all_pairs.add_line(p.roller_y);
+        all_pairs.add_entry(p.roller_y, p.strip_y, 1.0);
+      }
+    all_pairs.close();
+    dsp.reinit(n, n);
+    DoFTools::make_sparsity_pattern(dof_handler, dsp, all_pairs, true);
+    for (const auto &p : pairs)
+      {
+        dsp.add(p.roller_y, p.strip_y);
+        dsp.add(p.strip_y, p.roller_y);
+      }
+    stiffness.reinit(all_dofs, all_dofs, dsp, MPI_COMM_SELF);
+    system_matrix.reinit(all_dofs, all_dofs, dsp, MPI_COMM_SELF);
+    load.reinit(n);
+    system_rhs.reinit(n);
+    solution.reinit(n);
+
+    AffineConstraints<double> none;
+    none.close();
+    assemble_system(none, 1.0, stiffness, load);
+
+    result.n_dofs  = n;
+    result.n_cells = tria.n_active_cells();
+  }
+
+  // Elastic stiffness (step-8, material per body) and the far-boundary half-plane traction
+  // of the load P (times load_scale), distributed with the constraints `c`.
+  void StripRollerModel::Impl::assemble_system(const AffineConstraints<double> &c, double load_scale,
+                                               TrilinosWrappers::SparseMatrix &matrix,
+                                               Vector<double> &rhs) const
+  {
+    matrix = 0;
+    rhs    = 0;
+    const QGauss<2> q(fe.degree + 1);
+    const QGauss<1> fq(fe.degree + 6); // the Flamant traction varies on the scale r: integrate it well
+    FEValues<2>     fv(fe, q, update_gradients | update_JxW_values);
+    FEFaceValues<2> ffv(fe, fq, update_values | update_quadrature_points | update_normal_vectors | update_JxW_values);
+    const unsigned int nd = fe.n_dofs_per_cell();
+    FullMatrix<double> cm(nd, nd);
+    Vector<double>     cr(nd);
+    std::vector<types::global_dof_index> dofs(nd);
+    const FEValuesExtractors::Vector     u(0);
+    const double b = prm.strip_semi_thickness, P = prm.normal_load * load_scale;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        const Material &m = cell->material_id() == meshes::roller_material ? prm.roller : prm.strip;
+        const double    mu = m.shear_modulus, lambda = 2 * mu * m.poisson_ratio / (1 - 2 * m.poisson_ratio);
+        fv.reinit(cell);
+        cm = 0;
+        cr = 0;
+        for (unsigned int k = 0; k < q.size(); ++k)
+          for (unsigned int i = 0; i < nd; ++i)
+            {
+              const auto   ei = fv[u].symmetric_gradient(i, k);
+              const double di = fv[u].divergence(i, k);
+              for (unsigned int j = i; j < nd; ++j)
+                cm(i, j) += (2 * mu * scalar_product(ei, fv[u].symmetric_gradient(j, k)) +
+                             lambda * di * fv[u].divergence(j, k)) * fv.JxW(k);
+            }
+        for (unsigned int i = 0; i < nd; ++i)
+          for (unsigned int j = 0; j < i; ++j)
+            cm(i, j) = cm(j, i);
+        if (P != 0.0)
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() && (cell->face(f)->boundary_id() == meshes::roller_side ||
+                                                 cell->face(f)->boundary_id() == meshes::roller_top))
+              {
+                ffv.reinit(cell, f);
+                for (unsigned int k = 0; k < fq.size(); ++k)
+                  {
+                    // Flamant: sigma = sigma_rr e_r e_r, sigma_rr = -2P cos(theta)/(pi r), theta
+                    // from the load direction (+y, into the roller) at the contact centre.
+                    const Point<2> &x = ffv.quadrature_point(k);
+                    const double    X = x[0], Y = x[1] - b, r2 = X * X + Y * Y;
+                    const double    srr_over_r = -2 * P * Y / (M_PI * r2 * r2); // sigma_rr / r^2 * r
+                    const Tensor<1, 2> er({X, Y});                               // r e_r
+                    const Tensor<1, 2> t = srr_over_r * (er * ffv.normal_vector(k)) * er;
+                    for (unsigned int i = 0; i < nd; ++i)
+                      cr(i) += ffv[u].value(i, k) * t * ffv.JxW(k);
+                  }
+              }
+        cell->get_dof_indices(dofs);
+        c.distribute_local_to_global(cm, cr, dofs, matrix, rhs);
+      }
+    matrix.compress(VectorOperation::add);
+  }
+
+  // The linear system of the current active set: augmented Lagrangian — each active pair
+  // is the exact constraint u_y(roller) = u_y(strip) - g0 (the multiplier is its reaction,
+  // recovered afterwards); penalty — a spring k = eps w on each active pair.
+  void StripRollerModel::Impl::assemble_contact(double load_scale)
+  {
+    const double R = prm.roller_radius;
+    if (prm.method == ContactMethod::augmented_lagrangian)
+      {
+        constraints.clear();
+        constraints.merge(fixed_constraints);
+        for (std::size_t i = 0; i < pairs.size(); ++i)
+          if (active[i])
+            {
+              constraints.add_line(pairs[i].roller_y);
+              constraints.add_entry(pairs[i].roller_y, pairs[i].strip_y, 1.0);
+              constraints.set_inhomogeneity(pairs[i].roller_y, -pairs[i].x * pairs[i].x / (2 * R));
+            }
+        constraints.close();
+        assemble_system(constraints, load_scale, system_matrix, system_rhs);
+      }
+    else
+      {
+        constraints.clear();
+        constraints.merge(fixed_constraints);
+        constraints.close();
+        assemble_system(constraints, load_scale, system_matrix, system_rhs);
+        for (std::size_t i = 0; i < pairs.size(); ++i)
+          if (active[i])
+            {
+              const auto  &p  = pairs[i];
+              const double k  = p.spring, g0 = p.x * p.x / (2 * R);
+              system_matrix.add(p.roller_y, p.roller_y, k);
+              system_matrix.add(p.strip_y, p.strip_y, k);
+              system_matrix.add(p.roller_y, p.strip_y, -k);
+              system_matrix.add(p.strip_y, p.roller_y, -k);
+              system_rhs(p.roller_y) -= k * g0;
+              system_rhs(p.strip_y) += k * g0;
+            }
+        system_matrix.compress(VectorOperation::add);
+      }
+  }
+
+  void StripRollerModel::Impl::solve()
+  {
+    TrilinosWrappers::MPI::Vector x(all_dofs, MPI_COMM_SELF), f(all_dofs, MPI_COMM_SELF);
+    for (unsigned int i = 0; i < system_rhs.size(); ++i)
+      f[i] = system_rhs[i];
+    f.compress(VectorOperation::insert);
+    if (prm.linear_solver == LinearSolver::direct)
+      {
+        SolverControl                  sc;
+        TrilinosWrappers::SolverDirect direct(sc, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
+        direct.solve(system_matrix, x, f);
+      }
+    else
+      {
+        TrilinosWrappers::PreconditionAMG                 amg;
+        TrilinosWrappers::PreconditionAMG::AdditionalData data;
+        DoFTools::extract_constant_modes(dof_handler, ComponentMask(), data.constant_modes);
+        data.elliptic              = true;
+        data.higher_order_elements = fe.degree > 1;
+        data.smoother_sweeps       = 2;
+        data.aggregation_threshold = 0.02;
+        amg.initialize(system_matrix, data);
+        SolverControl sc(20000, 1e-13 * f.l2_norm());
+        SolverCG<TrilinosWrappers::MPI::Vector> cg(sc);
+        try
+          {
+            cg.solve(system_matrix, x, f, amg);
+          }
+        catch (const SolverControl::NoConvergence &e)
+          {
+            throw NoConvergence("AMG-preconditioned CG did not converge", e.last_step, e.last_residual,
+                                static_cast<unsigned int>(std::count(active.begin(), active.end(), true)),
+                                static_cast<unsigned int>(std::count(active.begin(), active.end(), false)));
+          }
+        linear_iterations += sc.last_step();
+      }
+    for (unsigned int i = 0; i < solution.size(); ++i)
+      solution[i] = x[i];
+    constraints.distribute(solution);
+  }
+
+  // Contact force lambda_i (on the roller, +y; the reaction K u - f of the unconstrained
+  // system) and gap g_i of every pair.
+  void StripRollerModel::Impl::contact_state(std::vector<double> &lambda, std::vector<double> &gap) const
+  {
+    Vector<double> r(solution.size());
+    stiffness.vmult(r, solution);
+    r -= load;
+    lambda.resize(pairs.size());
+    gap.resize(pairs.size());
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      {
+        const auto &p = pairs[i];
+        gap[i] = p.x * p.x / (2 * prm.roller_radius) + solution(p.roller_y) - solution(p.strip_y);
+        lambda[i] = 0.5 * (r(p.roller_y) - r(p.strip_y));
+      }
+  }
+
+  void StripRollerModel::Impl::run()
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    ensure_mpi();
+    make_grid();
+    setup_system();
+    const double P = prm.normal_load;
+
+    // Initial active set: the pairs inside 0.8 a_H (a lies between a_H/sqrt(2) and a_H).
+    active.assign(pairs.size(), false);
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      active[i] = pairs[i].x <= 0.8 * aH;
+    active[0] = true;
+
+    std::vector<std::vector<bool>> history{active};
+    std::vector<double>            lambda, gap;
+    bool                           converged = false;
+    unsigned int                   it        = 0;
+    auto n_active = [&] { return static_cast<unsigned int>(std::count(active.begin(), active.end(), true)); };
+    double residual = 0;
+    for (it = 1; it <= prm.max_iterations; ++it)
+      {
+        assemble_contact(1.0);
+        solve();
+        contact_state(lambda, gap);
+        if (prm.method == ContactMethod::penalty)
+          for (std::size_t i = 0; i < pairs.size(); ++i)
+            lambda[i] = active[i] ? -pairs[i].spring * gap[i] : 0.0;
+        result.active_set_sizes.push_back(n_active());
+        // Semismooth Newton (Alart–Curnier) active-set prediction: lambda - k g > 0.
+        std::vector<bool> next(pairs.size());
+        for (std::size_t i = 0; i < pairs.size(); ++i)
+          next[i] = prm.method == ContactMethod::penalty ? gap[i] < 0 : lambda[i] - pairs[i].spring * gap[i] > 0;
+        next[0] = true; // P > 0 keeps the centre closed; it also keeps the roller fixed in y
+        residual = 0;
+        for (std::size_t i = 0; i < pairs.size(); ++i)
+          residual = std::max(residual, std::abs(std::min(lambda[i] / pairs[i].spring, gap[i])) / aH);
+        if (next == active)
+          {
+            converged = true;
+            break;
+          }
+        if (std::find(history.begin(), history.end(), next) != history.end())
+          throw NoConvergence("contact active set cycles (iterate " + std::to_string(it) +
+                                " returns to an earlier active set)",
+                              it, residual, n_active(), static_cast<unsigned int>(pairs.size()) - n_active());
+        history.push_back(next);
+        active = next;
+      }
+    if (!converged)
+      throw NoConvergence("contact active set did not settle in " + std::to_string(prm.max_iterations) +
+                            " iterations",
+                          prm.max_iterations, residual, n_active(), static_cast<unsigned int>(pairs.size()) - n_active());
+    double max_pen = 0;
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      max_pen = std::max(max_pen, -gap[i]);
+    if (prm.method == ContactMethod::augmented_lagrangian && max_pen > prm.tolerance * aH)
+      throw NoConvergence("penetration " + fmt(max_pen / aH) + " a_H above the tolerance " + fmt(prm.tolerance),
+                          it, max_pen / aH, n_active(), static_cast<unsigned int>(pairs.size()) - n_active());
+
+    result.normal_load         = P;
+    result.hertz_half_width    = aH;
+    result.hertz_peak_pressure = pH;
+    result.max_penetration     = std::max(0.0, max_pen);
+    result.contact_residual    = residual;
+    result.nonlinear_iterations = it;
+    result.h            = h;
+    result.strip_length = mesh_info.strip_length;
+    result.roller_size  = mesh_info.roller_size;
+    result.nodes.clear();
+    double force = 0, pmax = 0;
+    std::size_t last = 0;
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      {
+        const double p = active[i] ? lambda[i] / pairs[i].weight : 0.0;
+        result.nodes.push_back({pairs[i].x, p, gap[i], static_cast<bool>(active[i])});
+        force += active[i] ? lambda[i] : 0.0;
+        pmax = std::max(pmax, p);
+        if (active[i])
+          last = i;
+      }
+    result.contact_force = 2 * force;
+    result.pmax          = pmax;
+
+    // Contact edge: the solution is affine in P for the frozen active set; one more solve
+    // at P = 0 gives the slope.
+    double a = pairs[last].x;
+    if (last + 1 < pairs.size())
+      {
+        const Vector<double> u_star = solution;
+        assemble_contact(0.0);
+        solve();
+        std::vector<double> lambda0, gap0;
+        contact_state(lambda0, gap0);
+        if (prm.method == ContactMethod::penalty)
+          lambda0[last] = -pairs[last].spring * gap0[last];
+        solution = u_star;
+        const double lk = lambda[last], lk0 = lambda0[last];
+        const double gn = gap[last + 1], gn0 = gap0[last + 1];
+        const double P_lo = P * (-lk0) / (lk - lk0), P_hi = P * (-gn0) / (gn - gn0);
+        const double x0 = pairs[last].x, x1 = pairs[last + 1].x;
+        double       t  = (P - P_lo) / (P_hi - P_lo);
+        if (!std::isfinite(t))
+          t = 0;
+        t = std::min(1.0, std::max(0.0, t));
+        a = std::sqrt(x0 * x0 + t * (x1 * x1 - x0 * x0));
+      }
+    result.contact_half_width = a;
+    result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    done = true;
+  }
+
+  void StripRollerModel::Impl::output_results(const std::string &dir, const std::string &stem) const
+  {
+    // Contact state (1 open, 3 slip — frictionless contact slips everywhere; 2 stick is
+    // reserved for friction) and pressure as nodal fields on the contact surfaces.
+    Vector<double> contact(dof_handler.n_dofs());
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      {
+        const double code = active[i] ? 3.0 : 1.0;
+        const double p    = result.nodes[i].pressure;
+        contact(pairs[i].strip_x) = contact(pairs[i].roller_x) = code;
+        contact(pairs[i].strip_y) = contact(pairs[i].roller_y) = p;
+      }
+    StressPostprocessor stress(prm.strip, prm.roller);
+    DataOut<2>          out;
+    out.attach_dof_handler(dof_handler);
+    out.add_data_vector(solution, std::vector<std::string>{"displacement", "displacement"},
+                        DataOut<2>::type_dof_data,
+                        std::vector<DataComponentInterpretation::DataComponentInterpretation>(
+                          2, DataComponentInterpretation::component_is_part_of_vector));
+    out.add_data_vector(solution, stress);
+    out.add_data_vector(contact, std::vector<std::string>{"contact_state", "contact_pressure"});
+    Vector<float> material(tria.n_active_cells());
+    for (const auto &cell : tria.active_cell_iterators())
+      material[cell->active_cell_index()] = cell->material_id();
+    out.add_data_vector(material, "material_id");
+    out.build_patches(fe.degree);
+    const std::filesystem::path d(dir);
+    {
+      std::ofstream f(d / (stem + ".vtu"));
+      if (!f)
+        throw std::runtime_error("cannot write " + (d / (stem + ".vtu")).string());
+      out.write_vtu(f);
+    }
+    std::ofstream f(d / (stem + ".pvd"));
+    DataOutBase::write_pvd_record(f, std::vector<std::pair<double, std::string>>{{0.0, stem + ".vtu"}});
+  }
+
+  // ------------------------------------------------------------------ public wrapper
+  StripRollerModel::StripRollerModel(const Problem &p) : impl_(new Impl(p)) {}
+  StripRollerModel::~StripRollerModel() { delete impl_; }
+  const Result &StripRollerModel::run()
+  {
+    impl_->run();
+    return impl_->result;
+  }
+  void StripRollerModel::output_results(const std::string &dir, const std::string &stem) const
+  {
+    if (!impl_->done)
+      throw std::logic_error("StripRollerModel::output_results before run()");
+    impl_->output_results(dir, stem);
+  }
+
+  Result solve(const Problem &p)
+  {
+    StripRollerModel m(p);
+    return m.run();
+  }
+} // namespace stripcheck::fem

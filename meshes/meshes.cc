@@ -1,0 +1,211 @@
+#include "meshes/meshes.h"
+
+#include <deal.II/grid/tria.h>
+#include <deal.II/lac/vector.h>
+#include <deal.II/numerics/data_out.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace stripcheck::meshes
+{
+  namespace
+  {
+    std::string fmt(double v)
+    {
+      std::ostringstream s;
+      s << v;
+      return s.str();
+    }
+    void require(bool ok, const std::string &field, double value, const std::string &rule)
+    {
+      if (!ok)
+        throw std::invalid_argument("mesh '" + field + "' = " + fmt(value) + ": " + rule);
+    }
+
+    // 0, h, 2h, .., n_u h, then cells growing by q until the last point reaches `length`.
+    std::vector<double> graded_points(double h, unsigned int n_uniform, double q, double length)
+    {
+      std::vector<double> x{0.0};
+      for (unsigned int i = 1; i <= n_uniform; ++i)
+        x.push_back(i * h);
+      double s = h;
+      while (x.back() < length * (1 - 1e-12))
+        {
+          s *= q;
+          x.push_back(x.back() + s);
+        }
+      return x;
+    }
+
+    std::size_t first_at_or_beyond(const std::vector<double> &x, double length)
+    {
+      for (std::size_t i = 0; i < x.size(); ++i)
+        if (x[i] >= length * (1 - 1e-12))
+          return i;
+      return x.size() - 1;
+    }
+  } // namespace
+
+  void check(const Spec &s)
+  {
+    require(std::isfinite(s.strip_semi_thickness) && s.strip_semi_thickness > 0, "strip semi-thickness",
+            s.strip_semi_thickness, "must be > 0");
+    require(std::isfinite(s.hertz_half_width) && s.hertz_half_width > 0, "Hertz half-width",
+            s.hertz_half_width, "must be > 0");
+    require(std::isfinite(s.elements_per_hertz_half_width) && s.elements_per_hertz_half_width >= 1 &&
+              s.elements_per_hertz_half_width <= 1000,
+            "elements per Hertz half-width", s.elements_per_hertz_half_width, "must satisfy 1 <= N <= 1000");
+    require(std::isfinite(s.strip_length_factor) && s.strip_length_factor > 0, "strip length factor",
+            s.strip_length_factor, "must be > 0");
+    require(std::isfinite(s.roller_size_factor) && s.roller_size_factor >= 2, "roller size factor",
+            s.roller_size_factor, "must be >= 2");
+    require(std::isfinite(s.grading_ratio) && s.grading_ratio > 1 && s.grading_ratio <= 2, "grading ratio",
+            s.grading_ratio, "must satisfy 1 < q <= 2");
+    const double b_over_aH = s.strip_semi_thickness / s.hertz_half_width;
+    require(b_over_aH >= 1e-3 && b_over_aH <= 1e4, "b/a_H", b_over_aH,
+            "must lie in [1e-3, 1e4] for the finite-element mesh");
+  }
+
+  Info build(const Spec &s, dealii::Triangulation<2, 2> &tria)
+  {
+    check(s);
+    const double b  = s.strip_semi_thickness;
+    const double aH = s.hertz_half_width;
+    const double h  = aH / s.elements_per_hertz_half_width;
+    const auto   n_uniform = static_cast<unsigned int>(std::ceil(1.25 * s.elements_per_hertz_half_width - 1e-9));
+    const double strip_length = 1.25 * aH + s.strip_length_factor * b;
+    const double roller_size  = s.roller_size_factor * aH;
+
+    const std::vector<double> xs =
+      graded_points(h, n_uniform, s.grading_ratio, std::max(strip_length, roller_size));
+    const std::size_t nx_s = first_at_or_beyond(xs, strip_length);
+    const std::size_t n_r  = first_at_or_beyond(xs, roller_size);
+
+    // Strip: depth below the top, uniform h near the contact, graded to the base exactly.
+    std::vector<double> depth{0.0};
+    const double U = n_uniform * h;
+    if (b <= U * (1 + 1e-12))
+      {
+        const auto n = std::max(1u, static_cast<unsigned int>(std::ceil(b / h - 1e-9)));
+        for (unsigned int j = 1; j <= n; ++j)
+          depth.push_back(b * j / n);
+      }
+    else
+      {
+        for (unsigned int j = 1; j <= n_uniform; ++j)
+          depth.push_back(j * h);
+        std::vector<double> inc;
+        double sum = 0, c = h;
+        while (sum < b - U)
+          {
+            c *= s.grading_ratio;
+            inc.push_back(c);
+            sum += c;
+          }
+        // Drop the last increment when that ends closer to b, then scale to end at b.
+        if (inc.size() > 1 && std::abs(sum - inc.back() - (b - U)) < std::abs(sum - (b - U)))
+          {
+            sum -= inc.back();
+            inc.pop_back();
+          }
+        double d = U;
+        for (double v : inc)
+          depth.push_back(d += v * (b - U) / sum);
+        depth.back() = b;
+      }
+    std::vector<double> ys(depth.rbegin(), depth.rend());
+    for (double &y : ys)
+      y = b - y;
+    ys.front() = 0.0;
+    ys.back()  = b;
+    const std::size_t ny_s = ys.size() - 1;
+
+    std::vector<dealii::Point<2>>    vertices;
+    std::vector<dealii::CellData<2>> cells;
+    auto add_body = [&](std::size_t nx, const std::vector<double> &yv, std::size_t ny, double y0,
+                        unsigned int material) {
+      const auto base = static_cast<unsigned int>(vertices.size());
+      for (std::size_t j = 0; j <= ny; ++j)
+        for (std::size_t i = 0; i <= nx; ++i)
+          vertices.emplace_back(xs[i], y0 + yv[j]);
+      auto vid = [&](std::size_t i, std::size_t j) { return base + static_cast<unsigned int>(j * (nx + 1) + i); };
+      for (std::size_t j = 0; j < ny; ++j)
+        for (std::size_t i = 0; i < nx; ++i)
+          {
+            dealii::CellData<2> c;
+            c.vertices    = {vid(i, j), vid(i + 1, j), vid(i, j + 1), vid(i + 1, j + 1)};
+            c.material_id = material;
+            cells.push_back(c);
+          }
+    };
+    add_body(nx_s, ys, ny_s, 0.0, strip_material);
+    add_body(n_r, xs, n_r, b, roller_material);
+    tria.create_triangulation(vertices, cells, dealii::SubCellData());
+
+    Info info;
+    info.element_size   = h;
+    info.strip_length   = xs[nx_s];
+    info.roller_size    = xs[n_r];
+    info.n_cells        = tria.n_active_cells();
+    info.n_strip_cells  = static_cast<unsigned int>(nx_s * ny_s);
+    info.n_roller_cells = static_cast<unsigned int>(n_r * n_r);
+
+    const double eps = 1e-9 * std::max({info.strip_length, info.roller_size, b});
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary())
+          {
+            const auto c = cell->face(f)->center();
+            if (cell->material_id() == strip_material)
+              {
+                if (c[0] < eps)
+                  cell->face(f)->set_boundary_id(strip_symmetry);
+                else if (c[1] < eps)
+                  cell->face(f)->set_boundary_id(strip_base);
+                else if (std::abs(c[0] - info.strip_length) < eps)
+                  cell->face(f)->set_boundary_id(strip_end);
+                else
+                  cell->face(f)->set_boundary_id(strip_top);
+              }
+            else
+              {
+                if (c[0] < eps)
+                  cell->face(f)->set_boundary_id(roller_symmetry);
+                else if (std::abs(c[1] - b) < eps)
+                  cell->face(f)->set_boundary_id(roller_bottom);
+                else if (std::abs(c[0] - info.roller_size) < eps)
+                  cell->face(f)->set_boundary_id(roller_side);
+                else
+                  cell->face(f)->set_boundary_id(roller_top);
+              }
+          }
+    return info;
+  }
+
+  Info write_vtu(const Spec &spec, const std::string &file_name)
+  {
+    dealii::Triangulation<2> tria;
+    const Info               info = build(spec, tria);
+    dealii::Vector<float>    material(tria.n_active_cells()), size(tria.n_active_cells());
+    for (const auto &cell : tria.active_cell_iterators())
+      {
+        material[cell->active_cell_index()] = static_cast<float>(cell->material_id());
+        size[cell->active_cell_index()]     = static_cast<float>(cell->diameter());
+      }
+    dealii::DataOut<2> out;
+    out.attach_triangulation(tria);
+    out.add_data_vector(material, "material_id_0strip_1roller");
+    out.add_data_vector(size, "cell_diameter");
+    out.build_patches();
+    std::ofstream f(file_name);
+    if (!f)
+      throw std::runtime_error("cannot write '" + file_name + "'");
+    out.write_vtu(f);
+    return info;
+  }
+} // namespace stripcheck::meshes
