@@ -19,7 +19,8 @@ namespace stripcheck::bem
   {
     // Den = (1 - E^2) + 2 beta E with E = e^-beta: beta + sinh(beta) times 2E, never
     // overflowing (note 2.2, "overflow-free evaluation").
-    double den(double beta, double E) { return -std::expm1(-2.0 * beta) + 2.0 * beta * E; }
+    // beta * (2E), not (2 beta) * E: for beta near DBL_MAX, 2 beta overflows while E = 0.
+    double den(double beta, double E) { return -std::expm1(-2.0 * beta) + beta * (2.0 * E); }
 
     struct GaussLegendre
     {
@@ -76,9 +77,16 @@ namespace stripcheck::bem
   double half_plane_ell(long j)
   {
     // Lam(j) = ((j+1)^2 ln|j+1| - 2 j^2 ln|j| + (j-1)^2 ln|j-1|)/2 is a second difference
-    // of x^2 ln x: evaluated in long double the cancellation costs ~j^2 * 1e-19, i.e.
-    // below 1e-12 for every j this code uses (|j| <= 2S <= a few thousand).
+    // of x^2 ln x: in long double its cancellation costs ~j^2 ln j * 1e-19, so it is used
+    // only for |j| < 40 (error < 1e-15). Beyond, the Euler-Maclaurin series of the second
+    // difference, ell = -ln j + 1/(12 j^2) + 1/(60 j^4) + 1/(168 j^6) + 1/(360 j^8), whose
+    // first omitted term 1/(660 j^10) is below 2e-19 for j >= 40.
     const long double x = std::labs(j);
+    if (x >= 40.0L)
+      {
+        const long double r = 1.0L / (x * x);
+        return static_cast<double>(-std::log(x) + r * (1.0L / 12 + r * (1.0L / 60 + r * (1.0L / 168 + r / 360))));
+      }
     auto g = [](long double t) { return t == 0.0L ? 0.0L : t * t * std::log(t); };
     const long double lam = (g(x + 1) - 2.0L * g(x) + g(std::fabs(x - 1))) / 2.0L;
     return static_cast<double>(1.5L - lam);

@@ -1,5 +1,5 @@
 # Test programs, one per label; every *.cc in a label's folder belongs to it.
-#   ctest -L unit | verification | regression | cli | heavy
+#   ctest -L unit | verification | regression | cli | fem | heavy
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -26,7 +26,7 @@ function(stripcheck_test_program label)
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(label unit verification regression cli)
+foreach(label unit verification regression cli fem)
   stripcheck_test_program(${label})
 endforeach()
 

@@ -3,8 +3,10 @@
 #include "bem/bem.h"
 #include "compare/app/paper.h"
 #include "compare/app/run_bem.h"
+#include "compare/app/run_fem.h"
 #include "compare/app/scene.h"
 #include "compare/compare.h"
+#include "fem/fem.h"
 
 #include <cstring>
 #include <iostream>
@@ -27,6 +29,9 @@ Usage:
       Regenerate figure N of the source paper (data CSV and PNG plot) with the paper's S
       and parameters; without --figure, every figure this build has, with an index page.
       DIR defaults to ./out/paper/ (./out/paper/fig-N/ for one figure).
+  stripcheck mesh SCENE.prm [--out DIR] [--set "path/entry=value"]...
+      Write the finite-element mesh of the scene (subsection fem; sized from b and the
+      load's a_H) as DIR/mesh.vtu. DIR defaults to ./out/<scene name>-mesh/.
   stripcheck defaults
       Print a complete scene file: every entry, its default, allowed values and meaning.
   stripcheck --help
@@ -95,13 +100,21 @@ Exit codes: 0 success; 2 bad input (the message names the entry, its value and t
     if (args.solver != "bem" && args.solver != "fem")
       throw app::InputError("option --solver = " + args.solver + ": must be bem or fem");
     const app::Scene scene = app::read_scene(args.scene, args.overrides);
+    app::FemRun              fem_run;
+    compare::TractionProfile profile;
     if (args.solver == "fem")
-      throw app::InputError("option --solver = fem: this build has no finite-element solver; use --solver bem");
-    compare::TractionProfile profile = app::run_bem(scene);
+      {
+        fem_run = app::run_fem(scene);
+        profile = fem_run.profile;
+      }
+    else
+      profile = app::run_bem(scene);
     compare::check_finite(profile);
 
     const std::string out = args.out.empty() ? "out/" + scene.name : args.out;
     compare::OutputFolder folder(out);
+    if (fem_run.model)
+      fem_run.model->output_results(folder.path().string(), "fields");
     folder.write("summary.json", compare::summary_json(profile));
     folder.write("tractions.csv", compare::tractions_csv(profile));
     folder.write("parameters.prm", scene.resolved_prm);
@@ -127,6 +140,19 @@ Exit codes: 0 success; 2 bad input (the message names the entry, its value and t
               << profile.contact_half_width << "\n"
               << "  unknowns     = " << profile.n_unknowns << ", wall time " << profile.wall_seconds << " s\n"
               << "  outputs in   " << out << "/" << (plotted ? "" : " (gnuplot failed: tractions.gp kept, no PNG)") << "\n";
+    return 0;
+  }
+
+  int mesh(const Args &args)
+  {
+    if (args.scene.empty())
+      throw app::InputError("mesh: needs a scene file (stripcheck mesh SCENE.prm)");
+    const app::Scene  scene = app::read_scene(args.scene, args.overrides);
+    const std::string out   = args.out.empty() ? "out/" + scene.name + "-mesh" : args.out;
+    compare::OutputFolder folder(out);
+    const std::string     info = app::write_fem_mesh(scene, (folder.path() / "mesh.vtu").string());
+    folder.commit();
+    std::cout << "stripcheck mesh " << args.scene << ": " << info << "\n  written to " << out << "/mesh.vtu\n";
     return 0;
   }
 
@@ -173,12 +199,14 @@ int main(int argc, char **argv)
         return solve(args);
       if (args.command == "paper")
         return paper(args);
+      if (args.command == "mesh")
+        return mesh(args);
       if (args.command == "defaults")
         {
           std::cout << app::default_scene_text();
           return 0;
         }
-      throw app::InputError("command '" + args.command + "': unknown (solve | paper | defaults | --help)");
+      throw app::InputError("command '" + args.command + "': unknown (solve | mesh | paper | defaults | --help)");
     }
   catch (const app::InputError &e)
     {
@@ -195,6 +223,18 @@ int main(int argc, char **argv)
       std::cerr << "stripcheck: no convergence: " << e.what() << " (iterations " << e.n_iterations
                 << ", residual " << e.residual << ", stick nodes " << e.n_stick_nodes << ", slip nodes "
                 << e.n_slip_nodes << "); nothing written\n";
+      return 3;
+    }
+  catch (const fem::InvalidArgument &e)
+    {
+      std::cerr << "stripcheck: error: " << e.what() << "\n";
+      return 2;
+    }
+  catch (const fem::NoConvergence &e)
+    {
+      std::cerr << "stripcheck: no convergence: " << e.what() << " (iterations " << e.n_iterations
+                << ", residual " << e.residual << ", active pairs " << e.n_active << ", open pairs "
+                << e.n_open << "); nothing written\n";
       return 3;
     }
   catch (const compare::NonFiniteResult &e)

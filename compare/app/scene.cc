@@ -60,6 +60,35 @@ namespace stripcheck::app
                         "History regimes: relative growth of the contact half-width a per "
                         "load step, 0 < step <= 0.2.");
       prm.leave_subsection();
+      prm.enter_subsection("fem");
+      prm.declare_entry("element order", "2", Integer(),
+                        "Degree of the Lagrange elements (Q_k quadrilaterals), 1 <= k <= 4.");
+      prm.declare_entry("elements per hertz half-width", "8", Double(),
+                        "N: element size h = a_H/N in the uniformly meshed contact zone "
+                        "(1.25 a_H square at the contact), 1 <= N <= 1000.");
+      prm.declare_entry("strip length factor", "8", Double(),
+                        "The meshed strip is 0 <= x <= L (half model) with L = 1.25 a_H + factor b; "
+                        "its end x = L is held in x. > 0.");
+      prm.declare_entry("roller size factor", "16", Double(),
+                        "The roller (a half-plane, as in the BEM) is meshed over a square of side "
+                        "factor a_H loaded on its far sides by the half-plane (Flamant) traction of P. >= 2.");
+      prm.declare_entry("grading ratio", "1.25", Double(),
+                        "Growth of the cell size per cell away from the contact zone, 1 < q <= 2.");
+      prm.declare_entry("contact method", "augmented lagrangian", Selection("penalty|augmented lagrangian"),
+                        "augmented lagrangian: Alart-Curnier semismooth Newton (primal-dual active "
+                        "set), exact non-penetration. penalty: springs eps = (penalty factor) E/h.");
+      prm.declare_entry("penalty factor", "1000", Double(),
+                        "Penalty stiffness per unit area eps = factor E/h (penalty method; the "
+                        "augmented Lagrangian uses it only to predict the active set), > 0.");
+      prm.declare_entry("tolerance", "1e-10", Double(),
+                        "Augmented Lagrangian: largest penetration allowed at convergence, relative "
+                        "to a_H, 0 < tol < 1.");
+      prm.declare_entry("max iterations", "50", Integer(),
+                        "Most contact (active-set) iterations before giving up (exit 3), 1..10000.");
+      prm.declare_entry("linear solver", "direct", Selection("direct|amg cg"),
+                        "direct: Trilinos Amesos KLU sparse LU. amg cg: conjugate gradients with "
+                        "Trilinos ML algebraic multigrid (for large meshes).");
+      prm.leave_subsection();
     }
 
     // deal.II exception texts carry file/line/function boilerplate; keep the part a user
@@ -181,6 +210,18 @@ namespace stripcheck::app
     s.initial_b_over_a    = prm.get_double("initial b over a");
     s.b_over_a_step       = prm.get_double("b over a step");
     prm.leave_subsection();
+    prm.enter_subsection("fem");
+    const long fem_order                  = prm.get_integer("element order");
+    s.fem_elements_per_hertz_half_width   = prm.get_double("elements per hertz half-width");
+    s.fem_strip_length_factor             = prm.get_double("strip length factor");
+    s.fem_roller_size_factor              = prm.get_double("roller size factor");
+    s.fem_grading_ratio                   = prm.get_double("grading ratio");
+    s.fem_contact_method                  = prm.get("contact method");
+    s.fem_penalty_factor                  = prm.get_double("penalty factor");
+    s.fem_tolerance                       = prm.get_double("tolerance");
+    const long fem_max_iterations         = prm.get_integer("max iterations");
+    s.fem_linear_solver                   = prm.get("linear solver");
+    prm.leave_subsection();
 
     auto finite = [](double v) { return std::isfinite(v); };
     require(finite(s.poisson_ratio) && s.poisson_ratio >= 0.0 && s.poisson_ratio < 0.5,
@@ -219,6 +260,27 @@ namespace stripcheck::app
     if (s.b_over_a > 0.0 && (s.regime == "adhesive" || s.regime == "frictional" || s.regime == "mindlin"))
       require(s.initial_b_over_a > s.b_over_a, "bem/initial b over a", fmt(s.initial_b_over_a),
               "must exceed the target load/b over a (= " + fmt(s.b_over_a) + "): the march goes down in b/a");
+
+    require(fem_order >= 1 && fem_order <= 4, "fem/element order", std::to_string(fem_order),
+            "must satisfy 1 <= order <= 4");
+    s.fem_element_order = static_cast<unsigned int>(fem_order);
+    require(finite(s.fem_elements_per_hertz_half_width) && s.fem_elements_per_hertz_half_width >= 1 &&
+              s.fem_elements_per_hertz_half_width <= 1000,
+            "fem/elements per hertz half-width", fmt(s.fem_elements_per_hertz_half_width),
+            "must satisfy 1 <= N <= 1000");
+    require(finite(s.fem_strip_length_factor) && s.fem_strip_length_factor > 0.0, "fem/strip length factor",
+            fmt(s.fem_strip_length_factor), "must be > 0");
+    require(finite(s.fem_roller_size_factor) && s.fem_roller_size_factor >= 2.0, "fem/roller size factor",
+            fmt(s.fem_roller_size_factor), "must be >= 2");
+    require(finite(s.fem_grading_ratio) && s.fem_grading_ratio > 1.0 && s.fem_grading_ratio <= 2.0,
+            "fem/grading ratio", fmt(s.fem_grading_ratio), "must satisfy 1 < q <= 2");
+    require(finite(s.fem_penalty_factor) && s.fem_penalty_factor > 0.0, "fem/penalty factor",
+            fmt(s.fem_penalty_factor), "must be > 0");
+    require(finite(s.fem_tolerance) && s.fem_tolerance > 0.0 && s.fem_tolerance < 1.0, "fem/tolerance",
+            fmt(s.fem_tolerance), "must satisfy 0 < tol < 1");
+    require(fem_max_iterations >= 1 && fem_max_iterations <= 10000, "fem/max iterations",
+            std::to_string(fem_max_iterations), "must satisfy 1 <= n <= 10000");
+    s.fem_max_iterations = static_cast<unsigned int>(fem_max_iterations);
 
     std::ostringstream out;
     prm.print_parameters(out, ParameterHandler::PRM);

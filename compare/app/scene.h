@@ -38,6 +38,18 @@ namespace stripcheck::app
     double initial_b_over_a = 20.0;   // history regimes: where the march starts
     double b_over_a_step = 0.01;      // history regimes: relative growth of a per step
 
+    // subsection fem (the finite-element model; see fem/fem.h)
+    unsigned int fem_element_order = 2;                // Lagrange degree 1..4
+    double fem_elements_per_hertz_half_width = 8;      // N: h = a_H/N in the contact zone
+    double fem_strip_length_factor = 8;                // L_strip = 1.25 a_H + factor b
+    double fem_roller_size_factor = 16;                // meshed roller square side = factor a_H
+    double fem_grading_ratio = 1.25;                   // cell growth away from the contact
+    std::string fem_contact_method = "augmented lagrangian"; // | penalty
+    double fem_penalty_factor = 1e3;                   // eps = factor E/h
+    double fem_tolerance = 1e-10;                      // max penetration / a_H
+    unsigned int fem_max_iterations = 50;              // contact active-set iterations
+    std::string fem_linear_solver = "direct";          // direct | amg cg
+
     std::string resolved_prm; // the fully resolved parameters, as a .prm file
   };
 

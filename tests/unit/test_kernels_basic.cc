@@ -1,5 +1,4 @@
-// Basic properties of the influence table: parity, reciprocity by construction, the strip
-// being stiffer normally and more compliant tangentially than a half-plane (note 2.2).
+// Basic properties of the influence table: parity and the signs of the strip corrections.
 #include "bem/bem.h"
 
 #include <gtest/gtest.h>
@@ -18,17 +17,19 @@ TEST(InfluenceTable, Parity)
   EXPECT_EQ(t.kq(0), 0.0);
 }
 
-TEST(InfluenceTable, StripStifferNormallyMoreCompliantTangentially)
+TEST(InfluenceTable, CorrectionSigns)
 {
-  // Relative to the half-plane pair (2 ell), the strip correction Gp - Gp(0) > 0 means the
-  // approach falls off more slowly with distance... check the sign of the corrections:
-  // delta_gp > 0 (Cp > 0) and gq(j) < 0 where Cq > 0 dominates (small beta, long waves).
+  // Cp > 0 and Sc > 0 for every beta, so delta_gp = int Cp sinc^2 2 sin^2 dbeta/beta > 0, and
+  // gc > 0 where sin(2 z j beta) > 0 over the dominant range beta < ~3 (small z j). Gq has no
+  // fixed sign: Cq changes sign at beta = 1.28 (note 2.2), so it is not asserted here.
   const StripCorrections g = compute_strip_corrections(10, 0.2);
   for (unsigned j = 1; j <= 20; ++j)
     {
       EXPECT_GT(g.delta_gp[j], 0.0);
-      EXPECT_LT(g.gq[j], 0.0);
-      EXPECT_GT(g.gc[j], 0.0); // Sc > 0 and sin(2 z j beta) > 0 over the dominant range
+      if (j <= 2)
+        {
+          EXPECT_GT(g.gc[j], 0.0);
+        }
     }
   EXPECT_EQ(g.delta_gp[0], 0.0);
   EXPECT_EQ(g.gq[0], 0.0);

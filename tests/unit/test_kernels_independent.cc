@@ -374,11 +374,9 @@ TEST(KernelsIndependent, CorrectionFactorsLargeBetaNoOverflow)
   EXPECT_NEAR(bem::strip_cp(1e-300), 1.0, 1e-15);
 }
 
-// KNOWN LIBRARY DEFECT (disabled; far outside any range the solver uses, beta <= 60):
-// bem.h promises "Overflow-free for every beta >= 0", but for beta > DBL_MAX/2 (~8.99e307)
-// den() evaluates (2.0 * beta) * E = inf * 0 = NaN, so strip_cp/cq/sc(9e307) and
-// (DBL_MAX) return NaN instead of 0 (8.98e307 still gives 0).
-TEST(KernelsIndependent, DISABLED_CorrectionFactorsFiniteUpToDblMax)
+// bem.h promises "Overflow-free for every beta >= 0": up to DBL_MAX (an earlier den()
+// evaluated (2 beta) E = inf * 0 = NaN for beta > DBL_MAX/2).
+TEST(KernelsIndependent, CorrectionFactorsFiniteUpToDblMax)
 {
   for (double b : {8.99e307, 9e307, 1e308, std::numeric_limits<double>::max()})
     {
@@ -410,8 +408,7 @@ TEST(KernelsIndependent, HalfPlaneEllAgainstSeriesAndClosedForm)
   // well defined). This is the accuracy required of the strip corrections in the test
   // below; ell enters the same kernels (kp = 2 ell + delta_gp, ku = -(2 ell + gq)), so
   // 1e-10 makes the kernels 1e-10-accurate as a whole. The library's own, stricter claim
-  // (comment in half_plane_ell: "below 1e-12 for every j this code uses") is tested
-  // separately in DISABLED_HalfPlaneEllDocumentedAccuracy, because it does not hold.
+  // is tested separately in HalfPlaneEllDocumentedAccuracy.
   double max_abs_series = 0, max_abs_closed = 0, max_rel = 0;
   long   j_worst        = 0;
   for (long j = 2; j <= 3000; ++j)
@@ -441,17 +438,14 @@ TEST(KernelsIndependent, HalfPlaneEllAgainstSeriesAndClosedForm)
               max_abs_series, max_abs_closed, j_worst, max_rel);
 }
 
-// KNOWN LIBRARY DEFECT (disabled so that the suite stays green; run with
-// --gtest_also_run_disabled_tests). bem/strip_kernels.cc, half_plane_ell, documents
-// "the cancellation costs ~j^2 * 1e-19, i.e. below 1e-12 for every j this code uses
-// (|j| <= 2S <= a few thousand)". The rounding error of the second difference of x^2 ln x
-// in 80-bit long double is in fact ~ j^2 ln j * LDBL_EPSILON: it first exceeds 1e-12 at
-// j = 1249 (got -7.1300984567078558, exact -7.1300984567068015) and reaches 6.6e-12 at
-// j = 2909 on x86-64. (The regrouping used in ref_ell above has no such cancellation.)
-TEST(KernelsIndependent, DISABLED_HalfPlaneEllDocumentedAccuracy)
+// The accuracy half_plane_ell documents: closed form in long double below j = 40, the
+// Euler-Maclaurin series beyond, error < 1e-15 + double rounding. (An earlier version used
+// the closed form for every j, whose rounding error grows like j^2 ln j * LDBL_EPSILON and
+// passed 1e-12 at j = 1249.) Tolerance: 4 ulp of |ell| <= 8.1 for j <= 3000.
+TEST(KernelsIndependent, HalfPlaneEllDocumentedAccuracy)
 {
   for (long j = 2; j <= 3000; ++j)
-    EXPECT_LE(static_cast<double>(std::fabs(bem::half_plane_ell(j) - ref_ell(j))), 1e-12)
+    EXPECT_LE(static_cast<double>(std::fabs(bem::half_plane_ell(j) - ref_ell(j))), 4e-15)
       << "ell(" << j << "): got " << bem::half_plane_ell(j) << ", expected "
       << static_cast<double>(ref_ell(j));
 }

@@ -1,0 +1,34 @@
+// Front-end wiring of the FEM: scene -> fem::Problem (with the load P: the scene's, or the
+// BEM's P for the scene's b/a) -> solver-neutral TractionProfile; and the mesh command.
+#pragma once
+
+#include "compare/app/scene.h"
+#include "compare/compare.h"
+#include "fem/fem.h"
+
+#include <memory>
+#include <string>
+
+namespace stripcheck::app
+{
+  /// The normal load of the scene: `load/normal load`, or, when the scene gives b/a, the P
+  /// that the BEM (at the scene's S) finds for that b/a.
+  double scene_normal_load(const Scene &scene);
+
+  /// The FEM problem of a scene at load P (throws InputError for what the FEM cannot do).
+  fem::Problem fem_problem(const Scene &scene, double normal_load);
+
+  /// A FEM result as a solver-neutral profile: contact-surface nodes mirrored to x < 0, up
+  /// to x = 1.25 a; p/p_H; state slip (in contact, frictionless) or open.
+  compare::TractionProfile fem_profile(const Scene &scene, const fem::Result &result);
+
+  struct FemRun
+  {
+    compare::TractionProfile               profile;
+    std::unique_ptr<fem::StripRollerModel> model; // for output_results
+  };
+  FemRun run_fem(const Scene &scene);
+
+  /// Write the FEM mesh of the scene (sized from its load) as VTU; returns a one-line summary.
+  std::string write_fem_mesh(const Scene &scene, const std::string &file);
+} // namespace stripcheck::app
