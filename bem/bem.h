@@ -19,6 +19,7 @@
 //   u_rel = u_roller - u_strip (tangential slip of the roller relative to the strip).
 #pragma once
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -148,6 +149,17 @@ namespace stripcheck::bem
     double value = 1.0;
   };
 
+  /// A converged step of a history regime in fixed physical scales (lengths by b, tractions
+  /// by p* = pi mu b/(2(1-nu)R), u_rel by b^2/(2R)), so that steps can be compared with
+  /// each other (the Hertz scales change with the load). For checks and tests.
+  struct StepView
+  {
+    double                 b_over_a;
+    double                 load_ratio; // Q/(fP) imposed (mindlin), 0 otherwise
+    std::vector<double>    x_over_b, p, q, u_rel;
+    std::vector<NodeState> state;
+  };
+
   struct Problem
   {
     Regime       regime                  = Regime::frictionless;
@@ -158,6 +170,7 @@ namespace stripcheck::bem
     double       initial_b_over_a        = 20.0; // history regimes: start of the march
     double       b_over_a_step           = 0.01; // history regimes: relative growth of a per step
     double       load_ratio_step         = 0.02; // mindlin: increment of Q/(fP)
+    std::function<void(const StepView &)> step_observer; // called on every converged step
     QuadratureOptions quadrature;
   };
 

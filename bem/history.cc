@@ -25,8 +25,12 @@ namespace stripcheck::bem
     // ------------------------------------------------------------------ history of U(x)
     // U at stick points, one branch per side (x~ > 0 and x~ < 0, stored by |x~|). The first
     // record comes from the first step, whose U is linear in x (note 7), so U is linear on
-    // [0, x_0]; beyond, once four records exist, a local C1 cubic Hermite interpolant with
-    // three-point derivatives (the paper's "cubic spline", note 7 correction 2), else linear.
+    // [0, x_0]. Beyond, a C1 cubic Hermite interpolant whose derivative at each record is
+    // frozen when the record is appended (three-point backward difference over the last
+    // records, the origin included). This is the paper's "cubic spline" (note 7, correction
+    // 2) made local: appending or truncating records never changes U at points already
+    // stuck, which a global spline, or central differences, would (measured: 0.5 % of u at
+    // the outer stick nodes in frictional runs).
     class Branch
     {
     public:
@@ -39,54 +43,103 @@ namespace stripcheck::bem
           return U_[0] * x / x_[0];
         if (x >= x_.back())
           return U_.back(); // not used beyond the last record (callers stay inside)
-        const std::size_t i =
-          static_cast<std::size_t>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin()) - 1;
+        const std::size_t i = interval(x);
         const double h = x_[i + 1] - x_[i], t = (x - x_[i]) / h;
-        if (n < 4)
-          return U_[i] + t * (U_[i + 1] - U_[i]);
-        const double d0 = slope(i), d1 = slope(i + 1);
         const double t2 = t * t, t3 = t2 * t;
-        return (2 * t3 - 3 * t2 + 1) * U_[i] + (t3 - 2 * t2 + t) * h * d0 + (-2 * t3 + 3 * t2) * U_[i + 1] +
-               (t3 - t2) * h * d1;
+        return (2 * t3 - 3 * t2 + 1) * U_[i] + (t3 - 2 * t2 + t) * h * d_[i] + (-2 * t3 + 3 * t2) * U_[i + 1] +
+               (t3 - t2) * h * d_[i + 1];
       }
-      double last_x() const { return x_.empty() ? 0.0 : x_.back(); }
+      double slope(double x) const
+      {
+        if (x_.empty())
+          return 0.0;
+        if (x <= x_[0])
+          return U_[0] / x_[0];
+        if (x >= x_.back())
+          return d_.back();
+        const std::size_t i = interval(x);
+        const double h = x_[i + 1] - x_[i], t = (x - x_[i]) / h;
+        return ((6 * t * t - 6 * t) * U_[i] + (3 * t * t - 4 * t + 1) * h * d_[i] + (-6 * t * t + 6 * t) * U_[i + 1] +
+                (3 * t * t - 2 * t) * h * d_[i + 1]) /
+               h;
+      }
       void append(double x, double U)
       {
+        if (x <= 0.0)
+          return; // U(0) = 0 is implicit
         if (!x_.empty() && x <= x_.back() * (1 + 1e-14))
           {
             U_.back() = U; // same point: the newer value wins
             return;
           }
+        const auto [d0, d1] = new_slope(x);
         x_.push_back(x);
         U_.push_back(U);
+        d_.push_back(d0 + d1 * U);
       }
-      // The stick zone receded to c: forget records beyond it, keeping U(c).
+      // U at x in (last record, c] once the record (c, U_c) is appended, as
+      // constant + alpha U_c: the rows of points that stick during this step use exactly the
+      // curve the history will hold afterwards.
+      std::pair<double, double> extension(double x, double c) const
+      {
+        if (x_.empty())
+          return {0.0, x / c};
+        const double x1 = x_.back(), y1 = U_.back(), d1 = d_.back();
+        const auto [e0, e1] = new_slope(c);
+        const double h = c - x1, t = (x - x1) / h, t2 = t * t, t3 = t2 * t;
+        const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
+        return {h00 * y1 + h10 * h * d1 + h11 * h * e0, h01 + h11 * h * e1};
+      }
+      // The stick zone receded to c: forget records beyond it and end the curve at c with
+      // the value and slope it had there, so that U on [0, c] is unchanged.
       void truncate(double c)
       {
         if (x_.empty() || c >= x_.back())
           return;
-        const double Uc = eval(c);
+        if (c <= x_[0])
+          {
+            const double U0 = eval(c);
+            x_.clear();
+            U_.clear();
+            d_.clear();
+            if (c > 0.0)
+              append(c, U0); // linear segment [0, c] as before
+            return;
+          }
+        const double Uc = eval(c), dc = slope(c);
         while (!x_.empty() && x_.back() > c)
           {
             x_.pop_back();
             U_.pop_back();
+            d_.pop_back();
           }
-        append(c, Uc);
+        if (x_.back() < c * (1 - 1e-14))
+          {
+            x_.push_back(c);
+            U_.push_back(Uc);
+            d_.push_back(dc);
+          }
       }
 
     private:
-      // Three-point (non-uniform) derivative at record i; one-sided at the ends.
-      double slope(std::size_t i) const
+      // Slope frozen at a new record x: backward three-point difference over
+      // (x_{n-2}, x_{n-1}, x), the origin standing in for a missing record, two-point for
+      // the first record; returned as d0 + d1 U(x).
+      std::pair<double, double> new_slope(double x) const
       {
         const std::size_t n = x_.size();
-        std::size_t a = i == 0 ? 0 : (i == n - 1 ? n - 3 : i - 1);
-        const double x0 = x_[a], x1 = x_[a + 1], x2 = x_[a + 2];
-        const double y0 = U_[a], y1 = U_[a + 1], y2 = U_[a + 2];
-        const double x = x_[i];
-        return y0 * (2 * x - x1 - x2) / ((x0 - x1) * (x0 - x2)) + y1 * (2 * x - x0 - x2) / ((x1 - x0) * (x1 - x2)) +
-               y2 * (2 * x - x0 - x1) / ((x2 - x0) * (x2 - x1));
+        if (n == 0)
+          return {0.0, 1.0 / x};
+        const double x0 = n >= 2 ? x_[n - 2] : 0.0, y0 = n >= 2 ? U_[n - 2] : 0.0;
+        const double x1 = x_[n - 1], y1 = U_[n - 1];
+        return {y0 * (x - x1) / ((x0 - x1) * (x0 - x)) + y1 * (x - x0) / ((x1 - x0) * (x1 - x)),
+                (2 * x - x0 - x1) / ((x - x0) * (x - x1))};
       }
-      std::vector<double> x_, U_;
+      std::size_t interval(double x) const
+      {
+        return static_cast<std::size_t>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin()) - 1;
+      }
+      std::vector<double> x_, U_, d_;
     };
 
     struct History
@@ -362,11 +415,13 @@ namespace stripcheck::bem
               {
                 if (advancing && ax > c_prev * (1 + 1e-12))
                   {
-                    // Newly stuck: U linear between U(c_prev) (known) and U(x_M) (unknown).
+                    // Newly stuck: U on (c_prev, x_M] is the history's extension to the
+                    // unknown record U(x_M) (linear in it).
                     nc.row = (std::abs(m) == M && M < S) ? Row::stick_new_limit : Row::stick_new;
                     nc.side = sgn;
-                    nc.alpha = (ax - c_prev) / (xM - c_prev);
-                    nc.U = (1 - nc.alpha) * hist.eval(sgn * c_prev);
+                    const auto [u0, alpha] = (sgn > 0 ? hist.pos : hist.neg).extension(ax, xM);
+                    nc.alpha = alpha;
+                    nc.U = u0;
                     nc.slip_sign = -sgn;
                   }
                 else if (std::abs(m) < S)
@@ -472,6 +527,25 @@ namespace stripcheck::bem
       return v;
     }
 
+    void observe(const Problem &p, const State &s, const Config &c, double ratio)
+    {
+      if (!p.step_observer)
+        return;
+      const int S = (static_cast<int>(s.P.size()) - 1) / 2;
+      StepView v;
+      v.b_over_a = s.B;
+      v.load_ratio = ratio;
+      for (int m = -S; m <= S; ++m)
+        v.x_over_b.push_back(m * s.h);
+      v.p = s.P;
+      v.q = s.Q;
+      v.u_rel = s.u;
+      v.state = node_states(c);
+      const bool edge_stick = c.node.front().row == Row::stick_new;
+      v.state.front() = v.state.back() = edge_stick ? NodeState::stick : NodeState::slip;
+      p.step_observer(v);
+    }
+
     Solution make_solution(const Problem &p, const State &s, const Config &c, unsigned n_unknowns)
     {
       const int S = (static_cast<int>(s.P.size()) - 1) / 2;
@@ -564,6 +638,7 @@ namespace stripcheck::bem
       prev = st.state;
       last = st;
       sol.steps.push_back(record(st.state, -st.c_report, st.c_report, 0.0, st.n_solves, against));
+      observe(p, st.state, st.config, 0.0);
     };
     for (double B : Bs)
       {
@@ -650,6 +725,7 @@ namespace stripcheck::bem
       x1 = std::max(-1.0, (m1 - 0.5) / S);
       x2 = std::min(1.0, (m2 + 0.5) / S);
     };
+    State s_prev = pre;
     for (int k = 1; k <= n_inc && r_target > 0.0; ++k)
       {
         const double ratio = r_target * k / n_inc;
@@ -685,7 +761,9 @@ namespace stripcheck::bem
           }
         double x1, x2;
         report_zone(x1, x2);
-        sol.steps.push_back(record(s, x1, x2, ratio, n_solves, 0));
+        sol.steps.push_back(record(s, x1, x2, ratio, n_solves, count_slip_against(s, s_prev, cfg)));
+        s_prev = s;
+        observe(p, s, cfg, ratio);
       }
     Solution out = make_solution(p, s, cfg, 4 * S + 1);
     out.steps = std::move(sol.steps);
