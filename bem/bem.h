@@ -171,6 +171,7 @@ namespace stripcheck::bem
     double       b_over_a_step           = 0.01; // history regimes: relative growth of a per step
     double       load_ratio_step         = 0.02; // mindlin: increment of Q/(fP)
     std::function<void(const StepView &)> step_observer; // called on every converged step
+    std::vector<double> waypoints; // history regimes: b/a values the march steps onto exactly
     QuadratureOptions quadrature;
   };
 

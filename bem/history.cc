@@ -583,14 +583,23 @@ namespace stripcheck::bem
       return 4 * S + 1 + up + un;
     }
 
-    // The geometric march in a from b/a = B0 to B1 (B1 < B0), n steps of equal ratio.
-    std::vector<double> march(double B0, double B1, double step)
+    // The geometric march in a from b/a = B0 down to B1, through every waypoint in between:
+    // each segment in steps of equal ratio, none larger than 1 + step.
+    std::vector<double> march(double B0, double B1, double step, std::vector<double> waypoints)
     {
-      const int n = std::max(1, static_cast<int>(std::ceil(std::log(B0 / B1) / std::log1p(step) - 1e-9)));
-      std::vector<double> Bs;
-      for (int k = 0; k <= n; ++k)
-        Bs.push_back(B0 * std::pow(B1 / B0, static_cast<double>(k) / n));
-      Bs.back() = B1;
+      waypoints.push_back(B1);
+      std::sort(waypoints.rbegin(), waypoints.rend());
+      std::vector<double> Bs = {B0};
+      for (double W : waypoints)
+        {
+          if (!(W < Bs.back() && W >= B1))
+            continue;
+          const double from = Bs.back();
+          const int n = std::max(1, static_cast<int>(std::ceil(std::log(from / W) / std::log1p(step) - 1e-9)));
+          for (int k = 1; k <= n; ++k)
+            Bs.push_back(from * std::pow(W / from, static_cast<double>(k) / n));
+          Bs.back() = W;
+        }
       return Bs;
     }
   } // namespace
@@ -625,7 +634,7 @@ namespace stripcheck::bem
     std::optional<State> prev;
     NormalStep last;
     Solution sol;
-    const std::vector<double> Bs = march(p.initial_b_over_a, B_end, p.b_over_a_step);
+    const std::vector<double> Bs = march(p.initial_b_over_a, B_end, p.b_over_a_step, p.waypoints);
     auto take_step = [&](double B) {
       const InfluenceTable t(S, B, p.quadrature);
       NormalStep st = normal_step(t, hist, c, f, full_stick);

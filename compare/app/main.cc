@@ -25,7 +25,7 @@ Usage:
       (the fully resolved scene) and DIR/tractions.png, only when the solve succeeds.
       DIR defaults to ./out/<scene name>/. --set overrides one scene entry, e.g.
       --set "load/b over a=0.343" or --set regime=sliding (repeatable).
-  stripcheck paper [--figure N] [--out DIR]
+  stripcheck paper [--figure N] [--out DIR]      (N = 3 .. 10)
       Regenerate figure N of the source paper (data CSV and PNG plot) with the paper's S
       and parameters; without --figure, every figure this build has, with an index page.
       DIR defaults to ./out/paper/ (./out/paper/fig-N/ for one figure).

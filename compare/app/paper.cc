@@ -4,6 +4,7 @@
 #include "compare/app/paper.h"
 
 #include "bem/bem.h"
+#include "compare/app/paper_figures.h"
 #include "compare/compare.h"
 
 #include <cmath>
@@ -16,34 +17,17 @@ namespace stripcheck::app
 {
   namespace
   {
-    struct FigureReport
-    {
-      std::string title, paper_says, we_find;
-    };
-
-    std::string csv(const std::vector<std::string> &names, const std::vector<std::vector<double>> &cols)
-    {
-      std::ostringstream s;
-      for (std::size_t c = 0; c < names.size(); ++c)
-        s << (c ? "," : "") << names[c];
-      s << "\n" << std::setprecision(10);
-      for (std::size_t r = 0; r < cols.front().size(); ++r)
-        {
-          for (std::size_t c = 0; c < cols.size(); ++c)
-            s << (c ? "," : "") << cols[c][r];
-          s << "\n";
-        }
-      return s.str();
-    }
-
-    std::string num(double v, int digits = 4)
-    {
-      std::ostringstream s;
-      s << std::setprecision(digits) << v;
-      return s.str();
-    }
+    using paper::csv;
+    using paper::FigureReport;
+    using paper::num;
+    using paper::Runs;
 
     std::string label(double b_over_a) { return "b/a = " + num(b_over_a); }
+
+    std::string plot_header(const std::string &png, const std::string &title, const std::string &ylabel)
+    {
+      return paper::plot_header(png, title, "", ylabel);
+    }
 
     bem::Solution solve_at(bem::Regime regime, unsigned int S, double B, double f = 0.0)
     {
@@ -55,15 +39,8 @@ namespace stripcheck::app
       return bem::solve(p);
     }
 
-    std::string plot_header(const std::string &png, const std::string &title, const std::string &ylabel)
-    {
-      return "set terminal pngcairo size 1000,650 font 'Sans,11'\nset output '" + png +
-             "'\nset datafile separator ','\nset grid\nset key outside right\nset title '" + title +
-             "'\nset ylabel '" + ylabel + "'\n";
-    }
-
     // Fig. 3: frictionless indentation, p/p_H against x/a for several b/a, S = 20.
-    FigureReport figure_3(const compare::OutputFolder &folder)
+    FigureReport figure_3(const compare::OutputFolder &folder, Runs &)
     {
       const unsigned int S = 20;
       const std::vector<double> Bs = {5, 2, 1, 0.5, 0.25, 0.1};
@@ -96,6 +73,8 @@ namespace stripcheck::app
       compare::run_gnuplot(folder, "fig-3.gp", gp.str());
       FigureReport r;
       r.title      = "Fig. 3 — frictionless indentation: direct tractions (S = 20)";
+      r.plots      = {"fig-3.png"};
+      r.data       = {"fig-3.csv"};
       r.paper_says = "The major effect of the finite thickness is a reduction in contact area compared to the "
                      "Hertzian solution and a corresponding increase in peak pressure; as b/a -> 0 the limit is "
                      "a/a_H = 1/sqrt(2), p_max/p_H = sqrt(2).";
@@ -107,7 +86,7 @@ namespace stripcheck::app
     }
 
     // Fig. 4: sliding, f = 0.3, nu = 0.3, S = 10: p/p_H and q/p_H against x/a.
-    FigureReport figure_4(const compare::OutputFolder &folder)
+    FigureReport figure_4(const compare::OutputFolder &folder, Runs &)
     {
       const unsigned int S = 10;
       const double f = 0.3;
@@ -145,6 +124,8 @@ namespace stripcheck::app
       compare::run_gnuplot(folder, "fig-4.gp", gp.str());
       FigureReport r;
       r.title      = "Fig. 4 — sliding contact, f = 0.3, nu = 0.3: surface tractions (S = 10)";
+      r.plots      = {"fig-4.png"};
+      r.data       = {"fig-4.csv"};
       r.paper_says = "The coupling between shear and direct tractions produces some asymmetry in the results but the "
                      "effect is not large at this value of f; again the contact shrinks and the peak pressure rises.";
       r.we_find = "Confirmed: the largest asymmetry |p(x) - p(-x)|/p_max over these b/a is " + num(max_asym, 3) +
@@ -158,7 +139,7 @@ namespace stripcheck::app
     // Fig. 10: contact size and peak pressure against b/a. The paper's curve is for adhesive
     // indentation at S = 10; this figure gives the frictionless values at the paper's S = 10 and
     // converged in S (Richardson from S = 40, 80), which the paper says are almost identical.
-    FigureReport figure_10(const compare::OutputFolder &folder)
+    FigureReport figure_10(const compare::OutputFolder &folder, Runs &runs)
     {
       std::vector<std::vector<double>> cols(5);
       double A5 = 0, p5 = 0, bias_min = 1e300, bias_max = -1e300;
@@ -185,6 +166,9 @@ namespace stripcheck::app
       folder.write("fig-10.csv", csv({"b_over_a", "a_over_aH_S10", "pmax_over_pH_S10", "a_over_aH_converged",
                                       "pmax_over_pH_converged"},
                                      cols));
+      std::vector<std::vector<double>> adh;
+      const FigureReport adhesive = paper::adhesive_fig10_note(runs, adh);
+      folder.write("fig-10-adhesive.csv", csv({"b_over_a", "a_over_aH_adhesive_S10", "pmax_over_pH_adhesive_S10"}, adh));
       std::ostringstream gp;
       gp << plot_header("fig-10.png", "Fig. 10: contact size and peak pressure against b/a (frictionless)", "")
          << "set xlabel 'b/a'\nset logscale x\nset yrange [0.6:1.5]\n"
@@ -192,12 +176,17 @@ namespace stripcheck::app
          << "'' skip 1 using 1:4 with lines lc 1 lw 2 title 'a/a_H, converged', "
          << "'' skip 1 using 1:3 with linespoints pt 5 ps 0.5 lc 2 title 'p_{max}/p_H, S = 10', "
          << "'' skip 1 using 1:5 with lines lc 2 lw 2 title 'p_{max}/p_H, converged', "
+         << "'fig-10-adhesive.csv' skip 1 using 1:2 with lines lc 3 lw 2 dt 4 title 'a/a_H, adhesive S = 10', "
+         << "'' skip 1 using 1:3 with lines lc 4 lw 2 dt 4 title 'p_{max}/p_H, adhesive S = 10', "
          << "0.70711 dt 2 lc 1 title '1/sqrt(2)', 1.41421 dt 2 lc 2 title 'sqrt(2)', 1 dt 3 lc 0 title 'Hertz'\n";
       compare::run_gnuplot(folder, "fig-10.gp", gp.str());
       FigureReport r;
       r.title      = "Fig. 10 — variation of contact size and peak pressure with b/a";
-      r.paper_says = "Effectively Hertzian (differences negligible) for b/a > 5; the results, given for adhesive "
-                     "indentation at S = 10, are almost identical for the other configurations.";
+      r.plots      = {"fig-10.png"};
+      r.data       = {"fig-10.csv", "fig-10-adhesive.csv"};
+      r.paper_says = "Effectively Hertzian (differences negligible) for b/a > 5; the largest discrepancies from "
+                     "Hertzian theory occur at b/a ~ 0.4 (Conclusion); the results, given for adhesive indentation "
+                     "at S = 10, are almost identical for the other configurations.";
       r.we_find = "Frictionless values shown (at the paper's S = 10 and Richardson-converged from S = 40, 80). At "
                   "b/a = 5 the converged a/a_H = " +
                   num(A5, 5) + " and p_max/p_H = " + num(p5, 5) + ": " + num(100 * (1 - A5), 2) + " % and " +
@@ -205,23 +194,32 @@ namespace stripcheck::app
                   " % from Hertz, small but not negligible at the 0.1 % level; the asymptote 1 - a/a_H = "
                   "0.1303 (a/b)^2 gives 0.52 %. The S = 10 curve lies " + num(100 * bias_min, 2) + " to " +
                   num(100 * bias_max, 2) + " % above the converged a/a_H over 0.05 <= b/a <= 20 (the O(1/S) bias "
-                  "of the triangle scheme, note 5.2).";
+                  "of the triangle scheme, note 5.2). The discrepancy from Hertz in a/a_H and p_max/p_H grows "
+                  "monotonically as b/a falls (to 1/sqrt(2) and sqrt(2) in the thin limit), so the paper's "
+                  "'largest discrepancies at b/a ~ 0.4' does not hold for contact size and peak pressure; it does for "
+                  "the interfacial shear (Fig. 5: q_max peaks near b/a = 0.35). " + adhesive.we_find;
       return r;
     }
 
-    using Maker = std::function<FigureReport(const compare::OutputFolder &)>;
+    using Maker = std::function<FigureReport(const compare::OutputFolder &, Runs &)>;
     const std::map<int, Maker> &makers()
     {
-      static const std::map<int, Maker> m = {{3, figure_3}, {4, figure_4}, {10, figure_10}};
+      static const std::map<int, Maker> m = {{3, figure_3},         {4, figure_4},         {5, paper::figure_5},
+                                             {6, paper::figure_6},  {7, paper::figure_7},  {8, paper::figure_8},
+                                             {9, paper::figure_9},  {10, figure_10}};
       return m;
     }
 
     std::string figure_markdown(int number, const FigureReport &r)
     {
       std::ostringstream s;
-      s << "## " << r.title << "\n\n![Fig. " << number << "](fig-" << number << ".png)\n\n"
-        << "Data: [fig-" << number << ".csv](fig-" << number << ".csv)\n\n"
-        << "**The paper:** " << r.paper_says << "\n\n**This run:** " << r.we_find << "\n\n";
+      s << "## " << r.title << "\n\n";
+      for (const auto &png : r.plots)
+        s << "![Fig. " << number << "](" << png << ")\n\n";
+      s << "Data:";
+      for (const auto &f : r.data)
+        s << " [" << f << "](" << f << ")";
+      s << "\n\n**The paper:** " << r.paper_says << "\n\n**This run:** " << r.we_find << "\n\n";
       return s.str();
     }
   } // namespace
@@ -237,7 +235,8 @@ namespace stripcheck::app
   std::string write_paper_figure(int figure, const std::filesystem::path &out)
   {
     compare::OutputFolder folder(out);
-    const FigureReport r = makers().at(figure)(folder);
+    Runs runs;
+    const FigureReport r = makers().at(figure)(folder, runs);
     folder.write("fig-" + std::to_string(figure) + ".md", "# stripcheck: the paper's figures\n\n" + figure_markdown(figure, r));
     folder.commit();
     return r.title;
@@ -250,8 +249,9 @@ namespace stripcheck::app
     index << "# stripcheck: the source paper's figures, regenerated\n\n"
           << "Each plot is computed by the BEM of this build with the paper's S and parameters; beside it, "
              "what the paper says of it and what this run measures.\n\n";
+    Runs runs;
     for (const auto &[k, make] : makers())
-      index << figure_markdown(k, make(folder));
+      index << figure_markdown(k, make(folder, runs));
     folder.write("index.md", index.str());
     folder.commit();
   }

@@ -178,3 +178,17 @@ TEST(Cli, NuChangesTheLoadButNotTheNormalisedResult)
   EXPECT_EQ(A[0], A[1]);
   EXPECT_NEAR(P[0] / P[1], (1.0 - 0.45) / 1.0, 1e-9);
 }
+
+TEST(Cli, PaperFigures)
+{
+  const fs::path one = scratch("paper-fig-5");
+  ASSERT_EQ(run("paper --figure 5 --out " + one.string()).exit_code, 0);
+  for (const char *f : {"fig-5a.csv", "fig-5a.png", "fig-5b.csv", "fig-5b.png", "fig-5c.png", "fig-5.md"})
+    EXPECT_TRUE(fs::exists(one / f)) << f;
+  const fs::path all = scratch("paper-all");
+  ASSERT_EQ(run("paper --out " + all.string()).exit_code, 0);
+  const std::string index = slurp(all / "index.md");
+  for (int k = 3; k <= 10; ++k)
+    EXPECT_NE(index.find("## Fig. " + std::to_string(k) + " "), std::string::npos) << k;
+  EXPECT_EQ(index.find("nan"), std::string::npos);
+}

@@ -1,0 +1,120 @@
+// Regression: every folder under tests/regression/cases/ holds scene.prm and gold.txt; the
+// scene is solved through the command line and summary.json is compared with the gold
+// values (abs floor + relative tolerance, each with its reason in gold.txt). Stick zones
+// are compared as boundary positions. A new folder is picked up without code changes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+  std::string slurp(const fs::path &p)
+  {
+    std::ifstream f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+  }
+
+  double json_number(const std::string &json, const std::string &key)
+  {
+    const auto k = json.find("\"" + key + "\": ");
+    if (k == std::string::npos)
+      throw std::runtime_error("summary.json has no key " + key);
+    return std::stod(json.substr(k + key.size() + 4));
+  }
+
+  std::vector<std::pair<double, double>> stick_zones(const std::string &json)
+  {
+    std::vector<std::pair<double, double>> z;
+    auto k = json.find("\"stick_zones\": [");
+    if (k == std::string::npos)
+      throw std::runtime_error("summary.json has no stick_zones");
+    k += 16;
+    while (json[k] == '[' || json[k] == ',' || json[k] == ' ')
+      {
+        if (json[k] != '[')
+          {
+            ++k;
+            continue;
+          }
+        std::size_t used = 0;
+        const double a = std::stod(json.substr(k + 1), &used);
+        const auto comma = json.find(',', k + 1 + used);
+        const double b = std::stod(json.substr(comma + 1), &used);
+        z.emplace_back(a, b);
+        k = json.find(']', comma) + 1;
+      }
+    return z;
+  }
+
+  std::vector<fs::path> cases()
+  {
+    std::vector<fs::path> v;
+    for (const auto &e : fs::directory_iterator(fs::path(STRIPCHECK_SOURCE_DIR) / "tests/regression/cases"))
+      if (fs::exists(e.path() / "gold.txt") && fs::exists(e.path() / "scene.prm"))
+        v.push_back(e.path());
+    std::sort(v.begin(), v.end());
+    return v;
+  }
+} // namespace
+
+TEST(Regression, GoldFolders)
+{
+  const auto all = cases();
+  ASSERT_GE(all.size(), 6u);
+  for (const fs::path &dir : all)
+    {
+      SCOPED_TRACE(dir.filename().string());
+      const fs::path out = fs::temp_directory_path() / ("stripcheck-regression-" + std::to_string(::getpid())) /
+                           dir.filename();
+      const std::string cmd = std::string(STRIPCHECK_EXE) + " solve " + (dir / "scene.prm").string() + " --out " +
+                              out.string() + " > /dev/null";
+      const int status = std::system(cmd.c_str());
+      ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+      const std::string json = slurp(out / "summary.json");
+      std::istringstream gold(slurp(dir / "gold.txt"));
+      int n_checks = 0;
+      for (std::string line; std::getline(gold, line);)
+        {
+          line = line.substr(0, line.find('#'));
+          std::istringstream l(line);
+          std::string key;
+          if (!(l >> key))
+            continue;
+          if (key == "stick_zone")
+            {
+              std::size_t i;
+              double x1, x2, tol;
+              ASSERT_TRUE(l >> i >> x1 >> x2 >> tol) << line;
+              const auto z = stick_zones(json);
+              ASSERT_LT(i, z.size());
+              EXPECT_NEAR(z[i].first, x1, tol) << "stick zone " << i << " start";
+              EXPECT_NEAR(z[i].second, x2, tol) << "stick zone " << i << " end";
+            }
+          else
+            {
+              double value, abs_tol, rel_tol;
+              ASSERT_TRUE(l >> value >> abs_tol >> rel_tol) << line;
+              const bool take_abs = key.rfind("abs:", 0) == 0;
+              const std::string name = take_abs ? key.substr(4) : key;
+              double got = json_number(json, name);
+              if (take_abs)
+                got = std::abs(got);
+              EXPECT_NEAR(got, value, abs_tol + rel_tol * std::abs(value)) << name;
+            }
+          ++n_checks;
+        }
+      EXPECT_GE(n_checks, 3);
+    }
+}
