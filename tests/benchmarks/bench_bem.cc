@@ -1,4 +1,5 @@
-// BEM half of the speed/accuracy trade (a benchmark, not a test): for S = 5 .. 640 the time
+// BEM half of the speed/accuracy trade (a benchmark, not a test): the history regimes' whole
+// incremental runs at S = 10, 20, 40; and for frictionless, for S = 5 .. 640 the time
 // to build the kernel table and to assemble+solve, the dense-system memory, and the error in
 // a/a_H and p_max/p_H against the finest result (S = 640) and against the Richardson
 // extrapolation 2 X(640) - X(320) (the error is O(1/S), note 5.2).
@@ -54,7 +55,7 @@ namespace
     for (auto _ : state)
       {
         s = solve_frictionless_or_sliding(table, 0.0);
-        benchmark::DoNotOptimize(s.a_over_aH);
+        benchmark::DoNotOptimize(s.p_over_pH.data()); // (a double by reference: benchmark 1.7 + GCC 12 zeroed it)
       }
     const Reference &r          = reference();
     const double     n          = s.n_unknowns;
@@ -77,7 +78,32 @@ namespace
     for (auto _ : state)
       benchmark::DoNotOptimize(solve(p).a_over_aH);
   }
+  // The whole incremental runs of the history regimes (issue 3): b/a from 20 to 0.343
+  // (adhesive, frictional f = 0.2) and to 1 then Q/(fP) = 0.5 (mindlin), steps of 1 % in a.
+  template <Regime R>
+  void BM_history(benchmark::State &state)
+  {
+    Problem p;
+    p.regime                  = R;
+    p.elements_per_half_width = state.range(0);
+    p.size                    = {ContactSize::Kind::b_over_a, R == Regime::mindlin ? 1.0 : 0.343};
+    p.friction_coefficient    = 0.2;
+    p.tangential_load_ratio   = 0.5;
+    Solution s;
+    for (auto _ : state)
+      s = solve(p);
+    unsigned solves = 0;
+    for (const auto &r : s.steps)
+      solves += r.n_solves;
+    state.counters["n_increments"] = s.steps.size();
+    state.counters["n_linear_solves"] = solves;
+    state.counters["n_unknowns"] = s.n_unknowns;
+  }
 } // namespace
+
+BENCHMARK_TEMPLATE(BM_history, Regime::adhesive)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_history, Regime::frictional)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_history, Regime::mindlin)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_kernels)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_solve)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
