@@ -1,5 +1,5 @@
 # compare: solver-neutral profiles and outputs (no solver, no deal.II).
-add_library(stripcheck_compare STATIC output.cc)
+add_library(stripcheck_compare STATIC output.cc metrics.cc)
 target_include_directories(stripcheck_compare PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(stripcheck_compare PRIVATE -Wall -Wextra)
 

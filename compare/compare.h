@@ -89,3 +89,39 @@ namespace stripcheck::compare
   /// A number in JSON form (finite numbers only; check_finite first).
   std::string json_number(double v);
 } // namespace stripcheck::compare
+
+// ------------------------------------------------------------------ discrepancy metrics
+namespace stripcheck::compare
+{
+  /// Stick zones read off the node states: each maximal run of `stick` nodes is one zone;
+  /// a boundary sits half-way between the last stick node and the first node that is not
+  /// (at the node itself at the end of the profile). Boundaries, never node by node.
+  std::vector<std::pair<double, double>> stick_zones_from_states(const std::vector<double> &x,
+                                                                 const std::vector<std::string> &state);
+
+  /// Monotone piecewise-cubic (Fritsch-Carlson) interpolation of (x, y) at t; 0 outside
+  /// [x.front(), x.back()] (the contact tractions vanish outside the contact).
+  double interpolate(const std::vector<double> &x, const std::vector<double> &y, double t);
+
+  /// A contact traction at t (in the profile's own x/a): the smooth factor
+  /// y/sqrt(1 - (x/a)^2) interpolated as above, times sqrt(1 - t^2); 0 for |t| >= 1.
+  double interpolate_traction(const std::vector<double> &x, const std::vector<double> &y, double t);
+
+  struct TractionDiscrepancy
+  {
+    double l2 = 0, linf = 0;    // over the contact of the reference, normalised by p_H
+    double x_of_linf = 0;       // x/a_ref where |difference| is largest
+    double interpolation_error = 0; // a-posteriori estimate of the interpolation's own error
+  };
+
+  /// Discrepancy between traction columns of two profiles of the same load, on a common
+  /// grid of n points over both contacts, in x/a_ref (a_ref: the reference's half-width),
+  /// L2 as the RMS per unit reference width 2 a_ref,
+  /// both profiles evaluated at the same physical x (through x/a_H). The interpolation
+  /// error is estimated by interpolating from every other node and taking the change.
+  TractionDiscrepancy traction_discrepancy(const TractionProfile &reference, const TractionProfile &other,
+                                           bool shear, unsigned int n = 801);
+
+  /// Positions of a profile's nodes in units of the reference's contact half-width.
+  std::vector<double> x_over_reference_a(const TractionProfile &profile, const TractionProfile &reference);
+} // namespace stripcheck::compare

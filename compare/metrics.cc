@@ -1,0 +1,141 @@
+#include "compare/compare.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace stripcheck::compare
+{
+  std::vector<std::pair<double, double>> stick_zones_from_states(const std::vector<double> &x,
+                                                                 const std::vector<std::string> &state)
+  {
+    std::vector<std::pair<double, double>> zones;
+    const std::size_t n = x.size();
+    for (std::size_t i = 0; i < n;)
+      {
+        if (state[i] != "stick")
+          {
+            ++i;
+            continue;
+          }
+        std::size_t j = i;
+        while (j + 1 < n && state[j + 1] == "stick")
+          ++j;
+        const double x1 = i == 0 ? x[0] : 0.5 * (x[i - 1] + x[i]);
+        const double x2 = j + 1 == n ? x[n - 1] : 0.5 * (x[j] + x[j + 1]);
+        zones.emplace_back(x1, x2);
+        i = j + 1;
+      }
+    return zones;
+  }
+
+  double interpolate(const std::vector<double> &x, const std::vector<double> &y, double t)
+  {
+    const std::size_t n = x.size();
+    if (n == 0 || t < x.front() || t > x.back())
+      return 0.0;
+    if (n == 1)
+      return y[0];
+    std::size_t i = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), t) - x.begin());
+    i = std::min(std::max<std::size_t>(i, 1), n - 1) - 1;
+    const double h = x[i + 1] - x[i];
+    auto secant = [&](std::size_t k) { return (y[k + 1] - y[k]) / (x[k + 1] - x[k]); };
+    // Fritsch-Carlson slopes: harmonic mean of neighbouring secants, 0 at a local extremum.
+    auto slope = [&](std::size_t k) {
+      if (k == 0)
+        return secant(0);
+      if (k == n - 1)
+        return secant(n - 2);
+      const double s0 = secant(k - 1), s1 = secant(k);
+      if (s0 * s1 <= 0)
+        return 0.0;
+      const double w0 = 2 * (x[k + 1] - x[k]) + (x[k] - x[k - 1]), w1 = (x[k + 1] - x[k]) + 2 * (x[k] - x[k - 1]);
+      return (w0 + w1) / (w0 / s0 + w1 / s1);
+    };
+    const double u = (t - x[i]) / h, u2 = u * u, u3 = u2 * u;
+    return (2 * u3 - 3 * u2 + 1) * y[i] + (u3 - 2 * u2 + u) * h * slope(i) + (-2 * u3 + 3 * u2) * y[i + 1] +
+           (u3 - u2) * h * slope(i + 1);
+  }
+
+  double interpolate_traction(const std::vector<double> &x, const std::vector<double> &y, double t)
+  {
+    // Contact tractions vanish like sqrt(1 - (x/a)^2) at smooth edges: interpolate
+    // g = y / sqrt(1 - x^2), which is smooth, over the nodes strictly inside the contact,
+    // extend g to the edges linearly, and multiply back.
+    if (!(std::abs(t) < 1.0))
+      return 0.0;
+    std::vector<double> xi, g;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (std::abs(x[i]) < 1.0 - 1e-12)
+        {
+          xi.push_back(x[i]);
+          g.push_back(y[i] / std::sqrt(1.0 - x[i] * x[i]));
+        }
+    if (xi.size() < 2)
+      return 0.0;
+    const std::size_t n = xi.size();
+    const double g_left = g[0] + (g[0] - g[1]) * (-1.0 - xi[0]) / (xi[0] - xi[1]);
+    const double g_right = g[n - 1] + (g[n - 1] - g[n - 2]) * (1.0 - xi[n - 1]) / (xi[n - 1] - xi[n - 2]);
+    xi.insert(xi.begin(), -1.0);
+    g.insert(g.begin(), g_left);
+    xi.push_back(1.0);
+    g.push_back(g_right);
+    return interpolate(xi, g, t) * std::sqrt(1.0 - t * t);
+  }
+
+  std::vector<double> x_over_reference_a(const TractionProfile &p, const TractionProfile &ref)
+  {
+    // Same load, so the same a_H: x/a_ref = (x/a)(a/a_H)/(a_ref/a_H).
+    std::vector<double> x;
+    for (double v : p.x_over_a)
+      x.push_back(v * p.a_over_aH / ref.a_over_aH);
+    return x;
+  }
+
+  TractionDiscrepancy traction_discrepancy(const TractionProfile &ref, const TractionProfile &other, bool shear,
+                                           unsigned int n)
+  {
+    if (n < 3)
+      throw std::invalid_argument("traction_discrepancy: n = " + std::to_string(n) + ": must be >= 3");
+    // Each profile is interpolated in its own x/a (edge factor sqrt(1 - (x/a)^2)) and
+    // evaluated at the same physical point, t in x/a_ref -> t a_ref/a_other in x/a_other.
+    const std::vector<double> xr = ref.x_over_a, xo = other.x_over_a;
+    const double scale = ref.a_over_aH / other.a_over_aH;
+    const std::vector<double> &yr = shear ? ref.q_over_pH : ref.p_over_pH;
+    const std::vector<double> &yo = shear ? other.q_over_pH : other.p_over_pH;
+    // Every other node (keeping both ends) for the interpolation-error estimate.
+    auto thin = [](const std::vector<double> &v) {
+      std::vector<double> w;
+      for (std::size_t i = 0; i < v.size(); i += 2)
+        w.push_back(v[i]);
+      if ((v.size() - 1) % 2)
+        w.push_back(v.back());
+      return w;
+    };
+    const auto xr2 = thin(xr), yr2 = thin(yr), xo2 = thin(xo), yo2 = thin(yo);
+    TractionDiscrepancy d;
+    double sum = 0;
+    // Over the union of both contacts (the other may be wider), per unit length of the
+    // reference's contact (2 a_ref).
+    const double X = std::max(1.0, 1.0 / scale);
+    const double dx = 2.0 * X / (n - 1);
+    for (unsigned int k = 0; k < n; ++k)
+      {
+        const double t = -X + k * dx;
+        const double a = interpolate_traction(xr, yr, t), b = interpolate_traction(xo, yo, t * scale);
+        const double e = std::abs(a - b);
+        const double w = (k == 0 || k + 1 == n) ? 0.5 : 1.0;
+        sum += w * e * e * dx;
+        if (e > d.linf)
+          {
+            d.linf = e;
+            d.x_of_linf = t;
+          }
+        const double err =
+          std::abs(interpolate_traction(xr2, yr2, t) - a) + std::abs(interpolate_traction(xo2, yo2, t * scale) - b);
+        d.interpolation_error = std::max(d.interpolation_error, err);
+      }
+    d.l2 = std::sqrt(sum / 2.0); // RMS per unit reference contact width
+    return d;
+  }
+} // namespace stripcheck::compare
