@@ -1,6 +1,7 @@
 // stripcheck: the command-line front end. Exit codes: 0 success, 1 a comparison outside
 // its tolerance, 2 bad input (scene, option or value), 3 a solver did not converge.
 #include "bem/bem.h"
+#include "compare/app/compare_command.h"
 #include "compare/app/paper.h"
 #include "compare/app/run_bem.h"
 #include "compare/app/run_fem.h"
@@ -8,6 +9,7 @@
 #include "compare/compare.h"
 #include "fem/fem.h"
 
+#include <chrono>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -25,6 +27,12 @@ Usage:
       (the fully resolved scene) and DIR/tractions.png, only when the solve succeeds.
       DIR defaults to ./out/<scene name>/. --set overrides one scene entry, e.g.
       --set "load/b over a=0.343" or --set regime=sliding (repeatable).
+  stripcheck compare SCENE.prm [--out DIR] [--set "path/entry=value"]...
+      The scene through the BEM and the FEM at the same physical load (the BEM's load for
+      the scene's b/a, or the scene's load). Writes DIR/comparison.json, comparison.md,
+      overlay_p.png, overlay_q.png, both solvers' summaries and tractions, fem-fields.vtu
+      and parameters.prm. DIR defaults to ./out/<scene name>-compare/. Exit 0 when every
+      discrepancy is within its tolerance (subsection compare), 1 when one is not.
   stripcheck paper [--figure N] [--out DIR]      (N = 3 .. 10)
       Regenerate figure N of the source paper (data CSV and PNG plot) with the paper's S
       and parameters; without --figure, every figure this build has, with an index page.
@@ -37,7 +45,7 @@ Usage:
   stripcheck --help
       This text.
 
-Exit codes: 0 success; 2 bad input (the message names the entry, its value and the rule);
+Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the message names the entry, its value and the rule);
 3 a solver did not converge (iterations and residual are reported).
 )";
 
@@ -156,6 +164,41 @@ Exit codes: 0 success; 2 bad input (the message names the entry, its value and t
     return 0;
   }
 
+  int compare_command(const Args &args)
+  {
+    if (args.scene.empty())
+      throw app::InputError("compare: needs a scene file (stripcheck compare SCENE.prm)");
+    const app::Scene scene = app::read_scene(args.scene, args.overrides);
+    app::Comparison  c     = app::compare_scene(scene);
+    compare::check_finite(c.bem);
+    compare::check_finite(c.fem);
+    const app::ComparisonReport r = app::report(scene, c);
+
+    const auto        t0  = std::chrono::steady_clock::now();
+    const std::string out = args.out.empty() ? "out/" + scene.name + "-compare" : args.out;
+    compare::OutputFolder folder(out);
+    folder.write("comparison.json", r.json);
+    folder.write("comparison.md", r.markdown);
+    folder.write("parameters.prm", scene.resolved_prm);
+    folder.write("bem-summary.json", compare::summary_json(c.bem));
+    folder.write("fem-summary.json", compare::summary_json(c.fem));
+    folder.write("bem-tractions.csv", compare::tractions_csv(c.bem));
+    folder.write("fem-tractions.csv", compare::tractions_csv(c.fem));
+    c.fem_model->output_results(folder.path().string(), "fem-fields");
+    const bool plotted = compare::run_gnuplot(folder, "overlay_p.gp", r.plot_p) &&
+                         compare::run_gnuplot(folder, "overlay_q.gp", r.plot_q);
+    folder.commit();
+    const double t_out = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    std::cout << "stripcheck compare " << args.scene << " (" << scene.regime << "): "
+              << (r.all_pass ? "PASS" : "FAIL") << "\n"
+              << "  a/a_H      BEM " << c.bem.a_over_aH << "  FEM " << c.fem.a_over_aH << "\n"
+              << "  p_max/p_H  BEM " << c.bem.pmax_over_pH() << "  FEM " << c.fem.pmax_over_pH() << "\n"
+              << "  time: BEM " << c.bem_seconds << " s, FEM " << c.fem_seconds << " s, output " << t_out << " s\n"
+              << "  report in " << out << "/comparison.md" << (plotted ? "" : " (gnuplot failed: no PNG)") << "\n";
+    return r.all_pass ? 0 : 1;
+  }
+
   int paper(const Args &args)
   {
     if (!args.scene.empty())
@@ -199,6 +242,8 @@ int main(int argc, char **argv)
         return solve(args);
       if (args.command == "paper")
         return paper(args);
+      if (args.command == "compare")
+        return compare_command(args);
       if (args.command == "mesh")
         return mesh(args);
       if (args.command == "defaults")
@@ -206,7 +251,7 @@ int main(int argc, char **argv)
           std::cout << app::default_scene_text();
           return 0;
         }
-      throw app::InputError("command '" + args.command + "': unknown (solve | mesh | paper | defaults | --help)");
+      throw app::InputError("command '" + args.command + "': unknown (solve | compare | mesh | paper | defaults | --help)");
     }
   catch (const app::InputError &e)
     {

@@ -89,6 +89,22 @@ namespace stripcheck::app
                         "direct: Trilinos Amesos KLU sparse LU. amg cg: conjugate gradients with "
                         "Trilinos ML algebraic multigrid (for large meshes).");
       prm.leave_subsection();
+      prm.enter_subsection("compare");
+      prm.declare_entry("a over aH tolerance", "0.01", Double(),
+                        "compare: largest accepted relative difference in a/a_H between the solvers, > 0.");
+      prm.declare_entry("peak pressure tolerance", "0.01", Double(),
+                        "compare: largest accepted relative difference in p_max/p_H, > 0.");
+      prm.declare_entry("eccentricity tolerance", "0.01", Double(),
+                        "compare: largest accepted difference in e/a, > 0.");
+      prm.declare_entry("pressure L2 tolerance", "0.01", Double(),
+                        "compare: largest accepted RMS difference of p/p_H over the contact, > 0.");
+      prm.declare_entry("pressure Linf tolerance", "0.05", Double(),
+                        "compare: largest accepted max difference of p/p_H (largest at the edges), > 0.");
+      prm.declare_entry("shear L2 tolerance", "0.01", Double(),
+                        "compare: largest accepted RMS difference of q/p_H over the contact, > 0.");
+      prm.declare_entry("stick boundary tolerance", "0.05", Double(),
+                        "compare: largest accepted difference of each stick-zone boundary, in x/a, > 0.");
+      prm.leave_subsection();
     }
 
     // deal.II exception texts carry file/line/function boilerplate; keep the part a user
@@ -222,6 +238,15 @@ namespace stripcheck::app
     const long fem_max_iterations         = prm.get_integer("max iterations");
     s.fem_linear_solver                   = prm.get("linear solver");
     prm.leave_subsection();
+    prm.enter_subsection("compare");
+    s.tolerance_a_over_aH         = prm.get_double("a over aH tolerance");
+    s.tolerance_peak_pressure     = prm.get_double("peak pressure tolerance");
+    s.tolerance_eccentricity      = prm.get_double("eccentricity tolerance");
+    s.tolerance_pressure_l2       = prm.get_double("pressure L2 tolerance");
+    s.tolerance_pressure_linf     = prm.get_double("pressure Linf tolerance");
+    s.tolerance_shear_l2          = prm.get_double("shear L2 tolerance");
+    s.tolerance_stick_boundary    = prm.get_double("stick boundary tolerance");
+    prm.leave_subsection();
 
     auto finite = [](double v) { return std::isfinite(v); };
     require(finite(s.poisson_ratio) && s.poisson_ratio >= 0.0 && s.poisson_ratio < 0.5,
@@ -281,6 +306,14 @@ namespace stripcheck::app
     require(fem_max_iterations >= 1 && fem_max_iterations <= 10000, "fem/max iterations",
             std::to_string(fem_max_iterations), "must satisfy 1 <= n <= 10000");
     s.fem_max_iterations = static_cast<unsigned int>(fem_max_iterations);
+    for (const auto &[entry, v] : {std::pair<const char *, double>{"compare/a over aH tolerance", s.tolerance_a_over_aH},
+                                   {"compare/peak pressure tolerance", s.tolerance_peak_pressure},
+                                   {"compare/eccentricity tolerance", s.tolerance_eccentricity},
+                                   {"compare/pressure L2 tolerance", s.tolerance_pressure_l2},
+                                   {"compare/pressure Linf tolerance", s.tolerance_pressure_linf},
+                                   {"compare/shear L2 tolerance", s.tolerance_shear_l2},
+                                   {"compare/stick boundary tolerance", s.tolerance_stick_boundary}})
+      require(finite(v) && v > 0.0, entry, fmt(v), "must be > 0");
 
     std::ostringstream out;
     prm.print_parameters(out, ParameterHandler::PRM);

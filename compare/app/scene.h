@@ -50,6 +50,16 @@ namespace stripcheck::app
     unsigned int fem_max_iterations = 50;              // contact active-set iterations
     std::string fem_linear_solver = "direct";          // direct | amg cg
 
+    // subsection compare: tolerances of `stripcheck compare` (relative for a/a_H and
+    // p_max/p_H, absolute otherwise; tractions in p_H, positions in x/a)
+    double tolerance_a_over_aH = 0.01;
+    double tolerance_peak_pressure = 0.01;
+    double tolerance_eccentricity = 0.01;
+    double tolerance_pressure_l2 = 0.01;
+    double tolerance_pressure_linf = 0.05;
+    double tolerance_shear_l2 = 0.01;
+    double tolerance_stick_boundary = 0.05;
+
     std::string resolved_prm; // the fully resolved parameters, as a .prm file
   };
 

@@ -137,7 +137,8 @@ TEST(Cli, SolveWritesTheOutputContract)
 {
   const fs::path out = scratch("default-out");
   fs::remove_all(out);
-  const RunResult r = run("solve " + default_scene + " --out " + out.string() + " --set regime=sliding");
+  const RunResult r = run("solve " + default_scene + " --out " + out.string() +
+                          " --set regime=sliding --set \"bem/elements per half-width=20\"");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char *f : {"summary.json", "tractions.csv", "parameters.prm", "tractions.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
