@@ -10,7 +10,7 @@ add_library(stripcheck_scene STATIC app/scene.cc)
 target_include_directories(stripcheck_scene PUBLIC ${PROJECT_SOURCE_DIR})
 deal_ii_setup_target(stripcheck_scene)
 
-add_library(stripcheck_app STATIC app/run_bem.cc app/run_fem.cc app/paper.cc app/paper_history.cc app/compare_command.cc)
+add_library(stripcheck_app STATIC app/run_bem.cc app/run_fem.cc app/paper.cc app/paper_history.cc app/compare_command.cc app/converge_command.cc)
 target_include_directories(stripcheck_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stripcheck_app PUBLIC stripcheck_bem stripcheck_fem stripcheck_compare stripcheck_scene)
 target_compile_options(stripcheck_app PRIVATE -Wall -Wextra)

@@ -2,6 +2,7 @@
 // its tolerance, 2 bad input (scene, option or value), 3 a solver did not converge.
 #include "bem/bem.h"
 #include "compare/app/compare_command.h"
+#include "compare/app/converge_command.h"
 #include "compare/app/paper.h"
 #include "compare/app/run_bem.h"
 #include "compare/app/run_fem.h"
@@ -33,6 +34,15 @@ Usage:
       overlay_p.png, overlay_q.png, both solvers' summaries and tractions, fem-fields.vtu
       and parameters.prm. DIR defaults to ./out/<scene name>-compare/. Exit 0 when every
       discrepancy is within its tolerance (subsection compare), 1 when one is not.
+  stripcheck converge SCENE.prm --solver bem|fem|both [--study resolution|increments|domain|penalty]
+                     [--out DIR] [--set "path/entry=value"]...
+      The speed/accuracy trade: every run timed, its error against a stated reference
+      (resolution: the Richardson extrapolation of the two finest BEM runs), observed
+      orders; resolution = BEM S = 5 .. 640 (.. 80 for history regimes) and FEM 2 .. 32
+      elements per a_H; increments = BEM b/a step 0.04 .. 0.0025; domain = FEM domain
+      factors x 0.5 .. 4; penalty = FEM penalty factor 1e1 .. 1e6 against augmented
+      Lagrangian. Writes DIR/converge.csv, converge.md, converge.png, parameters.prm;
+      DIR defaults to ./out/<scene name>-converge/.
   stripcheck paper [--figure N] [--out DIR]      (N = 3 .. 10)
       Regenerate figure N of the source paper (data CSV and PNG plot) with the paper's S
       and parameters; without --figure, every figure this build has, with an index page.
@@ -51,7 +61,8 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
 
   struct Args
   {
-    std::string              command, scene, solver = "bem", out;
+    std::string              command, scene, solver = "bem", out, study = "resolution";
+    bool                     solver_given = false;
     int                      figure = 0;
     std::vector<std::string> overrides;
   };
@@ -71,7 +82,12 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
       {
         const std::string s = argv[i];
         if (s == "--solver")
-          a.solver = value(i, s);
+          {
+            a.solver       = value(i, s);
+            a.solver_given = true;
+          }
+        else if (s == "--study")
+          a.study = value(i, s);
         else if (s == "--out")
           a.out = value(i, s);
         else if (s == "--set")
@@ -199,6 +215,28 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
     return r.all_pass ? 0 : 1;
   }
 
+  int converge_command(const Args &args)
+  {
+    if (args.scene.empty())
+      throw app::InputError("converge: needs a scene file (stripcheck converge SCENE.prm --solver bem|fem|both)");
+    if (!args.solver_given)
+      throw app::InputError("converge: needs --solver bem|fem|both");
+    const app::Scene scene = app::read_scene(args.scene, args.overrides);
+    const app::ConvergenceStudy cs = app::converge(args.scene, args.overrides, args.solver, args.study);
+    const std::string out = args.out.empty() ? "out/" + scene.name + "-converge" : args.out;
+    compare::OutputFolder folder(out);
+    folder.write("converge.csv", cs.csv);
+    folder.write("converge.md", cs.markdown);
+    folder.write("parameters.prm", scene.resolved_prm);
+    const bool plotted = compare::run_gnuplot(folder, "converge.gp", cs.plot);
+    folder.commit();
+    std::cout << "stripcheck converge " << args.scene << " (" << args.solver << ", " << args.study << ")\n";
+    for (const auto &line : cs.summary)
+      std::cout << "  " << line << "\n";
+    std::cout << "  table in " << out << "/converge.md" << (plotted ? "" : " (gnuplot failed: no PNG)") << "\n";
+    return 0;
+  }
+
   int paper(const Args &args)
   {
     if (!args.scene.empty())
@@ -244,6 +282,8 @@ int main(int argc, char **argv)
         return paper(args);
       if (args.command == "compare")
         return compare_command(args);
+      if (args.command == "converge")
+        return converge_command(args);
       if (args.command == "mesh")
         return mesh(args);
       if (args.command == "defaults")
@@ -251,7 +291,7 @@ int main(int argc, char **argv)
           std::cout << app::default_scene_text();
           return 0;
         }
-      throw app::InputError("command '" + args.command + "': unknown (solve | compare | mesh | paper | defaults | --help)");
+      throw app::InputError("command '" + args.command + "': unknown (solve | compare | converge | mesh | paper | defaults | --help)");
     }
   catch (const app::InputError &e)
     {
