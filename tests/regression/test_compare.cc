@@ -1,0 +1,88 @@
+// `stripcheck compare` on the example scenes: passes with the default tolerances where
+// both solvers are converged, reports a deliberately mis-set scene as failing, and says
+// plainly when the FEM cannot solve a scene's regime.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+  std::string slurp(const fs::path &p)
+  {
+    std::ifstream f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+  }
+
+  struct Outcome
+  {
+    int code;
+    fs::path out;
+    std::string err;
+  };
+
+  Outcome compare(const std::string &scene, const std::string &extra = "")
+  {
+    const fs::path base = fs::temp_directory_path() / ("stripcheck-compare-" + std::to_string(::getpid()));
+    fs::create_directories(base);
+    const fs::path out = base / (scene + (extra.empty() ? "" : "-misset"));
+    const fs::path err = base / (scene + ".err");
+    const std::string cmd = std::string(STRIPCHECK_EXE) + " compare " + STRIPCHECK_SOURCE_DIR + "/compare/scenes/" + scene +
+                            ".prm --out " + out.string() + " " + extra + " > /dev/null 2> " + err.string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, slurp(err)};
+  }
+} // namespace
+
+TEST(Compare, PaperScenesPassWithDefaultTolerances)
+{
+  for (const char *scene : {"default", "frictionless-b05", "frictionless-b3"})
+    {
+      const Outcome o = compare(scene);
+      EXPECT_EQ(o.code, 0) << scene << "\n" << o.err;
+      const std::string json = slurp(o.out / "comparison.json");
+      EXPECT_NE(json.find("\"verdict\": \"pass\""), std::string::npos) << scene;
+      EXPECT_EQ(json.find("nan"), std::string::npos) << scene;
+      for (const char *f : {"comparison.md", "overlay_p.png", "overlay_q.png", "bem-tractions.csv", "fem-tractions.csv",
+                            "parameters.prm"})
+        EXPECT_TRUE(fs::exists(o.out / f)) << scene << ": " << f;
+    }
+}
+
+TEST(Compare, TooCoarseBemIsReportedAsFailing)
+{
+  // S = 5: a/a_H carries a +2.7 % O(1/S) bias, beyond the 1 % tolerance.
+  const Outcome o = compare("default", "--set \"bem/elements per half-width=5\"");
+  EXPECT_EQ(o.code, 1) << o.err;
+  const std::string md = slurp(o.out / "comparison.md");
+  EXPECT_NE(md.find("**Verdict: FAIL**"), std::string::npos);
+  EXPECT_NE(md.find("| a/a_H |"), std::string::npos);
+  const auto row = md.substr(md.find("| a/a_H |"), 120);
+  EXPECT_NE(row.find("**FAIL**"), std::string::npos) << row;
+}
+
+TEST(Compare, TooCoarseFemIsReportedAsFailing)
+{
+  // Two elements per Hertz half-width: the pressure profile is off by more than 0.01 p_H RMS.
+  const Outcome o = compare("default", "--set \"fem/elements per hertz half-width=2\"");
+  EXPECT_EQ(o.code, 1) << o.err;
+  EXPECT_NE(slurp(o.out / "comparison.json").find("\"verdict\": \"fail\""), std::string::npos);
+}
+
+TEST(Compare, RegimeTheFemCannotSolveIsSaidPlainly)
+{
+  const Outcome o = compare("mindlin-b1-q05");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("mindlin"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("frictionless"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(o.out));
+}
