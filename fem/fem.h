@@ -19,6 +19,11 @@
 //     reference configuration: gap g = g0 + u_y(roller) - u_y(strip) >= 0 at each matched pair.
 //
 // Signs: p > 0 is compression; the origin is the contact centre; y is up (into the roller).
+//
+// Prepared for friction and load history (next issue): each contact pair already carries its
+// tangential dofs (strip_x, roller_x); a stick pair becomes a second condensed constraint
+// u_x(roller) - u_x(strip) = frozen slip (as the normal one), a slip pair a tangential force
+// f*lambda*sign on both nodes; the half model is only for symmetric scenes (Q = 0).
 #pragma once
 
 #include <stdexcept>
@@ -83,13 +88,30 @@ namespace stripcheck::fem
     double        tolerance      = 1e-10; // max penetration / a_H allowed at convergence
     unsigned int  max_iterations = 50;    // active-set iterations
     LinearSolver  linear_solver  = LinearSolver::direct;
+    /// Correct the contact half-width for the discrete edge offset (see Result); false
+    /// reports the uncorrected bracket estimate (used to calibrate the offset table).
+    bool edge_correction = true;
+    /// Pressure recovery: false (default) p = M_AA^{-1} lambda_A with M_AA the consistent
+    /// mass matrix of the active part of the contact surface (exact for uniform and, k >= 2,
+    /// quadratic pressures), except at the last active pair (its element holds the edge)
+    /// where p = lambda / w; true: p_i = lambda_i / w_i everywhere (w_i = int phi_i ds, the
+    /// tributary weight; exact for a uniform pressure only).
+    bool lumped_pressure = false;
+    /// flamant: the scene (parabolic gap, half-plane traction on the roller's far sides).
+    /// uniform_pressure: the patch test — a flat roller block (no gap) as wide as the strip,
+    /// free sides, uniform pressure P/(2 L) on its top; the exact contact pressure is uniform.
+    enum class Loading
+    {
+      flamant,
+      uniform_pressure
+    } loading = Loading::flamant;
   };
 
   /// One matched pair of contact-surface nodes (strip top / roller bottom), x >= 0.
   struct ContactNode
   {
     double x;        // position
-    double pressure; // p = lambda / w (nodal force over its tributary weight), >= 0
+    double pressure; // recovered nodal pressure (see Problem::lumped_pressure)
     double gap;      // g = g0 + u_y(roller) - u_y(strip) (negative: penetration)
     bool   active;   // in the converged active set
   };
@@ -104,7 +126,14 @@ namespace stripcheck::fem
     /// P_k (smooth edge at x_k) and the first open node closes at P_{k+1} (smooth edge at
     /// x_{k+1}); a^2 is interpolated linearly in P between (P_k, x_k^2) and (P_{k+1}, x_{k+1}^2)
     /// (a^2 proportional to P is exact for Hertz).
+    /// Node collocation places the discrete smooth edge a fixed fraction of an element
+    /// inside the true one (an O(h) offset that depends only on where the edge falls within
+    /// its element, by the local sqrt asymptotics of every smooth edge): the reported a is the
+    /// bracket estimate minus beta_k(xi) h, with beta_k tabulated per element order k from
+    /// Hertz runs (tests/fem recomputes the table and checks it).
     double contact_half_width;
+    double contact_half_width_uncorrected; // the bracket estimate
+    double edge_offset;                    // beta_k(xi) h subtracted
     double pmax;                // max nodal pressure (at x = 0)
     std::vector<ContactNode> nodes; // every strip-top node, by x
 

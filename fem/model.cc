@@ -37,6 +37,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -57,7 +58,8 @@ namespace stripcheck::fem
   namespace
   {
     // Trilinos needs MPI. A program that did not initialise it (the serial front end, the
-    // tests) gets it here, finalised at exit after deal.II's vector pools are released.
+    // tests) gets it here, finalised at exit (deal.II's vector pools, created later, are
+    // destroyed before).
     struct MpiSession
     {
       bool mine = false;
@@ -79,7 +81,6 @@ namespace stripcheck::fem
         MPI_Finalized(&done);
         if (mine && !done)
           {
-            GrowingVectorMemory<TrilinosWrappers::MPI::Vector>::release_unused_memory();
             MPI_Finalize();
           }
       }
@@ -87,6 +88,52 @@ namespace stripcheck::fem
     void ensure_mpi()
     {
       static MpiSession session;
+    }
+
+    // beta_k(xi): offset of the discrete smooth edge, in element sizes h, against the
+    // position xi = frac(a/h) of the edge within its element (32 samples, periodic).
+    double nu_shift(double nu, int i, double t);
+    double edge_offset(unsigned int order, double a_over_h, double N, double nu)
+    {
+      // Calibrated at b/a_H = 1000 (Hertz, a/a_H = 1 - 1.3e-7) with N = 24 (k = 1),
+      // 16 (k = 2), 12 (k = 3), 8 (k = 4) and 32 edge positions per element; test
+      // FemEdge.OffsetTableReproducesHeavy recomputes samples of it.
+      static const double table[5][32] = {
+        {0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593},
+        {0.06019, 0.06458, 0.06971, 0.07486, 0.07999, 0.08511, 0.09023, 0.09533, 0.10043, 0.10552, 0.11060, 0.11567, 0.12074, 0.12579, 0.13084, 0.13589, 0.13837, 0.13574, 0.13056, 0.12540, 0.12026, 0.11512, 0.11000, 0.10488, 0.09978, 0.09469, 0.08961, 0.08454, 0.07949, 0.07444, 0.06941, 0.06439},
+        // k = 2 again, calibrated at N = 32 (for the O(h^2) part of the offset)
+        {0.05993, 0.06422, 0.06930, 0.07442, 0.07954, 0.08464, 0.08975, 0.09485, 0.09994, 0.10503, 0.11012, 0.11520, 0.12028, 0.12536, 0.13043, 0.13550, 0.13801, 0.13542, 0.13029, 0.12516, 0.12004, 0.11492, 0.10982, 0.10471, 0.09961, 0.09452, 0.08944, 0.08436, 0.07928, 0.07421, 0.06915, 0.06409},
+        {0.02807, 0.03251, 0.03817, 0.04389, 0.04959, 0.05528, 0.06096, 0.06662, 0.07228, 0.07625, 0.07817, 0.07913, 0.08010, 0.08106, 0.08202, 0.08298, 0.08394, 0.08490, 0.08585, 0.08680, 0.08775, 0.08870, 0.08965, 0.08999, 0.08455, 0.07724, 0.06995, 0.06269, 0.05544, 0.04822, 0.04102, 0.03385},
+        {0.01863, 0.02120, 0.02708, 0.03295, 0.03879, 0.04462, 0.04878, 0.05110, 0.05341, 0.05571, 0.05801, 0.06029, 0.06258, 0.06485, 0.06712, 0.06938, 0.07092, 0.07041, 0.06919, 0.06797, 0.06677, 0.06556, 0.06437, 0.06318, 0.06199, 0.06081, 0.05941, 0.05487, 0.04688, 0.03892, 0.03101, 0.02313}};
+      const double xi = (a_over_h - std::floor(a_over_h)) * 32.0;
+      const int    i  = static_cast<int>(std::floor(xi)) % 32;
+      const double t  = xi - std::floor(xi);
+      auto row = [&](const double *b) { return (1 - t) * b[i] + t * b[(i + 1) % 32]; };
+      if (order != 2)
+        return row(table[order == 1 ? 0 : order]);
+      // k = 2: beta(N) = beta_inf + (beta_16 - beta_inf) 16/N, beta_inf = 2 beta_32 - beta_16,
+      // and the nu-dependence of beta_16 (calibrated at nu = 0, 0.2, 0.3, 0.4, 0.45, 0.49).
+      const double b16 = row(table[1]), b32 = row(table[2]), binf = 2 * b32 - b16;
+      return binf + (b16 - binf) * 16.0 / N + nu_shift(nu, i, t);
+    }
+
+    // beta_16(xi, nu) - beta_16(xi, 0.3) for k = 2, linear in nu between the samples.
+    double nu_shift(double nu, int i, double t)
+    {
+      static const double nus[6] = {0.0, 0.2, 0.3, 0.4, 0.45, 0.49};
+      static const double b16[6][32] = {
+        {0.05554, 0.05881, 0.06410, 0.06933, 0.07456, 0.07978, 0.08498, 0.09019, 0.09538, 0.10056, 0.10574, 0.11091, 0.11607, 0.12122, 0.12637, 0.13151, 0.13431, 0.13136, 0.12609, 0.12083, 0.11558, 0.11035, 0.10513, 0.09992, 0.09472, 0.08954, 0.08436, 0.07920, 0.07405, 0.06891, 0.06378, 0.05866},
+        {0.05955, 0.06380, 0.06901, 0.07423, 0.07943, 0.08462, 0.08980, 0.09498, 0.10015, 0.10530, 0.11045, 0.11560, 0.12073, 0.12586, 0.13098, 0.13609, 0.13860, 0.13594, 0.13069, 0.12546, 0.12024, 0.11504, 0.10984, 0.10466, 0.09949, 0.09433, 0.08918, 0.08405, 0.07892, 0.07381, 0.06871, 0.06361},
+        {0.06019, 0.06458, 0.06971, 0.07486, 0.07999, 0.08511, 0.09023, 0.09533, 0.10043, 0.10552, 0.11060, 0.11567, 0.12074, 0.12579, 0.13084, 0.13589, 0.13837, 0.13574, 0.13056, 0.12540, 0.12026, 0.11512, 0.11000, 0.10488, 0.09978, 0.09469, 0.08961, 0.08454, 0.07949, 0.07444, 0.06941, 0.06439},
+        {0.05703, 0.06038, 0.06533, 0.07023, 0.07512, 0.08000, 0.08487, 0.08974, 0.09459, 0.09944, 0.10428, 0.10912, 0.11395, 0.11877, 0.12358, 0.12838, 0.13143, 0.12824, 0.12331, 0.11839, 0.11349, 0.10859, 0.10371, 0.09884, 0.09398, 0.08912, 0.08429, 0.07946, 0.07464, 0.06983, 0.06503, 0.06024},
+        {0.04797, 0.05025, 0.05477, 0.05926, 0.06374, 0.06822, 0.07268, 0.07714, 0.08159, 0.08604, 0.09048, 0.09491, 0.09933, 0.10375, 0.10816, 0.11256, 0.11513, 0.11243, 0.10792, 0.10341, 0.09891, 0.09443, 0.08995, 0.08549, 0.08103, 0.07658, 0.07215, 0.06772, 0.06330, 0.05890, 0.05450, 0.05011},
+        {0.00310, 0.00579, 0.00901, 0.01223, 0.01544, 0.01864, 0.02184, 0.02504, 0.02823, 0.03141, 0.03459, 0.03776, 0.04092, 0.04409, 0.04724, 0.05039, 0.05218, 0.05030, 0.04708, 0.04385, 0.04064, 0.03743, 0.03423, 0.03103, 0.02785, 0.02466, 0.02149, 0.01831, 0.01515, 0.01200, 0.00885, 0.00571}};;
+      int j = 0;
+      while (j < 4 && nu > nus[j + 1])
+        ++j;
+      const double s = std::min(1.0, std::max(0.0, (nu - nus[j]) / (nus[j + 1] - nus[j])));
+      auto row = [&](int r) { return (1 - t) * b16[r][i] + t * b16[r][(i + 1) % 32]; };
+      return (1 - s) * row(j) + s * row(j + 1) - row(2);
     }
 
     std::string fmt(double v)
@@ -174,7 +221,12 @@ namespace stripcheck::fem
                          TrilinosWrappers::SparseMatrix &matrix, Vector<double> &rhs) const;
     void assemble_contact(double load_scale);
     void solve();
+    void solve_again(const Vector<double> &rhs, Vector<double> &u); // same matrix, new rhs
     void contact_state(std::vector<double> &lambda, std::vector<double> &gap) const;
+    double initial_gap(double x) const
+    {
+      return prm.loading == Problem::Loading::flamant ? x * x / (2 * prm.roller_radius) : 0.0;
+    }
     void run();
     void output_results(const std::string &dir, const std::string &stem) const;
 
@@ -191,8 +243,14 @@ namespace stripcheck::fem
     TrilinosWrappers::SparseMatrix stiffness, system_matrix; // unconstrained K; the system
     Vector<double>                 load, system_rhs, solution;  // far-boundary load f; rhs; u
     std::vector<Pair>              pairs;
+    std::vector<std::vector<double>> surface_mass; // band of int phi_i phi_j ds, pairs i, j
+    unsigned int                     band = 0;
+    std::vector<double> consistent_pressure(const std::vector<double> &lambda) const;
     std::vector<bool>              active;
     unsigned int                   linear_iterations = 0;
+    SolverControl                                   direct_control;
+    std::unique_ptr<TrilinosWrappers::SolverDirect> direct;   // factorisation of the last system
+    std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;   // preconditioner of the last system
     bool                           done = false;
   };
 
@@ -241,6 +299,8 @@ namespace stripcheck::fem
     s.strip_length_factor           = prm.strip_length_factor;
     s.roller_size_factor            = prm.roller_size_factor;
     s.grading_ratio                 = prm.grading_ratio;
+    if (prm.loading == Problem::Loading::uniform_pressure) // the block as wide as the strip
+      s.roller_size_factor = (1.25 * aH + s.strip_length_factor * s.strip_semi_thickness) / aH;
     mesh_info = meshes::build(s, tria);
     h         = mesh_info.element_size;
     eps       = prm.penalty_factor * prm.strip.youngs_modulus() / h;
@@ -311,22 +371,58 @@ namespace stripcheck::fem
         p.weight = w[p.strip_y];
         p.spring = eps * p.weight;
       }
+    // Consistent surface mass matrix of the pairs (banded: pairs are ordered by x).
+    std::map<types::global_dof_index, unsigned int> index;
+    for (unsigned int i = 0; i < pairs.size(); ++i)
+      index[pairs[i].strip_y] = i;
+    band = fe.degree;
+    surface_mass.assign(pairs.size(), std::vector<double>(2 * band + 1, 0.0));
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == meshes::strip_top)
+          {
+            fv.reinit(cell, f);
+            cell->get_dof_indices(dofs);
+            for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+              {
+                const auto ii = index.find(dofs[i]);
+                if (fe.system_to_component_index(i).first != 1 || ii == index.end())
+                  continue;
+                for (unsigned int j = 0; j < fe.n_dofs_per_cell(); ++j)
+                  {
+                    const auto jj = index.find(dofs[j]);
+                    if (fe.system_to_component_index(j).first != 1 || jj == index.end())
+                      continue;
+                    double m = 0;
+                    for (unsigned int q = 0; q < fq.size(); ++q)
+                      m += fv.shape_value(i, q) * fv.shape_value(j, q) * fv.JxW(q);
+                    const int d = static_cast<int>(jj->second) - static_cast<int>(ii->second);
+                    if (std::abs(d) <= static_cast<int>(band))
+                      surface_mass[ii->second][band + d] += m;
+                  }
+              }
+          }
 
-    // Sparsity: K plus everything that condensing any pair (or a penalty spring) couples.
-    AffineConstraints<double> all_pairs;
-    all_pairs.merge(fixed_constraints);
+    // Sparsity: K plus everything that condensing any subset of pairs (or a penalty spring)
+    // couples: each cell's dofs, with every roller dof of a pair joined by its strip partner.
+    std::map<types::global_dof_index, types::global_dof_index> partner;
     for (const auto &p : pairs)
-      {
-        all_pairs.add_line(p.roller_y);
-        all_pairs.add_entry(p.roller_y, p.strip_y, 1.0);
-      }
-    all_pairs.close();
+      partner[p.roller_y] = p.strip_y;
     dsp.reinit(n, n);
-    DoFTools::make_sparsity_pattern(dof_handler, dsp, all_pairs, true);
-    for (const auto &p : pairs)
+    std::vector<types::global_dof_index> cd(fe.n_dofs_per_cell());
+    for (const auto &cell : dof_handler.active_cell_iterators())
       {
-        dsp.add(p.roller_y, p.strip_y);
-        dsp.add(p.strip_y, p.roller_y);
+        cell->get_dof_indices(cd);
+        std::vector<types::global_dof_index> ext = cd;
+        for (auto d : cd)
+          {
+            const auto it = partner.find(d);
+            if (it != partner.end())
+              ext.push_back(it->second);
+          }
+        for (auto i : ext)
+          for (auto j : ext)
+            dsp.add(i, j);
       }
     stiffness.reinit(all_dofs, all_dofs, dsp, MPI_COMM_SELF);
     system_matrix.reinit(all_dofs, all_dofs, dsp, MPI_COMM_SELF);
@@ -379,7 +475,17 @@ namespace stripcheck::fem
         for (unsigned int i = 0; i < nd; ++i)
           for (unsigned int j = 0; j < i; ++j)
             cm(i, j) = cm(j, i);
-        if (P != 0.0)
+        if (P != 0.0 && prm.loading == Problem::Loading::uniform_pressure)
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == meshes::roller_top)
+              {
+                ffv.reinit(cell, f);
+                const double p = P / (2 * mesh_info.roller_size);
+                for (unsigned int k = 0; k < fq.size(); ++k)
+                  for (unsigned int i = 0; i < nd; ++i)
+                    cr(i) -= p * ffv[u].value(i, k)[1] * ffv.JxW(k);
+              }
+        if (P != 0.0 && prm.loading == Problem::Loading::flamant)
           for (const unsigned int f : cell->face_indices())
             if (cell->face(f)->at_boundary() && (cell->face(f)->boundary_id() == meshes::roller_side ||
                                                  cell->face(f)->boundary_id() == meshes::roller_top))
@@ -409,7 +515,6 @@ namespace stripcheck::fem
   // recovered afterwards); penalty — a spring k = eps w on each active pair.
   void StripRollerModel::Impl::assemble_contact(double load_scale)
   {
-    const double R = prm.roller_radius;
     if (prm.method == ContactMethod::augmented_lagrangian)
       {
         constraints.clear();
@@ -419,7 +524,7 @@ namespace stripcheck::fem
             {
               constraints.add_line(pairs[i].roller_y);
               constraints.add_entry(pairs[i].roller_y, pairs[i].strip_y, 1.0);
-              constraints.set_inhomogeneity(pairs[i].roller_y, -pairs[i].x * pairs[i].x / (2 * R));
+              constraints.set_inhomogeneity(pairs[i].roller_y, -initial_gap(pairs[i].x));
             }
         constraints.close();
         assemble_system(constraints, load_scale, system_matrix, system_rhs);
@@ -434,7 +539,7 @@ namespace stripcheck::fem
           if (active[i])
             {
               const auto  &p  = pairs[i];
-              const double k  = p.spring, g0 = p.x * p.x / (2 * R);
+              const double k  = p.spring, g0 = initial_gap(p.x);
               system_matrix.add(p.roller_y, p.roller_y, k);
               system_matrix.add(p.strip_y, p.strip_y, k);
               system_matrix.add(p.roller_y, p.strip_y, -k);
@@ -448,31 +553,42 @@ namespace stripcheck::fem
 
   void StripRollerModel::Impl::solve()
   {
-    TrilinosWrappers::MPI::Vector x(all_dofs, MPI_COMM_SELF), f(all_dofs, MPI_COMM_SELF);
-    for (unsigned int i = 0; i < system_rhs.size(); ++i)
-      f[i] = system_rhs[i];
-    f.compress(VectorOperation::insert);
     if (prm.linear_solver == LinearSolver::direct)
       {
-        SolverControl                  sc;
-        TrilinosWrappers::SolverDirect direct(sc, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
-        direct.solve(system_matrix, x, f);
+        direct = std::make_unique<TrilinosWrappers::SolverDirect>(
+          direct_control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
+        direct->initialize(system_matrix);
       }
     else
       {
-        TrilinosWrappers::PreconditionAMG                 amg;
+        amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
         TrilinosWrappers::PreconditionAMG::AdditionalData data;
         DoFTools::extract_constant_modes(dof_handler, ComponentMask(), data.constant_modes);
         data.elliptic              = true;
         data.higher_order_elements = fe.degree > 1;
         data.smoother_sweeps       = 2;
         data.aggregation_threshold = 0.02;
-        amg.initialize(system_matrix, data);
-        SolverControl sc(20000, 1e-13 * f.l2_norm());
+        amg->initialize(system_matrix, data);
+      }
+    solve_again(system_rhs, solution);
+    constraints.distribute(solution);
+  }
+
+  void StripRollerModel::Impl::solve_again(const Vector<double> &rhs, Vector<double> &u)
+  {
+    TrilinosWrappers::MPI::Vector x(all_dofs, MPI_COMM_SELF), f(all_dofs, MPI_COMM_SELF);
+    for (unsigned int i = 0; i < rhs.size(); ++i)
+      f[i] = rhs[i];
+    f.compress(VectorOperation::insert);
+    if (prm.linear_solver == LinearSolver::direct)
+      direct->solve(x, f);
+    else
+      {
+        SolverControl                           sc(20000, 1e-13 * f.l2_norm());
         SolverCG<TrilinosWrappers::MPI::Vector> cg(sc);
         try
           {
-            cg.solve(system_matrix, x, f, amg);
+            cg.solve(system_matrix, x, f, *amg);
           }
         catch (const SolverControl::NoConvergence &e)
           {
@@ -482,9 +598,41 @@ namespace stripcheck::fem
           }
         linear_iterations += sc.last_step();
       }
-    for (unsigned int i = 0; i < solution.size(); ++i)
-      solution[i] = x[i];
-    constraints.distribute(solution);
+    for (unsigned int i = 0; i < u.size(); ++i)
+      u[i] = x[i];
+  }
+
+  // p = M_AA^{-1} lambda_A: the trace-space pressure, supported on the active pairs, whose
+  // consistent nodal forces are the multipliers (exact for a uniform pressure, and for a
+  // quadratic one with k >= 2).
+  // Banded Cholesky-free Gaussian elimination (M is SPD, no pivoting needed).
+  std::vector<double> StripRollerModel::Impl::consistent_pressure(const std::vector<double> &lambda) const
+  {
+    const int n = static_cast<int>(pairs.size()), w = static_cast<int>(band);
+    std::vector<std::vector<double>> m = surface_mass;
+    std::vector<double>              x = lambda;
+    for (int i = 0; i < n; ++i) // restricted to the active set: p = 0 on open pairs
+      if (!active[i])
+        {
+          std::fill(m[i].begin(), m[i].end(), 0.0);
+          m[i][w] = 1.0;
+          x[i]    = 0.0;
+        }
+    for (int i = 0; i < n; ++i)
+      for (int r = i + 1; r <= std::min(n - 1, i + w); ++r)
+        {
+          const double f = m[r][w + i - r] / m[i][w];
+          for (int c = i; c <= std::min(n - 1, i + w); ++c)
+            m[r][w + c - r] -= f * m[i][w + c - i];
+          x[r] -= f * x[i];
+        }
+    for (int i = n - 1; i >= 0; --i)
+      {
+        for (int c = i + 1; c <= std::min(n - 1, i + w); ++c)
+          x[i] -= m[i][w + c - i] * x[c];
+        x[i] /= m[i][w];
+      }
+    return x;
   }
 
   // Contact force lambda_i (on the roller, +y; the reaction K u - f of the unconstrained
@@ -499,7 +647,7 @@ namespace stripcheck::fem
     for (std::size_t i = 0; i < pairs.size(); ++i)
       {
         const auto &p = pairs[i];
-        gap[i] = p.x * p.x / (2 * prm.roller_radius) + solution(p.roller_y) - solution(p.strip_y);
+        gap[i] = initial_gap(p.x) + solution(p.roller_y) - solution(p.strip_y);
         lambda[i] = 0.5 * (r(p.roller_y) - r(p.strip_y));
       }
   }
@@ -576,9 +724,18 @@ namespace stripcheck::fem
     result.nodes.clear();
     double force = 0, pmax = 0;
     std::size_t last = 0;
+    std::vector<double> lambda_active(pairs.size(), 0.0);
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      lambda_active[i] = active[i] ? lambda[i] : 0.0;
+    std::vector<double> pc = consistent_pressure(lambda_active);
+    // The element of the last active pair contains the edge, where p ~ sqrt(a - x) is not in
+    // the trace space and the projection undershoots: that pair gets lambda / w (>= 0).
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      if (active[i] && (i + 1 == pairs.size() || !active[i + 1]))
+        pc[i] = lambda_active[i] / pairs[i].weight;
     for (std::size_t i = 0; i < pairs.size(); ++i)
       {
-        const double p = active[i] ? lambda[i] / pairs[i].weight : 0.0;
+        const double p = prm.lumped_pressure ? lambda_active[i] / pairs[i].weight : pc[i];
         result.nodes.push_back({pairs[i].x, p, gap[i], static_cast<bool>(active[i])});
         force += active[i] ? lambda[i] : 0.0;
         pmax = std::max(pmax, p);
@@ -588,30 +745,50 @@ namespace stripcheck::fem
     result.contact_force = 2 * force;
     result.pmax          = pmax;
 
-    // Contact edge: the solution is affine in P for the frozen active set; one more solve
-    // at P = 0 gives the slope.
+    // Contact edge: for the frozen active set the solution is affine in the load; its
+    // response u_P to the load alone (same matrix, homogeneous constraints) gives the loads
+    // P(1 + s) at which the last active force vanishes and the first open pair closes.
     double a = pairs[last].x;
     if (last + 1 < pairs.size())
       {
-        const Vector<double> u_star = solution;
-        assemble_contact(0.0);
-        solve();
-        std::vector<double> lambda0, gap0;
-        contact_state(lambda0, gap0);
-        if (prm.method == ContactMethod::penalty)
-          lambda0[last] = -pairs[last].spring * gap0[last];
-        solution = u_star;
-        const double lk = lambda[last], lk0 = lambda0[last];
-        const double gn = gap[last + 1], gn0 = gap0[last + 1];
-        const double P_lo = P * (-lk0) / (lk - lk0), P_hi = P * (-gn0) / (gn - gn0);
-        const double x0 = pairs[last].x, x1 = pairs[last + 1].x;
-        double       t  = (P - P_lo) / (P_hi - P_lo);
+        Vector<double> f = load, uP(solution.size());
+        if (prm.method == ContactMethod::augmented_lagrangian)
+          for (std::size_t i = 0; i < pairs.size(); ++i)
+            if (active[i])
+              {
+                f(pairs[i].strip_y) += f(pairs[i].roller_y);
+                f(pairs[i].roller_y) = 0;
+              }
+        for (unsigned int i = 0; i < f.size(); ++i)
+          if (fixed_constraints.is_constrained(i))
+            f(i) = 0;
+        solve_again(f, uP);
+        for (unsigned int i = 0; i < uP.size(); ++i)
+          if (fixed_constraints.is_constrained(i))
+            uP(i) = 0;
+        if (prm.method == ContactMethod::augmented_lagrangian)
+          for (std::size_t i = 0; i < pairs.size(); ++i)
+            if (active[i])
+              uP(pairs[i].roller_y) = uP(pairs[i].strip_y);
+        Vector<double> r(uP.size());
+        stiffness.vmult(r, uP);
+        r -= load;
+        const auto  &pk = pairs[last], &pn = pairs[last + 1];
+        const double gPk = uP(pk.roller_y) - uP(pk.strip_y), gPn = uP(pn.roller_y) - uP(pn.strip_y);
+        const double lPk = prm.method == ContactMethod::penalty ? -pk.spring * gPk
+                                                                : 0.5 * (r(pk.roller_y) - r(pk.strip_y));
+        const double s_lo = -lambda[last] / lPk, s_hi = -gap[last + 1] / gPn;
+        double       t    = -s_lo / (s_hi - s_lo);
         if (!std::isfinite(t))
           t = 0;
         t = std::min(1.0, std::max(0.0, t));
+        const double x0 = pk.x, x1 = pn.x;
         a = std::sqrt(x0 * x0 + t * (x1 * x1 - x0 * x0));
       }
-    result.contact_half_width = a;
+    result.contact_half_width_uncorrected = a;
+    result.edge_offset =
+      prm.edge_correction ? edge_offset(fe.degree, a / h, aH / h, prm.strip.poisson_ratio) * h : 0.0;
+    result.contact_half_width = a - result.edge_offset;
     result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     done = true;
   }
@@ -654,7 +831,7 @@ namespace stripcheck::fem
   }
 
   // ------------------------------------------------------------------ public wrapper
-  StripRollerModel::StripRollerModel(const Problem &p) : impl_(new Impl(p)) {}
+  StripRollerModel::StripRollerModel(const Problem &p) : impl_((ensure_mpi(), new Impl(p))) {}
   StripRollerModel::~StripRollerModel() { delete impl_; }
   const Result &StripRollerModel::run()
   {

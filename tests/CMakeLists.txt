@@ -10,6 +10,7 @@ function(stripcheck_test_program label)
   endif()
   add_executable(test_${label} ${sources})
   target_link_libraries(test_${label} PRIVATE stripcheck_app GTest::gtest GTest::gtest_main)
+  target_include_directories(test_${label} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_${label} PRIVATE
     STRIPCHECK_EXE="$<TARGET_FILE:stripcheck>"
     STRIPCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_bem bench_bem.cc)
 target_link_libraries(bench_bem PRIVATE stripcheck_bem benchmark::benchmark)
+add_executable(bench_fem bench_fem.cc)
+target_link_libraries(bench_fem PRIVATE stripcheck_bem stripcheck_fem benchmark::benchmark)

@@ -1,5 +1,7 @@
 // The command line as a user meets it: exit codes, error messages that name the entry,
 // its value and the rule, and no output folder after a failure.
+#include "stripcheck_cli.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -15,34 +17,7 @@ namespace fs = std::filesystem;
 
 namespace
 {
-  struct RunResult
-  {
-    int         exit_code;
-    std::string out, err;
-  };
-
-  std::string slurp(const fs::path &p)
-  {
-    std::ifstream f(p);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-  }
-
-  fs::path scratch(const std::string &name)
-  {
-    const fs::path d = fs::temp_directory_path() / ("stripcheck-cli-" + std::to_string(::getpid())) / name;
-    fs::create_directories(d.parent_path());
-    return d;
-  }
-
-  RunResult run(const std::string &args)
-  {
-    const fs::path o = scratch("stdout.txt"), e = scratch("stderr.txt");
-    const std::string cmd = std::string(STRIPCHECK_EXE) + " " + args + " >" + o.string() + " 2>" + e.string();
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
-  }
+  using namespace stripcheck::testing;
 
   const std::string default_scene = std::string(STRIPCHECK_SOURCE_DIR) + "/compare/scenes/default.prm";
 

@@ -1,6 +1,8 @@
 // `stripcheck compare` on the example scenes: passes with the default tolerances where
 // both solvers are converged, reports a deliberately mis-set scene as failing, and says
 // plainly when the FEM cannot solve a scene's regime.
+#include "stripcheck_cli.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -15,13 +17,7 @@ namespace fs = std::filesystem;
 
 namespace
 {
-  std::string slurp(const fs::path &p)
-  {
-    std::ifstream f(p);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-  }
+  using stripcheck::testing::slurp;
 
   struct Outcome
   {

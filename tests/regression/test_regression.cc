@@ -2,6 +2,8 @@
 // scene is solved through the command line and summary.json is compared with the gold
 // values (abs floor + relative tolerance, each with its reason in gold.txt). Stick zones
 // are compared as boundary positions. A new folder is picked up without code changes.
+#include "stripcheck_cli.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,13 +20,7 @@ namespace fs = std::filesystem;
 
 namespace
 {
-  std::string slurp(const fs::path &p)
-  {
-    std::ifstream f(p);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-  }
+  using stripcheck::testing::slurp;
 
   double json_number(const std::string &json, const std::string &key)
   {

@@ -1,0 +1,89 @@
+// FEM half of the speed/accuracy trade (a benchmark, not a test): refinement levels 1..6
+// (N = 2^level elements per Hertz half-width, quadratic elements by default), the DOFs,
+// cells, peak memory, contact iterations, time per solve, and the error in a/a_H and
+// p_max/p_H against the BEM at S = 640 and against its Richardson extrapolation
+// 2 X(640) - X(320) (the BEM's own error at S = 640 is ~1e-4 in a/a_H: below that level
+// compare with the extrapolation).
+//   build-fem/tests/benchmarks/bench_fem [--b_over_a=1] [--order=2] [--solver=direct|amg]
+#include "bem/bem.h"
+#include "fem/fem.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <sys/resource.h>
+
+using namespace stripcheck;
+
+namespace
+{
+  double       B_arg     = 1.0;
+  unsigned int order_arg = 2;
+  bool         amg_arg   = false;
+
+  struct Reference
+  {
+    double A640, p640, A_rich, p_rich;
+  };
+  const Reference &reference()
+  {
+    static const Reference r = [] {
+      const bem::Solution s640 = bem::solve_frictionless_or_sliding(bem::InfluenceTable(640, B_arg), 0.0);
+      const bem::Solution s320 = bem::solve_frictionless_or_sliding(bem::InfluenceTable(320, B_arg), 0.0);
+      return Reference{s640.a_over_aH, s640.pmax_over_pH(), 2 * s640.a_over_aH - s320.a_over_aH,
+                       2 * s640.pmax_over_pH() - s320.pmax_over_pH()};
+    }();
+    return r;
+  }
+
+  void BM_fem_solve(benchmark::State &state)
+  {
+    const Reference &ref = reference();
+    // The load of the reference b/a (b = 1, R = 1000, mu = 1, nu = 0.3).
+    const double aH = (1.0 / B_arg) / ref.A_rich;
+    fem::Problem p;
+    p.normal_load                   = M_PI * aH * aH / (4 * 0.7 * 1000);
+    p.element_order                 = order_arg;
+    p.elements_per_hertz_half_width = std::pow(2.0, static_cast<double>(state.range(0)));
+    p.linear_solver                 = amg_arg ? fem::LinearSolver::amg_cg : fem::LinearSolver::direct;
+    fem::Result r;
+    for (auto _ : state)
+      {
+        r = fem::solve(p);
+        benchmark::DoNotOptimize(r.contact_half_width);
+      }
+    const double A = r.contact_half_width / r.hertz_half_width, P = r.pmax / r.hertz_peak_pressure;
+    state.counters["N"]                 = p.elements_per_hertz_half_width;
+    state.counters["n_dofs"]            = r.n_dofs;
+    state.counters["n_cells"]           = r.n_cells;
+    state.counters["iterations"]        = r.nonlinear_iterations;
+    state.counters["errA_bem640_pct"]   = 100 * (A / ref.A640 - 1);
+    state.counters["errP_bem640_pct"]   = 100 * (P / ref.p640 - 1);
+    state.counters["errA_rich_pct"]     = 100 * (A / ref.A_rich - 1);
+    state.counters["errP_rich_pct"]     = 100 * (P / ref.p_rich - 1);
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    state.counters["peak_rss_MiB"] = u.ru_maxrss / 1024.0;
+  }
+} // namespace
+
+BENCHMARK(BM_fem_solve)->DenseRange(1, 6)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+int main(int argc, char **argv)
+{
+  for (int i = 1; i < argc; ++i)
+    {
+      if (std::strncmp(argv[i], "--b_over_a=", 11) == 0)
+        B_arg = std::atof(argv[i] + 11);
+      else if (std::strncmp(argv[i], "--order=", 8) == 0)
+        order_arg = static_cast<unsigned int>(std::atoi(argv[i] + 8));
+      else if (std::strcmp(argv[i], "--solver=amg") == 0)
+        amg_arg = true;
+    }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+}

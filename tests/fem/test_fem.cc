@@ -1,0 +1,371 @@
+// The finite-element model (fem/): patch test, Hertz limit and convergence, equilibrium,
+// penalty against augmented Lagrangian, agreement with the BEM, near-incompressibility, the
+// domain-size study, the edge-offset table, and the command line for --solver fem / mesh.
+#include "bem/bem.h"
+#include "fem/fem.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+using namespace stripcheck;
+
+namespace
+{
+  constexpr double R = 1000, mu = 1, b = 1;
+
+  // BEM reference at b/a: Richardson extrapolation 2 A(640) - A(320) (first order in 1/S).
+  struct Reference
+  {
+    double a_over_aH, pmax_over_pH;
+  };
+  Reference bem_reference(double b_over_a)
+  {
+    static std::map<double, Reference> cache;
+    const auto it = cache.find(b_over_a);
+    if (it != cache.end())
+      return it->second;
+    auto at = [&](unsigned S) {
+      bem::Problem p;
+      p.elements_per_half_width = S;
+      p.size                    = {bem::ContactSize::Kind::b_over_a, b_over_a};
+      return bem::solve(p);
+    };
+    const auto s1 = at(320), s2 = at(640);
+    const Reference r{2 * s2.a_over_aH - s1.a_over_aH, 2 * s2.pmax_over_pH() - s1.pmax_over_pH()};
+    cache[b_over_a] = r;
+    return r;
+  }
+
+  // The load that gives b/a (with b = 1) according to the reference.
+  double load_for(double b_over_a, double nu = 0.3)
+  {
+    const double aH = (b / b_over_a) / bem_reference(b_over_a).a_over_aH;
+    return M_PI * mu * aH * aH / (4 * (1 - nu) * R);
+  }
+
+  fem::Problem problem(double P, double nu = 0.3)
+  {
+    fem::Problem p;
+    p.strip                = {mu, nu};
+    p.roller               = p.strip;
+    p.roller_radius        = R;
+    p.strip_semi_thickness = b;
+    p.normal_load          = P;
+    return p;
+  }
+
+  double A(const fem::Result &r) { return r.contact_half_width / r.hertz_half_width; }
+  double Pm(const fem::Result &r) { return r.pmax / r.hertz_peak_pressure; }
+} // namespace
+
+// A flat block pressed uniformly on the strip: the exact contact pressure is uniform and the
+// exact displacements are linear, so every node must carry p = P/(2L) to round-off.
+TEST(FemPatch, UniformPressureTransmittedExactly)
+{
+  for (unsigned int order : {1u, 2u, 3u})
+    for (auto method : {fem::ContactMethod::augmented_lagrangian, fem::ContactMethod::penalty})
+      {
+        fem::Problem p = problem(1e-3);
+        p.loading       = fem::Problem::Loading::uniform_pressure;
+        p.element_order = order;
+        p.method        = method;
+        p.elements_per_hertz_half_width = 4;
+        const fem::Result r = fem::solve(p);
+        const double      pu = p.normal_load / (2 * r.roller_size);
+        ASSERT_GT(r.nodes.size(), 10u);
+        for (const auto &n : r.nodes)
+          {
+            ASSERT_TRUE(n.active) << "x = " << n.x;
+            EXPECT_NEAR(n.pressure / pu, 1.0, 1e-9) << "order " << order << " x = " << n.x;
+          }
+        EXPECT_NEAR(r.contact_force / p.normal_load, 1.0, 1e-10);
+      }
+}
+
+// Hertz: at b/a = 20 (1 - a/a_H = 3e-4 from the strip) a/a_H and p_max/p_H within 1 % at the
+// default resolution; errors against the BEM fall with refinement at second order.
+TEST(FemHertz, DefaultResolutionWithinOnePercent)
+{
+  const Reference   ref = bem_reference(20);
+  const fem::Result r   = fem::solve(problem(load_for(20)));
+  EXPECT_NEAR(A(r), 1.0, 0.01);
+  EXPECT_NEAR(Pm(r), 1.0, 0.01);
+  EXPECT_NEAR(A(r) / ref.a_over_aH, 1.0, 0.01);
+  EXPECT_NEAR(Pm(r) / ref.pmax_over_pH, 1.0, 0.01);
+}
+
+TEST(FemHertz, ConvergesWithRefinement)
+{
+  const Reference ref = bem_reference(20);
+  double          prev_a = 0, prev_p = 0;
+  for (double N : {4.0, 8.0, 16.0})
+    {
+      fem::Problem p = problem(load_for(20));
+      p.elements_per_hertz_half_width = N;
+      const fem::Result r  = fem::solve(p);
+      const double      ea = std::abs(A(r) / ref.a_over_aH - 1), ep = std::abs(Pm(r) / ref.pmax_over_pH - 1);
+      std::cout << "N = " << N << ": |err a/a_H| = " << ea << ", |err p_max/p_H| = " << ep << "\n";
+      if (prev_a > 0)
+        {
+          EXPECT_LT(ea, prev_a / 2.0) << "a/a_H: at least first order, N = " << N;
+          EXPECT_LT(ep, prev_p / 2.5) << "p_max/p_H: better than first order, N = " << N;
+        }
+      prev_a = ea;
+      prev_p = ep;
+    }
+}
+
+// The roller floats (force control): the contact forces must sum to the applied P.
+TEST(FemEquilibrium, ContactForcesSumToLoad)
+{
+  for (double ba : {0.5, 3.0})
+    for (auto method : {fem::ContactMethod::augmented_lagrangian, fem::ContactMethod::penalty})
+      {
+        fem::Problem p = problem(load_for(ba));
+        p.method        = method;
+        const fem::Result r = fem::solve(p);
+        EXPECT_NEAR(r.contact_force / p.normal_load, 1.0, 1e-8) << "b/a " << ba;
+      }
+}
+
+// The penalty solution approaches the augmented-Lagrangian one as the penalty grows, and its
+// penetration falls like 1/penalty; the augmented Lagrangian does not penetrate.
+TEST(FemPenalty, ConvergesToAugmentedLagrangian)
+{
+  const double      P  = load_for(1);
+  const fem::Result al = fem::solve(problem(P));
+  EXPECT_LT(al.max_penetration / al.hertz_half_width, 1e-10);
+  double prev_d = 1, prev_pen = 1;
+  for (double f : {1.0, 10.0, 100.0, 1000.0})
+    {
+      fem::Problem p   = problem(P);
+      p.method         = fem::ContactMethod::penalty;
+      p.penalty_factor = f;
+      const fem::Result r = fem::solve(p);
+      const double d = std::abs(Pm(r) - Pm(al)) + std::abs(A(r) - A(al));
+      const double pen = r.max_penetration / r.hertz_half_width;
+      std::cout << "penalty factor " << f << ": |diff| = " << d << ", penetration/a_H = " << pen << "\n";
+      EXPECT_GT(pen, 0.0);
+      EXPECT_LT(d, prev_d);
+      EXPECT_LT(pen, prev_pen / 5);
+      prev_d = d;
+      prev_pen = pen;
+    }
+  EXPECT_LT(prev_d, 2e-3);
+}
+
+// FEM against the BEM at finite thickness, within 1 % in a/a_H and p_max/p_H.
+TEST(FemVsBem, WithinOnePercentAtHalfOneThree)
+{
+  for (double ba : {0.5, 1.0, 3.0})
+    {
+      const Reference   ref = bem_reference(ba);
+      const fem::Result r   = fem::solve(problem(load_for(ba)));
+      std::cout << "b/a = " << ba << ": a/a_H " << A(r) << " (BEM " << ref.a_over_aH << "), p_max/p_H " << Pm(r)
+                << " (BEM " << ref.pmax_over_pH << ")\n";
+      EXPECT_NEAR(A(r) / ref.a_over_aH, 1.0, 0.01) << "b/a " << ba;
+      EXPECT_NEAR(Pm(r) / ref.pmax_over_pH, 1.0, 0.01) << "b/a " << ba;
+    }
+}
+
+// Nearly incompressible: quadratic elements do not lock here; normalised results unchanged.
+TEST(FemVsBem, NearlyIncompressible)
+{
+  const Reference   ref = bem_reference(1);
+  const fem::Result r   = fem::solve(problem(load_for(1, 0.49), 0.49));
+  EXPECT_NEAR(A(r) / ref.a_over_aH, 1.0, 0.01);
+  EXPECT_NEAR(Pm(r) / ref.pmax_over_pH, 1.0, 0.01);
+}
+
+// Domain-size study: doubling the strip length factor or the roller size factor, or refining
+// the grading, changes a/a_H and p_max/p_H by less than 0.1 %.
+TEST(FemDomain, DoublingEachSizeChangesLessThanATenthPercent)
+{
+  for (double ba : {0.5, 3.0})
+    {
+      const double      P    = load_for(ba);
+      const fem::Result base = fem::solve(problem(P));
+      for (int which = 0; which < 3; ++which)
+        {
+          fem::Problem p = problem(P);
+          if (which == 0)
+            p.strip_length_factor *= 2;
+          else if (which == 1)
+            p.roller_size_factor *= 2;
+          else
+            p.grading_ratio = 1 + (p.grading_ratio - 1) / 2;
+          const fem::Result r = fem::solve(p);
+          const double da = std::abs(A(r) / A(base) - 1), dp = std::abs(Pm(r) / Pm(base) - 1);
+          std::cout << "b/a " << ba << (which == 0 ? " strip x2" : which == 1 ? " roller x2" : " grading /2")
+                    << ": d(a/a_H) = " << da << ", d(p_max/p_H) = " << dp << "\n";
+          EXPECT_LT(da, 1e-3);
+          EXPECT_LT(dp, 1e-3);
+        }
+    }
+}
+
+// The edge-offset table (fem.h, Result::contact_half_width): at edge positions between
+// the calibration samples and at other N, the corrected Hertz half-width (b/a_H = 100,
+// a/a_H = 1 - 1.3e-5) is right to 1e-4 at nu = 0.3 and 2e-4 at nu = 0.49, where the
+// uncorrected estimate is off by up to ~0.13/N (nu = 0.3).
+TEST(FemEdge, OffsetTableReproducesHeavy)
+{
+  for (double nu : {0.3, 0.49})
+    for (double N : {6.3, 11.45, 20.7})
+      {
+        const double aH = 1e-2, P = M_PI * mu * aH * aH / (4 * (1 - nu) * R);
+        fem::Problem p  = problem(P, nu);
+        p.elements_per_hertz_half_width = N;
+        const fem::Result r  = fem::solve(p);
+        const double      Ae = 1 - 0.1303e-4;
+        std::cout << "nu " << nu << " N " << N << ": a/a_H - exact = " << A(r) - Ae << " (uncorrected "
+                  << r.contact_half_width_uncorrected / r.hertz_half_width - Ae << ")\n";
+        EXPECT_NEAR(A(r), Ae, nu < 0.4 ? 1e-4 : 2e-4) << "nu " << nu << " N " << N;
+      }
+}
+
+// Bad fem input is an exception naming the field, its value and the rule.
+TEST(FemInput, RejectsBadProblem)
+{
+  fem::Problem p = problem(1e-3);
+  p.element_order = 7;
+  try
+    {
+      fem::StripRollerModel m(p);
+      FAIL() << "no exception";
+    }
+  catch (const fem::InvalidArgument &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("element order"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("7"), std::string::npos) << e.what();
+    }
+  p               = problem(1e-3);
+  p.grading_ratio = 3;
+  EXPECT_THROW(fem::StripRollerModel m(p), fem::InvalidArgument);
+  p             = problem(-1);
+  EXPECT_THROW(fem::StripRollerModel m(p), fem::InvalidArgument);
+}
+
+TEST(FemNoConvergence, TypedErrorWithDiagnostics)
+{
+  fem::Problem p   = problem(load_for(1));
+  p.max_iterations = 1;
+  try
+    {
+      fem::solve(p);
+      FAIL() << "no exception";
+    }
+  catch (const fem::NoConvergence &e)
+    {
+      EXPECT_EQ(e.n_iterations, 1u);
+      EXPECT_GT(e.n_active + e.n_open, 0u);
+    }
+}
+
+// ---------------------------------------------------------------- command line
+namespace
+{
+  struct RunResult
+  {
+    int         exit_code;
+    std::string out, err;
+  };
+  std::string slurp(const fs::path &p)
+  {
+    std::ifstream     f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+  }
+  fs::path scratch(const std::string &name)
+  {
+    const fs::path d = fs::temp_directory_path() / ("stripcheck-fem-" + std::to_string(::getpid())) / name;
+    fs::create_directories(d.parent_path());
+    return d;
+  }
+  RunResult run(const std::string &args)
+  {
+    const fs::path    o = scratch("stdout.txt"), e = scratch("stderr.txt");
+    const std::string cmd = std::string(STRIPCHECK_EXE) + " " + args + " >" + o.string() + " 2>" + e.string();
+    const int         status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
+  }
+  const std::string scene = std::string(STRIPCHECK_SOURCE_DIR) + "/compare/scenes/default.prm";
+} // namespace
+
+TEST(FemCli, BadFemEntriesExitTwo)
+{
+  const std::vector<std::array<std::string, 3>> cases = {
+    {"fem/element order=7", "fem/element order", "1 <= order <= 4"},
+    {"fem/elements per hertz half-width=0.5", "fem/elements per hertz half-width", "1 <= N <= 1000"},
+    {"fem/grading ratio=3", "fem/grading ratio", "1 < q <= 2"},
+    {"fem/roller size factor=1", "fem/roller size factor", ">= 2"},
+    {"fem/penalty factor=-1", "fem/penalty factor", "> 0"},
+    {"fem/tolerance=2", "fem/tolerance", "0 < tol < 1"},
+    {"fem/max iterations=0", "fem/max iterations", "1 <= n <= 10000"},
+    {"fem/contact method=lagrange", "contact method", "lagrange"},
+    {"fem/linear solver=gmres", "linear solver", "gmres"},
+    {"regime=sliding", "regime", "frictionless contact only"}};
+  for (const auto &[set, entry, rule] : cases)
+    {
+      const fs::path out = scratch("rejected");
+      fs::remove_all(out);
+      const RunResult r = run("solve " + scene + " --solver fem --out " + out.string() + " --set \"" + set + "\"");
+      EXPECT_EQ(r.exit_code, 2) << set << "\n" << r.err;
+      EXPECT_NE(r.err.find(entry), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find(rule), std::string::npos) << r.err;
+      EXPECT_FALSE(fs::exists(out)) << set;
+    }
+}
+
+TEST(FemCli, NoConvergenceExitThreeWritesNothing)
+{
+  const fs::path out = scratch("noconv");
+  fs::remove_all(out);
+  const RunResult r = run("solve " + scene + " --solver fem --out " + out.string() + " --set \"fem/max iterations=1\"");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("iterations"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(FemCli, SolveWritesTheContract)
+{
+  const fs::path out = scratch("solve");
+  fs::remove_all(out);
+  const RunResult r = run("solve " + scene + " --solver fem --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char *f : {"summary.json", "tractions.csv", "parameters.prm", "fields.vtu", "fields.pvd"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const std::string json = slurp(out / "summary.json");
+  for (const char *k : {"\"solver\": \"fem\"", "\"n_dofs\"", "\"n_cells\"", "\"nonlinear_iterations\"",
+                        "\"max_penetration_over_aH\"", "\"a_over_aH\"", "\"pmax_over_pH\""})
+    EXPECT_NE(json.find(k), std::string::npos) << k << "\n" << json;
+  const std::string csv = slurp(out / "tractions.csv");
+  EXPECT_EQ(csv.rfind("x_over_a,p_over_pH,q_over_pH,state", 0), 0u) << csv.substr(0, 80);
+  EXPECT_NE(csv.find(",slip"), std::string::npos);
+  EXPECT_NE(csv.find(",open"), std::string::npos);
+  const std::string vtu = slurp(out / "fields.vtu");
+  for (const char *field : {"displacement", "stress_xx", "von_mises", "contact_state", "contact_pressure"})
+    EXPECT_NE(vtu.find(field), std::string::npos) << field;
+}
+
+TEST(FemCli, MeshCommandWritesVtu)
+{
+  const fs::path out = scratch("mesh");
+  fs::remove_all(out);
+  const RunResult r = run("mesh " + scene + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "mesh.vtu"));
+  EXPECT_NE(r.out.find("cells"), std::string::npos) << r.out;
+}

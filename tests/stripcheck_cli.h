@@ -1,0 +1,51 @@
+// Shared by the tests that drive the stripcheck executable: run it, read its files.
+#pragma once
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace stripcheck::testing
+{
+  namespace fs = std::filesystem;
+
+  struct RunResult
+  {
+    int         exit_code;
+    std::string out, err;
+  };
+
+  inline std::string slurp(const fs::path &p)
+  {
+    std::ifstream     f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+  }
+
+  /// A path in this test process's own scratch folder (parent created).
+  inline fs::path scratch(const std::string &name)
+  {
+    const fs::path d = fs::temp_directory_path() / ("stripcheck-test-" + std::to_string(::getpid())) / name;
+    fs::create_directories(d.parent_path());
+    return d;
+  }
+
+  /// Run `stripcheck ARGS`, capturing stdout, stderr and the exit code.
+  inline RunResult run(const std::string &args)
+  {
+    const fs::path    o = scratch("stdout.txt"), e = scratch("stderr.txt");
+    const std::string cmd = std::string(STRIPCHECK_EXE) + " " + args + " >" + o.string() + " 2>" + e.string();
+    const int         status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
+  }
+
+  inline std::string scene_path(const std::string &name)
+  {
+    return std::string(STRIPCHECK_SOURCE_DIR) + "/compare/scenes/" + name + ".prm";
+  }
+} // namespace stripcheck::testing
