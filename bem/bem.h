@@ -190,6 +190,7 @@ namespace stripcheck::bem
     double tangential_shift;    // delta_t 2R/a_H^2 (mindlin; convention in the note of Solution)
     unsigned int n_solves;      // linear solves spent on this step's stick/slip search
     unsigned int n_slip_against_traction; // slip nodes whose slip increment opposes q
+    std::vector<double> x_slip_against_traction; // their positions, x/a
   };
 
   struct Solution

@@ -320,10 +320,10 @@ namespace stripcheck::bem
 
     // Slip nodes whose slip increment since the previous step opposes their traction
     // (q = s f p needs s du_rel >= 0). Tolerance: round-off of u~ (kernel-sized values).
-    unsigned int count_slip_against(const State &now, const State &prev, const Config &c)
+    std::vector<double> slip_against(const State &now, const State &prev, const Config &c)
     {
       const int S = (static_cast<int>(now.u.size()) - 1) / 2;
-      unsigned int n = 0;
+      std::vector<double> x; // x/a of the offending nodes
       double scale = 0;
       for (double v : now.u)
         scale = std::max(scale, std::abs(v));
@@ -337,9 +337,9 @@ namespace stripcheck::bem
             continue;
           const double du = now.u[m + S] - *up;
           if (nc.slip_sign * du < -1e-10 * scale)
-            ++n;
+            x.push_back(static_cast<double>(m) / S);
         }
-      return n;
+      return x;
     }
 
     struct Normalised
@@ -356,7 +356,8 @@ namespace stripcheck::bem
       return {1.0 / (s.B * aHb), 2.0 * load / (M_PI * aHb), aHb};
     }
 
-    StepRecord record(const State &s, double x1, double x2, double ratio, unsigned n_solves, unsigned n_against)
+    StepRecord record(const State &s, double x1, double x2, double ratio, unsigned n_solves,
+                      const std::vector<double> &against)
     {
       const int S = (static_cast<int>(s.P.size()) - 1) / 2;
       const Normalised nm = normalise(s);
@@ -379,7 +380,8 @@ namespace stripcheck::bem
       r.stick_end = x2;
       r.tangential_shift = s.delta / (nm.aH_over_b * nm.aH_over_b);
       r.n_solves = n_solves;
-      r.n_slip_against_traction = n_against;
+      r.n_slip_against_traction = static_cast<unsigned>(against.size());
+      r.x_slip_against_traction = against;
       return r;
     }
 
@@ -638,10 +640,10 @@ namespace stripcheck::bem
     auto take_step = [&](double B) {
       const InfluenceTable t(S, B, p.quadrature);
       NormalStep st = normal_step(t, hist, c, f, full_stick);
-      const unsigned against = prev ? count_slip_against(st.state, *prev, st.config) : 0;
+      const std::vector<double> against = prev ? slip_against(st.state, *prev, st.config) : std::vector<double>();
       return std::make_pair(st, against);
     };
-    auto accept = [&](const NormalStep &st, unsigned against) {
+    auto accept = [&](const NormalStep &st, const std::vector<double> &against) {
       append_to_history(hist, st);
       c = st.c;
       prev = st.state;
@@ -770,7 +772,7 @@ namespace stripcheck::bem
           }
         double x1, x2;
         report_zone(x1, x2);
-        sol.steps.push_back(record(s, x1, x2, ratio, n_solves, count_slip_against(s, s_prev, cfg)));
+        sol.steps.push_back(record(s, x1, x2, ratio, n_solves, slip_against(s, s_prev, cfg)));
         s_prev = s;
         observe(p, s, cfg, ratio);
       }

@@ -20,14 +20,18 @@ namespace stripcheck::app
   {
     std::ostringstream c;
     c << "step,b_over_a,a_over_aH,pmax_over_pH,qmax_over_pH,max_q_over_p,x_of_max_q_over_p,load_ratio,"
-         "stick_start,stick_end,tangential_shift_2R_over_aH2,n_solves,n_slip_against_traction\n";
+         "stick_start,stick_end,tangential_shift_2R_over_aH2,n_solves,n_slip_against_traction,"
+         "x_slip_against_traction\n";
     c.precision(10);
     for (std::size_t i = 0; i < steps.size(); ++i)
       {
         const auto &r = steps[i];
         c << i << "," << r.b_over_a << "," << r.a_over_aH << "," << r.pmax_over_pH << "," << r.qmax_over_pH << ","
           << r.max_q_over_p << "," << r.x_of_max_q_over_p << "," << r.load_ratio << "," << r.stick_start << ","
-          << r.stick_end << "," << r.tangential_shift << "," << r.n_solves << "," << r.n_slip_against_traction << "\n";
+          << r.stick_end << "," << r.tangential_shift << "," << r.n_solves << "," << r.n_slip_against_traction << ",";
+        for (std::size_t k = 0; k < r.x_slip_against_traction.size(); ++k)
+          c << (k ? ";" : "") << r.x_slip_against_traction[k]; // x/a of each, ';'-separated
+        c << "\n";
       }
     return c.str();
   }
