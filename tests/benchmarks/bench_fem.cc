@@ -49,11 +49,11 @@ namespace
     p.element_order                 = order_arg;
     p.elements_per_hertz_half_width = std::pow(2.0, static_cast<double>(state.range(0)));
     p.linear_solver                 = amg_arg ? fem::LinearSolver::amg_cg : fem::LinearSolver::direct;
-    fem::Result r;
+    fem::Result r{};
     for (auto _ : state)
       {
         r = fem::solve(p);
-        benchmark::DoNotOptimize(r.contact_half_width);
+        benchmark::DoNotOptimize(r.nodes.data()); // not a double lvalue: benchmark 1.7 + GCC 12 zeroes it
       }
     const double A = r.contact_half_width / r.hertz_half_width, P = r.pmax / r.hertz_peak_pressure;
     state.counters["N"]                 = p.elements_per_hertz_half_width;
