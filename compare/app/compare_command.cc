@@ -68,18 +68,10 @@ namespace stripcheck::app
     c.bem_seconds = seconds_since(t0);
     // The FEM at the BEM's load: for a b/a scene that is the load the BEM finds for b/a.
     t0 = Clock::now();
-    std::unique_ptr<fem::StripRollerModel> model;
-    try
-      {
-        model = std::make_unique<fem::StripRollerModel>(fem_problem(scene, c.bem.normal_load));
-      }
-    catch (const fem::InvalidArgument &e)
-      {
-        throw InputError(e.what());
-      }
-    c.fem = fem_profile(scene, model->run());
+    FemRun fem = run_fem_at(scene, c.bem.normal_load);
     c.fem_seconds = seconds_since(t0);
-    c.fem_model = std::move(model);
+    c.fem = std::move(fem.profile);
+    c.fem_model = std::move(fem.model);
     return c;
   }
 

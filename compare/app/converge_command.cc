@@ -41,18 +41,7 @@ namespace stripcheck::app
       if (solver == "bem")
         r.profile = run_bem(scene);
       else
-        {
-          std::unique_ptr<fem::StripRollerModel> model;
-          try
-            {
-              model = std::make_unique<fem::StripRollerModel>(fem_problem(scene, load));
-            }
-          catch (const fem::InvalidArgument &e)
-            {
-              throw InputError(e.what());
-            }
-          r.profile = fem_profile(scene, model->run());
-        }
+        r.profile = run_fem_at(scene, load).profile;
       r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       compare::check_finite(r.profile);
       return r;

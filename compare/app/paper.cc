@@ -53,13 +53,15 @@ namespace stripcheck::app
           cols[0].push_back(x);
           cols[1].push_back(std::sqrt(std::max(0.0, 1.0 - x * x)));
         }
-      double A_thin = 0, p_thin = 0;
+      double A_thin = 2, p_thin = 0;
+      bool monotone = true; // b/a falls along Bs: a/a_H must fall and p_max/p_H rise
       for (double B : Bs)
         {
           const bem::Solution s = solve_at(bem::Regime::frictionless, S, B);
           names.push_back("p_over_pH_b_over_a_" + num(B));
           cols.push_back(s.p_over_pH);
           table << "| " << num(B) << " | " << num(s.a_over_aH, 5) << " | " << num(s.pmax_over_pH(), 5) << " |\n";
+          monotone = monotone && s.a_over_aH < A_thin && s.pmax_over_pH() > p_thin;
           A_thin = s.a_over_aH;
           p_thin = s.pmax_over_pH();
         }
@@ -78,7 +80,9 @@ namespace stripcheck::app
       r.paper_says = "The major effect of the finite thickness is a reduction in contact area compared to the "
                      "Hertzian solution and a corresponding increase in peak pressure; as b/a -> 0 the limit is "
                      "a/a_H = 1/sqrt(2), p_max/p_H = sqrt(2).";
-      r.we_find = "Confirmed: a/a_H falls and p_max/p_H rises monotonically as b/a decreases (table below, S = 20; "
+      r.we_find = std::string(monotone ? "Confirmed: a/a_H falls and p_max/p_H rises monotonically"
+                                       : "Not confirmed: a/a_H and p_max/p_H are not monotone") +
+                  " as b/a decreases (table below, S = 20; "
                   "a/a_H carries an O(1/S) bias of about +0.5 % at S = 20). At b/a = 0.1: a/a_H = " +
                   num(A_thin, 5) + ", p_max/p_H = " + num(p_thin, 5) +
                   ", approaching 0.70711 and 1.41421.\n\n| b/a | a/a_H | p_max/p_H |\n|---|---|---|\n" + table.str();
@@ -128,7 +132,9 @@ namespace stripcheck::app
       r.data       = {"fig-4.csv"};
       r.paper_says = "The coupling between shear and direct tractions produces some asymmetry in the results but the "
                      "effect is not large at this value of f; again the contact shrinks and the peak pressure rises.";
-      r.we_find = "Confirmed: the largest asymmetry |p(x) - p(-x)|/p_max over these b/a is " + num(max_asym, 3) +
+      // "Not large": below 15 % of p_max at every b/a shown.
+      r.we_find = std::string(max_asym < 0.15 ? "Confirmed" : "Not confirmed") +
+                  ": the largest asymmetry |p(x) - p(-x)|/p_max over these b/a is " + num(max_asym, 3) +
                   " and |e/a| <= " + num(e_max, 3) +
                   " (e < 0: the roller axis lies behind the contact centre, the contact shifts in the direction "
                   "the roller slides).\n\n| b/a | a/a_H | p_max/p_H | e/a | max asymmetry |\n|---|---|---|---|---|\n" +

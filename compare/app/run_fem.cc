@@ -116,10 +116,11 @@ namespace stripcheck::app
     return t;
   }
 
-  FemRun run_fem(const Scene &scene)
+  FemRun run_fem(const Scene &scene) { return run_fem_at(scene, scene_normal_load(scene)); }
+
+  FemRun run_fem_at(const Scene &scene, double P)
   {
-    const double P = scene_normal_load(scene);
-    FemRun       run;
+    FemRun run;
     try
       {
         run.model = std::make_unique<fem::StripRollerModel>(fem_problem(scene, P));

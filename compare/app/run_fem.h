@@ -27,6 +27,9 @@ namespace stripcheck::app
     compare::TractionProfile               profile;
     std::unique_ptr<fem::StripRollerModel> model; // for output_results
   };
+  /// Solve the scene with the FEM at load P (fem::InvalidArgument becomes InputError).
+  FemRun run_fem_at(const Scene &scene, double normal_load);
+  /// Solve the scene with the FEM at its own load (scene_normal_load).
   FemRun run_fem(const Scene &scene);
 
   /// Write the FEM mesh of the scene (sized from its load) as VTU; returns a one-line summary.
