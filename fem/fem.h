@@ -130,7 +130,7 @@ namespace stripcheck::fem
     /// inside the true one (an O(h) offset that depends only on where the edge falls within
     /// its element, by the local sqrt asymptotics of every smooth edge): the reported a is the
     /// bracket estimate minus beta_k(xi) h, with beta_k tabulated per element order k from
-    /// Hertz runs (tests/fem recomputes the table and checks it).
+    /// Hertz runs (tests/benchmarks/calibrate_fem_edge regenerates it; the heavy test FemEdge.OffsetTableReproducesHeavy checks it off the calibration points).
     double contact_half_width;
     double contact_half_width_uncorrected; // the bracket estimate
     double edge_offset;                    // beta_k(xi) h subtracted

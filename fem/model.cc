@@ -97,7 +97,9 @@ namespace stripcheck::fem
     {
       // Calibrated at b/a_H = 1000 (Hertz, a/a_H = 1 - 1.3e-7) with N = 24 (k = 1),
       // 16 (k = 2), 12 (k = 3), 8 (k = 4) and 32 edge positions per element; test
-      // FemEdge.OffsetTableReproducesHeavy recomputes samples of it.
+      // FemEdge.OffsetTableReproducesHeavy recomputes samples of it. Regenerate this table
+      // and b16 in nu_shift() with tests/benchmarks/calibrate_fem_edge --rows=all (~20 min;
+      // it also prints each entry's difference from the table compiled in).
       static const double table[5][32] = {
         {0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593},
         {0.06019, 0.06458, 0.06971, 0.07486, 0.07999, 0.08511, 0.09023, 0.09533, 0.10043, 0.10552, 0.11060, 0.11567, 0.12074, 0.12579, 0.13084, 0.13589, 0.13837, 0.13574, 0.13056, 0.12540, 0.12026, 0.11512, 0.11000, 0.10488, 0.09978, 0.09469, 0.08961, 0.08454, 0.07949, 0.07444, 0.06941, 0.06439},

@@ -83,10 +83,11 @@ namespace stripcheck::app
     std::vector<Check> checks;
     auto rel = [](double a, double b) { return (b - a) / a; };
     checks.push_back({"a/a_H", "relative", B.a_over_aH, F.a_over_aH, rel(B.a_over_aH, F.a_over_aH),
-                      scene.tolerance_a_over_aH});
+                      scene.tolerance_a_over_aH, true, ""});
     checks.push_back({"p_max/p_H", "relative", B.pmax_over_pH(), F.pmax_over_pH(),
-                      rel(B.pmax_over_pH(), F.pmax_over_pH()), scene.tolerance_peak_pressure});
-    checks.push_back({"e/a", "absolute", B.e_over_a, F.e_over_a, F.e_over_a - B.e_over_a, scene.tolerance_eccentricity});
+                      rel(B.pmax_over_pH(), F.pmax_over_pH()), scene.tolerance_peak_pressure, true, ""});
+    checks.push_back({"e/a", "absolute", B.e_over_a, F.e_over_a, F.e_over_a - B.e_over_a, scene.tolerance_eccentricity,
+                      true, ""});
     const auto dp = compare::traction_discrepancy(B, F, false);
     const auto dq = compare::traction_discrepancy(B, F, true);
     auto traction_note = [](const compare::TractionDiscrepancy &d) {
