@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -306,7 +308,7 @@ namespace
 
 TEST(FemCli, BadFemEntriesExitTwo)
 {
-  const std::vector<std::array<std::string, 3>> cases = {
+  const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
     {"fem/element order=7", "fem/element order", "1 <= order <= 4"},
     {"fem/elements per hertz half-width=0.5", "fem/elements per hertz half-width", "1 <= N <= 1000"},
     {"fem/grading ratio=3", "fem/grading ratio", "1 < q <= 2"},
