@@ -334,21 +334,21 @@ int main(int argc, char **argv)
   if (M < 2)
     usage("--samples must be >= 2");
   // Unique, in the order of rows().
-  std::vector<const Row *> todo;
+  std::vector<const Row *> pending;
   for (const auto &w : wanted)
     {
       const auto it = std::find_if(rows().begin(), rows().end(), [&](const Row &r) { return r.name == w; });
       if (it == rows().end())
         usage(("no row " + w + " (the table has nu = 0, 0.2, 0.3, 0.4, 0.45, 0.49 for k = 2)").c_str());
-      if (std::find(todo.begin(), todo.end(), &*it) == todo.end())
-        todo.push_back(&*it);
+      if (std::find(pending.begin(), pending.end(), &*it) == pending.end())
+        pending.push_back(&*it);
     }
 
   const auto t0 = std::chrono::steady_clock::now();
   std::printf("calibrate_fem_edge: Hertz, b/a_H = %g, exact a/a_H = 1 - %.4g, %u positions per element\n",
               b / aH, 1 - exact_over_aH, M);
   std::map<std::string, Calibrated> done;
-  for (const Row *r : todo)
+  for (const Row *r : pending)
     {
       if (!quiet)
         std::printf("%s: k = %u, N = %g + j/%u, nu = %g\n", r->name.c_str(), r->order, r->N, M, r->nu);
@@ -358,7 +358,7 @@ int main(int argc, char **argv)
   // The rows, in fem/model.cc's layout, each with its difference from the compiled table.
   double worst_entry = 0, worst_sample = 0;
   bool   within      = true;
-  for (const Row *r : todo)
+  for (const Row *r : pending)
     {
       const Calibrated &c = done[r->name];
       const auto        d = difference(c);
