@@ -26,6 +26,8 @@
 // f*lambda*sign on both nodes; the half model is only for symmetric scenes (Q = 0).
 #pragma once
 
+#include "meshes/meshes.h"
+
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -172,6 +174,9 @@ namespace stripcheck::fem
   Result solve(const Problem &problem);
 
   /// Hertz half-width of P for roller on half-plane, similar materials, plane strain.
+  /// The mesh of a problem (sized from b, its load's a_H and the domain factors).
+  meshes::Spec mesh_spec(const Problem &problem);
+
   double hertz_half_width(double normal_load, double roller_radius, double shear_modulus,
                           double poisson_ratio);
 } // namespace stripcheck::fem

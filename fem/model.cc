@@ -50,6 +50,19 @@ namespace stripcheck::fem
     : std::runtime_error(what), n_iterations(n_it), residual(res), n_active(n_act), n_open(n_op)
   {}
 
+  meshes::Spec mesh_spec(const Problem &p)
+  {
+    meshes::Spec s;
+    s.strip_semi_thickness          = p.strip_semi_thickness;
+    s.hertz_half_width              = hertz_half_width(p.normal_load, p.roller_radius, p.strip.shear_modulus,
+                                          p.strip.poisson_ratio);
+    s.elements_per_hertz_half_width = p.elements_per_hertz_half_width;
+    s.strip_length_factor           = p.strip_length_factor;
+    s.roller_size_factor            = p.roller_size_factor;
+    s.grading_ratio                 = p.grading_ratio;
+    return s;
+  }
+
   double hertz_half_width(double P, double R, double mu, double nu)
   {
     return std::sqrt(4.0 * (1.0 - nu) * P * R / (M_PI * mu));
@@ -275,16 +288,9 @@ namespace stripcheck::fem
             "must satisfy 1 <= n <= 10000");
     aH = hertz_half_width(p.normal_load, p.roller_radius, p.strip.shear_modulus, p.strip.poisson_ratio);
     pH = 2 * p.normal_load / (M_PI * aH);
-    meshes::Spec s;
-    s.strip_semi_thickness          = p.strip_semi_thickness;
-    s.hertz_half_width              = aH;
-    s.elements_per_hertz_half_width = p.elements_per_hertz_half_width;
-    s.strip_length_factor           = p.strip_length_factor;
-    s.roller_size_factor            = p.roller_size_factor;
-    s.grading_ratio                 = p.grading_ratio;
     try
       {
-        meshes::check(s);
+        meshes::check(mesh_spec(p));
       }
     catch (const std::invalid_argument &e)
       {
@@ -294,13 +300,7 @@ namespace stripcheck::fem
 
   void StripRollerModel::Impl::make_grid()
   {
-    meshes::Spec s;
-    s.strip_semi_thickness          = prm.strip_semi_thickness;
-    s.hertz_half_width              = aH;
-    s.elements_per_hertz_half_width = prm.elements_per_hertz_half_width;
-    s.strip_length_factor           = prm.strip_length_factor;
-    s.roller_size_factor            = prm.roller_size_factor;
-    s.grading_ratio                 = prm.grading_ratio;
+    meshes::Spec s = mesh_spec(prm);
     if (prm.loading == Problem::Loading::uniform_pressure) // the block as wide as the strip
       s.roller_size_factor = (1.25 * aH + s.strip_length_factor * s.strip_semi_thickness) / aH;
     mesh_info = meshes::build(s, tria);

@@ -137,14 +137,7 @@ namespace stripcheck::app
   std::string write_fem_mesh(const Scene &scene, const std::string &file)
   {
     const fem::Problem p = fem_problem(scene, scene_normal_load(scene));
-    meshes::Spec       s;
-    s.strip_semi_thickness = p.strip_semi_thickness;
-    s.hertz_half_width = fem::hertz_half_width(p.normal_load, p.roller_radius, p.strip.shear_modulus,
-                                               p.strip.poisson_ratio);
-    s.elements_per_hertz_half_width = p.elements_per_hertz_half_width;
-    s.strip_length_factor           = p.strip_length_factor;
-    s.roller_size_factor            = p.roller_size_factor;
-    s.grading_ratio                 = p.grading_ratio;
+    const meshes::Spec s = fem::mesh_spec(p);
     meshes::Info info;
     try
       {
