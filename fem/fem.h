@@ -20,10 +20,31 @@
 //
 // Signs: p > 0 is compression; the origin is the contact centre; y is up (into the roller).
 //
-// Prepared for friction and load history (next issue): each contact pair already carries its
-// tangential dofs (strip_x, roller_x); a stick pair becomes a second condensed constraint
-// u_x(roller) - u_x(strip) = frozen slip (as the normal one), a slip pair a tangential force
-// f*lambda*sign on both nodes; the half model is only for symmetric scenes (Q = 0).
+// Friction and load history (regimes other than frictionless; fem/history.cc):
+//   * Coulomb friction at each matched pair, the slip measured incrementally from the last
+//     converged step (stick: the pair's relative tangential displacement u_rel = u_x(roller)
+//     - u_x(strip) keeps its value of the last converged step; slip: the roller's tangential
+//     nodal force is -sign(du_rel) f lambda_n). adhesive: every closed pair sticks (f = inf).
+//   * The elastic bodies are condensed onto the candidate contact pairs (|x| <= 1.25 a_H):
+//     one sparse factorisation of K, one back-substitution per pair force and per far load,
+//     then a small dense contact problem per load step whose unknowns are the pair forces
+//     and the roller's rigid translations (normal approach, and delta_t in the full model)
+//     closed by the roller's force balance. The active set (open/stick/slip) is found by the
+//     Alart–Curnier semismooth Newton prediction; a revisited set switches to one change per
+//     iteration (the most violated pair), a failed step is cut back and retried from the
+//     last converged state.
+//   * Load history: P in `load_increments` steps P_k = P (k/n)^2 (so a grows by a/n a step),
+//     then, mindlin, Q in `tangential_increments` equal steps to Q = ratio f P. sliding is the
+//     gross-slip state (every closed pair slips in +x, q = f p on the strip, Q = f P), which
+//     does not depend on the history, solved at the full load.
+//   * Symmetric regimes (adhesive, frictional) use the half model (u_x = 0 on x = 0 of both
+//     bodies: q is odd); sliding and mindlin the full model: the roller's far traction is the
+//     half-plane field of the contact resultant (Flamant of (-Q, P) plus the couple of an
+//     eccentric pressure), its translations are unknowns closed by the force balance, and its
+//     tilt is the half-plane's (the surface step of a tangential point force, history.cc).
+//   * Signs as the BEM: q > 0 is the shear on the strip in +x; Q > 0 acts on the strip in +x
+//     (the roller is pushed in +x on its far boundary); e is the roller axis (parabola apex)
+//     relative to the contact centre.
 #pragma once
 
 #include "meshes/meshes.h"
@@ -72,8 +93,24 @@ namespace stripcheck::fem
     amg_cg  // conjugate gradients preconditioned by Trilinos ML AMG
   };
 
+  enum class Regime
+  {
+    frictionless, // no shear (model.cc; the calibrated path)
+    sliding,      // gross slip q = f p
+    adhesive,     // full stick, incremental indentation
+    frictional,   // Coulomb f, incremental indentation
+    mindlin       // frictional indentation, then tangential load Q = ratio f P
+  };
+
   struct Problem
   {
+    Regime   regime = Regime::frictionless;
+    double   friction_coefficient  = 0.2; // f >= 0 (sliding, frictional, mindlin)
+    double   tangential_load_ratio = 0.5; // Q/(fP), mindlin: 0 <= ratio < 1
+    unsigned int load_increments       = 40; // normal-load steps (adhesive, frictional, mindlin)
+    unsigned int tangential_increments = 20; // Q steps (mindlin)
+    unsigned int max_cutbacks          = 8;  // halvings of a failed step before NoConvergence
+    double       tangential_penalty_factor = 1e3; // penalty method: k_t = factor E/h per area
     Material strip, roller;           // same mu and nu in this build (the scene has one material)
     double   roller_radius        = 1000.0; // R > 0
     double   strip_semi_thickness = 1.0;    // b > 0
@@ -109,13 +146,47 @@ namespace stripcheck::fem
     } loading = Loading::flamant;
   };
 
-  /// One matched pair of contact-surface nodes (strip top / roller bottom), x >= 0.
+  enum class NodeState
+  {
+    open  = 1, // the VTU codes
+    stick = 2,
+    slip  = 3
+  };
+
+  /// One matched pair of contact-surface nodes (strip top / roller bottom); x >= 0 in the
+  /// half model, all x in the full model.
   struct ContactNode
   {
     double x;        // position
     double pressure; // recovered nodal pressure (see Problem::lumped_pressure)
     double gap;      // g = g0 + u_y(roller) - u_y(strip) (negative: penetration)
     bool   active;   // in the converged active set
+    double shear = 0;          // q: recovered shear traction on the strip in +x
+    NodeState state = NodeState::open; // frictionless: closed pairs are slip
+    double slip = 0;           // u_rel = u_x(roller) - u_x(strip), relative to the unloaded state
+    double normal_force = 0;   // lambda_n: nodal contact force on the roller, +y
+    double tangential_force = 0; // lambda_t: nodal contact force on the roller, +x (= -q w)
+  };
+
+  /// One converged load step of a history run.
+  struct Step
+  {
+    unsigned int index;          // 1..n_steps
+    double normal_load;          // P of the step
+    double tangential_load;      // Q of the step (mindlin; sliding: f P)
+    double contact_half_width;   // (a_right + a_left)/2, edge-corrected as Result
+    double eccentricity;         // e (full model)
+    double tangential_shift;     // delta_t: rigid x translation of the roller (full model)
+    unsigned int n_iterations;   // active-set iterations of the accepted attempt
+    unsigned int n_cutbacks;     // times this step was cut back (sub-steps taken)
+    unsigned int n_cycle_breaks; // iterations that fell back to one change at a time
+    unsigned int n_stick, n_slip, n_open;
+    double coulomb_violation;    // max (|lambda_t| - f lambda_n)^+ / (f P/2 or P/2)
+    double complementarity;      // max |lambda_n g| / (P a_H / 2) and penetration / a_H
+    double tangential_equilibrium; // |sum lambda_t + Q(half: 0)| / P
+    double normal_equilibrium;   // |sum lambda_n - P| / P
+    double seconds;              // wall time of the step
+    std::vector<ContactNode> nodes;
   };
 
   struct Result
@@ -147,6 +218,23 @@ namespace stripcheck::fem
     unsigned int n_dofs = 0, n_cells = 0;
     double h = 0, strip_length = 0, roller_size = 0; // mesh as built
     double wall_seconds = 0;
+    double assembly_seconds = 0;      // mesh, dofs, stiffness and loads
+    double factorization_seconds = 0; // sparse LU of K (history path) or of each system
+    double solve_seconds = 0;         // back-substitutions and the contact iterations
+
+    // History path (regime != frictionless); frictionless leaves these at their defaults.
+    Regime regime = Regime::frictionless;
+    bool   full_model = false;
+    double eccentricity = 0;          // e (roller axis relative to the contact centre)
+    double contact_half_width_left = 0, contact_half_width_right = 0; // edges at -a_l, +a_r
+    double tangential_load = 0;       // Q (sum of the shear on the strip)
+    double tangential_shift = 0;      // delta_t
+    double contact_moment = 0;        // sum x lambda_n / (P a_H): the couple the far field carries (full model)
+    unsigned int n_candidate_pairs = 0; // pairs in the condensed contact problem
+    unsigned int n_cutbacks = 0;      // over the whole history
+    unsigned int n_cycle_breaks = 0;
+    double max_coulomb_violation = 0, max_complementarity = 0; // over every step
+    std::vector<Step> steps;          // every converged step (history regimes)
   };
 
   /// The model in deal.II tutorial structure (make_grid / setup_system / assemble_system /
@@ -161,8 +249,9 @@ namespace stripcheck::fem
 
     /// Mesh, assemble, iterate the contact to convergence (throws NoConvergence).
     const Result &run();
-    /// After run(): displacement, stresses, von Mises, contact state/pressure as
-    /// `directory/stem.vtu` and `directory/stem.pvd`.
+    /// After run(): displacement, stresses, von Mises, contact state (1 open, 2 stick,
+    /// 3 slip), pressure and shear as `directory/stem.vtu` and `directory/stem.pvd`; history
+    /// runs also write every step as `directory/step-NNN.vtu`, and `stem.pvd` is the series.
     void output_results(const std::string &directory, const std::string &stem = "fields") const;
 
   private:

@@ -3,6 +3,7 @@
 // semismooth Newton method with Trilinos linear algebra).
 #include "fem/fem.h"
 
+#include "fem/model_impl.h"
 #include "meshes/meshes.h"
 
 #include <deal.II/base/index_set.h>
@@ -44,6 +45,7 @@
 namespace stripcheck::fem
 {
   using namespace dealii;
+  using namespace internal;
 
   NoConvergence::NoConvergence(const std::string &what, unsigned int n_it, double res,
                                unsigned int n_act, unsigned int n_op)
@@ -60,6 +62,7 @@ namespace stripcheck::fem
     s.strip_length_factor           = p.strip_length_factor;
     s.roller_size_factor            = p.roller_size_factor;
     s.grading_ratio                 = p.grading_ratio;
+    s.full_width = p.regime == Regime::sliding || p.regime == Regime::mindlin;
     return s;
   }
 
@@ -98,15 +101,21 @@ namespace stripcheck::fem
           }
       }
     };
-    void ensure_mpi()
-    {
-      static MpiSession session;
-    }
+  } // namespace
+  void internal::ensure_mpi()
+  {
+    static MpiSession session;
+  }
+  namespace
+  {
 
     // beta_k(xi): offset of the discrete smooth edge, in element sizes h, against the
     // position xi = frac(a/h) of the edge within its element (32 samples, periodic).
     double nu_shift(double nu, int i, double t);
-    double edge_offset(unsigned int order, double a_over_h, double N, double nu)
+  } // namespace
+  double internal::edge_offset(unsigned int order, double a_over_h, double N, double nu)
+  {
+    using namespace internal;
     {
       // Calibrated at b/a_H = 1000 (Hertz, a/a_H = 1 - 1.3e-7) with N = 24 (k = 1),
       // 16 (k = 2), 12 (k = 3), 8 (k = 4) and 32 edge positions per element; test
@@ -131,6 +140,9 @@ namespace stripcheck::fem
       const double b16 = row(table[1]), b32 = row(table[2]), binf = 2 * b32 - b16;
       return binf + (b16 - binf) * 16.0 / N + nu_shift(nu, i, t);
     }
+  }
+  namespace
+  {
 
     // beta_16(xi, nu) - beta_16(xi, 0.3) for k = 2, linear in nu between the samples.
     double nu_shift(double nu, int i, double t)
@@ -151,17 +163,20 @@ namespace stripcheck::fem
       return (1 - s) * row(j) + s * row(j + 1) - row(2);
     }
 
-    std::string fmt(double v)
-    {
-      std::ostringstream s;
-      s << v;
-      return s.str();
-    }
-    void require(bool ok, const std::string &field, double value, const std::string &rule)
-    {
-      if (!ok)
-        throw InvalidArgument("fem '" + field + "' = " + fmt(value) + ": " + rule);
-    }
+  } // namespace
+  std::string internal::fmt(double v)
+  {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  }
+  void internal::require(bool ok, const std::string &field, double value, const std::string &rule)
+  {
+    if (!ok)
+      throw InvalidArgument("fem '" + field + "' = " + fmt(value) + ": " + rule);
+  }
+  namespace
+  {
 
     void check_material(const Material &m, const std::string &body)
     {
@@ -171,103 +186,7 @@ namespace stripcheck::fem
               body + " poisson ratio", m.poisson_ratio, "must satisfy 0 <= nu < 0.5");
     }
 
-    // Stresses (plane strain, with sigma_zz), von Mises, from the displacement gradient.
-    class StressPostprocessor : public DataPostprocessor<2>
-    {
-    public:
-      StressPostprocessor(Material strip, Material roller) : strip_(strip), roller_(roller) {}
-      void evaluate_vector_field(const DataPostprocessorInputs::Vector<2> &in,
-                                 std::vector<Vector<double>> &out) const override
-      {
-        const auto      cell = in.template get_cell<2>();
-        const Material &m    = cell->material_id() == meshes::roller_material ? roller_ : strip_;
-        const double    mu = m.shear_modulus, nu = m.poisson_ratio;
-        const double    lambda = 2 * mu * nu / (1 - 2 * nu);
-        for (unsigned int q = 0; q < in.solution_gradients.size(); ++q)
-          {
-            const auto  &g   = in.solution_gradients[q];
-            const double exx = g[0][0], eyy = g[1][1], exy = 0.5 * (g[0][1] + g[1][0]);
-            const double tr  = exx + eyy;
-            const double sxx = lambda * tr + 2 * mu * exx, syy = lambda * tr + 2 * mu * eyy;
-            const double sxy = 2 * mu * exy, szz = lambda * tr;
-            const double vm  = std::sqrt(0.5 * ((sxx - syy) * (sxx - syy) + (syy - szz) * (syy - szz) +
-                                               (szz - sxx) * (szz - sxx)) +
-                                        3 * sxy * sxy);
-            out[q](0) = sxx;
-            out[q](1) = syy;
-            out[q](2) = sxy;
-            out[q](3) = szz;
-            out[q](4) = vm;
-          }
-      }
-      std::vector<std::string> get_names() const override
-      {
-        return {"stress_xx", "stress_yy", "stress_xy", "stress_zz", "von_mises"};
-      }
-      std::vector<DataComponentInterpretation::DataComponentInterpretation>
-      get_data_component_interpretation() const override
-      {
-        return std::vector<DataComponentInterpretation::DataComponentInterpretation>(
-          5, DataComponentInterpretation::component_is_scalar);
-      }
-      UpdateFlags get_needed_update_flags() const override { return update_gradients; }
-
-    private:
-      Material strip_, roller_;
-    };
   } // namespace
-
-  // ------------------------------------------------------------------ the model
-  struct StripRollerModel::Impl
-  {
-    // One matched pair of contact-surface nodes.
-    struct Pair
-    {
-      double                  x;
-      types::global_dof_index strip_y, roller_y, strip_x, roller_x;
-      double                  weight; // int phi ds over the strip top (tributary length)
-      double                  spring; // penalty / active-set constant k = eps * weight
-    };
-
-    explicit Impl(const Problem &p);
-    void make_grid();
-    void setup_system();
-    void assemble_system(const AffineConstraints<double> &c, double load_scale,
-                         TrilinosWrappers::SparseMatrix &matrix, Vector<double> &rhs) const;
-    void assemble_contact(double load_scale);
-    void solve();
-    void solve_again(const Vector<double> &rhs, Vector<double> &u); // same matrix, new rhs
-    void contact_state(std::vector<double> &lambda, std::vector<double> &gap) const;
-    double initial_gap(double x) const
-    {
-      return prm.loading == Problem::Loading::flamant ? x * x / (2 * prm.roller_radius) : 0.0;
-    }
-    void run();
-    void output_results(const std::string &dir, const std::string &stem) const;
-
-    Problem            prm;
-    Result             result;
-    double             aH = 0, pH = 0, h = 0, eps = 0;
-    Triangulation<2>   tria;
-    meshes::Info       mesh_info;
-    FESystem<2>        fe;
-    DoFHandler<2>      dof_handler;
-    AffineConstraints<double> fixed_constraints, constraints;
-    DynamicSparsityPattern    dsp;
-    IndexSet                  all_dofs;
-    TrilinosWrappers::SparseMatrix stiffness, system_matrix; // unconstrained K; the system
-    Vector<double>                 load, system_rhs, solution;  // far-boundary load f; rhs; u
-    std::vector<Pair>              pairs;
-    std::vector<std::vector<double>> surface_mass; // band of int phi_i phi_j ds, pairs i, j
-    unsigned int                     band = 0;
-    std::vector<double> consistent_pressure(const std::vector<double> &lambda) const;
-    std::vector<bool>              active;
-    unsigned int                   linear_iterations = 0;
-    SolverControl                                   direct_control;
-    std::unique_ptr<TrilinosWrappers::SolverDirect> direct;   // factorisation of the last system
-    std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;   // preconditioner of the last system
-    bool                           done = false;
-  };
 
   StripRollerModel::Impl::Impl(const Problem &p)
     : prm(p), fe(FE_Q<2>(std::max(1u, std::min(p.element_order, 4u))), 2), dof_handler(tria)
@@ -286,6 +205,26 @@ namespace stripcheck::fem
             "must satisfy 0 < tolerance < 1");
     require(p.max_iterations >= 1 && p.max_iterations <= 10000, "max iterations", p.max_iterations,
             "must satisfy 1 <= n <= 10000");
+    require(std::isfinite(p.friction_coefficient) && p.friction_coefficient >= 0, "friction coefficient",
+            p.friction_coefficient, "must be >= 0");
+    if (p.regime == Regime::mindlin)
+      {
+        require(std::isfinite(p.tangential_load_ratio) && p.tangential_load_ratio >= 0 &&
+                  p.tangential_load_ratio < 1,
+                "tangential load ratio", p.tangential_load_ratio,
+                "must satisfy 0 <= Q/(fP) < 1 (Q = fP is gross sliding: regime sliding)");
+        require(p.friction_coefficient > 0, "friction coefficient", p.friction_coefficient,
+                "must be > 0 for mindlin (Q = ratio f P)");
+      }
+    require(p.load_increments >= 1 && p.load_increments <= 100000, "load increments", p.load_increments,
+            "must satisfy 1 <= n <= 100000");
+    require(p.tangential_increments >= 1 && p.tangential_increments <= 100000, "tangential increments",
+            p.tangential_increments, "must satisfy 1 <= n <= 100000");
+    require(p.max_cutbacks <= 30, "max cutbacks", p.max_cutbacks, "must be <= 30");
+    require(std::isfinite(p.tangential_penalty_factor) && p.tangential_penalty_factor > 0,
+            "tangential penalty factor", p.tangential_penalty_factor, "must be > 0");
+    require(p.regime == Regime::frictionless || p.loading == Problem::Loading::flamant, "loading",
+            static_cast<double>(p.loading), "friction regimes run the Flamant scene only");
     aH = hertz_half_width(p.normal_load, p.roller_radius, p.strip.shear_modulus, p.strip.poisson_ratio);
     pH = 2 * p.normal_load / (M_PI * aH);
     try
@@ -444,7 +383,7 @@ namespace stripcheck::fem
   // of the load P (times load_scale), distributed with the constraints `c`.
   void StripRollerModel::Impl::assemble_system(const AffineConstraints<double> &c, double load_scale,
                                                TrilinosWrappers::SparseMatrix &matrix,
-                                               Vector<double> &rhs) const
+                                               Vector<double> &rhs, double tangential, double x0) const
   {
     matrix = 0;
     rhs    = 0;
@@ -487,7 +426,7 @@ namespace stripcheck::fem
                   for (unsigned int i = 0; i < nd; ++i)
                     cr(i) -= p * ffv[u].value(i, k)[1] * ffv.JxW(k);
               }
-        if (P != 0.0 && prm.loading == Problem::Loading::flamant)
+        if ((P != 0.0 || tangential != 0.0) && prm.loading == Problem::Loading::flamant)
           for (const unsigned int f : cell->face_indices())
             if (cell->face(f)->at_boundary() && (cell->face(f)->boundary_id() == meshes::roller_side ||
                                                  cell->face(f)->boundary_id() == meshes::roller_top))
@@ -495,11 +434,12 @@ namespace stripcheck::fem
                 ffv.reinit(cell, f);
                 for (unsigned int k = 0; k < fq.size(); ++k)
                   {
-                    // Flamant: sigma = sigma_rr e_r e_r, sigma_rr = -2P cos(theta)/(pi r), theta
-                    // from the load direction (+y, into the roller) at the contact centre.
+                    // Flamant: sigma = sigma_rr e_r e_r, sigma_rr = -2 (F . e_r)/(pi r) for the
+                    // force F = (tangential, P) on the roller at the contact centre (normal part
+                    // into the roller, +y).
                     const Point<2> &x = ffv.quadrature_point(k);
-                    const double    X = x[0], Y = x[1] - b, r2 = X * X + Y * Y;
-                    const double    srr_over_r = -2 * P * Y / (M_PI * r2 * r2); // sigma_rr / r^2 * r
+                    const double    X = x[0] - x0, Y = x[1] - b, r2 = X * X + Y * Y;
+                    const double    srr_over_r = -2 * (tangential * X + P * Y) / (M_PI * r2 * r2); // sigma_rr / r^2
                     const Tensor<1, 2> er({X, Y});                               // r e_r
                     const Tensor<1, 2> t = srr_over_r * (er * ffv.normal_vector(k)) * er;
                     for (unsigned int i = 0; i < nd; ++i)
@@ -555,6 +495,16 @@ namespace stripcheck::fem
 
   void StripRollerModel::Impl::solve()
   {
+    factorize();
+    const auto t0 = std::chrono::steady_clock::now();
+    solve_again(system_rhs, solution);
+    constraints.distribute(solution);
+    seconds_solve += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  void StripRollerModel::Impl::factorize()
+  {
+    const auto t0 = std::chrono::steady_clock::now();
     if (prm.linear_solver == LinearSolver::direct)
       {
         direct = std::make_unique<TrilinosWrappers::SolverDirect>(
@@ -572,8 +522,7 @@ namespace stripcheck::fem
         data.aggregation_threshold = 0.02;
         amg->initialize(system_matrix, data);
       }
-    solve_again(system_rhs, solution);
-    constraints.distribute(solution);
+    seconds_factorization += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
   void StripRollerModel::Impl::solve_again(const Vector<double> &rhs, Vector<double> &u)
@@ -658,8 +607,14 @@ namespace stripcheck::fem
   {
     const auto t0 = std::chrono::steady_clock::now();
     ensure_mpi();
+    if (prm.regime != Regime::frictionless)
+      {
+        run_history();
+        return;
+      }
     make_grid();
     setup_system();
+    seconds_assembly += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double P = prm.normal_load;
 
     // Initial active set: the pairs inside 0.8 a_H (a lies between a_H/sqrt(2) and a_H).
@@ -676,7 +631,9 @@ namespace stripcheck::fem
     double residual = 0;
     for (it = 1; it <= prm.max_iterations; ++it)
       {
+        const auto ta = std::chrono::steady_clock::now();
         assemble_contact(1.0);
+        seconds_assembly += std::chrono::duration<double>(std::chrono::steady_clock::now() - ta).count();
         solve();
         contact_state(lambda, gap);
         if (prm.method == ContactMethod::penalty)
@@ -792,11 +749,19 @@ namespace stripcheck::fem
       prm.edge_correction ? edge_offset(fe.degree, a / h, aH / h, prm.strip.poisson_ratio) * h : 0.0;
     result.contact_half_width = a - result.edge_offset;
     result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    result.assembly_seconds      = seconds_assembly;
+    result.factorization_seconds = seconds_factorization;
+    result.solve_seconds         = result.wall_seconds - seconds_assembly - seconds_factorization;
     done = true;
   }
 
   void StripRollerModel::Impl::output_results(const std::string &dir, const std::string &stem) const
   {
+    if (history_path)
+      {
+        output_history(dir, stem);
+        return;
+      }
     // Contact state (1 open, 3 slip — frictionless contact slips everywhere; 2 stick is
     // reserved for friction) and pressure as nodal fields on the contact surfaces.
     Vector<double> contact(dof_handler.n_dofs());

@@ -127,12 +127,24 @@ namespace stripcheck::meshes
 
     std::vector<dealii::Point<2>>    vertices;
     std::vector<dealii::CellData<2>> cells;
-    auto add_body = [&](std::size_t nx, const std::vector<double> &yv, std::size_t ny, double y0,
+    // The x grid of a body reaching xs[nx]: 0..xs[nx], or mirrored -xs[nx]..xs[nx].
+    auto x_grid = [&](std::size_t nx) {
+      std::vector<double> g;
+      if (s.full_width)
+        for (std::size_t i = nx; i > 0; --i)
+          g.push_back(-xs[i]);
+      for (std::size_t i = 0; i <= nx; ++i)
+        g.push_back(xs[i]);
+      return g;
+    };
+    auto add_body = [&](std::size_t nx_half, const std::vector<double> &yv, std::size_t ny, double y0,
                         unsigned int material) {
+      const std::vector<double> xg = x_grid(nx_half);
+      const std::size_t         nx = xg.size() - 1;
       const auto base = static_cast<unsigned int>(vertices.size());
       for (std::size_t j = 0; j <= ny; ++j)
         for (std::size_t i = 0; i <= nx; ++i)
-          vertices.emplace_back(xs[i], y0 + yv[j]);
+          vertices.emplace_back(xg[i], y0 + yv[j]);
       auto vid = [&](std::size_t i, std::size_t j) { return base + static_cast<unsigned int>(j * (nx + 1) + i); };
       for (std::size_t j = 0; j < ny; ++j)
         for (std::size_t i = 0; i < nx; ++i)
@@ -152,8 +164,9 @@ namespace stripcheck::meshes
     info.strip_length   = xs[nx_s];
     info.roller_size    = xs[n_r];
     info.n_cells        = tria.n_active_cells();
-    info.n_strip_cells  = static_cast<unsigned int>(nx_s * ny_s);
-    info.n_roller_cells = static_cast<unsigned int>(n_r * n_r);
+    const std::size_t mirror = s.full_width ? 2 : 1;
+    info.n_strip_cells  = static_cast<unsigned int>(mirror * nx_s * ny_s);
+    info.n_roller_cells = static_cast<unsigned int>(mirror * n_r * n_r);
 
     const double eps = 1e-9 * std::max({info.strip_length, info.roller_size, b});
     for (const auto &cell : tria.active_cell_iterators())
@@ -163,22 +176,22 @@ namespace stripcheck::meshes
             const auto c = cell->face(f)->center();
             if (cell->material_id() == strip_material)
               {
-                if (c[0] < eps)
+                if (!s.full_width && std::abs(c[0]) < eps)
                   cell->face(f)->set_boundary_id(strip_symmetry);
                 else if (c[1] < eps)
                   cell->face(f)->set_boundary_id(strip_base);
-                else if (std::abs(c[0] - info.strip_length) < eps)
+                else if (std::abs(std::abs(c[0]) - info.strip_length) < eps)
                   cell->face(f)->set_boundary_id(strip_end);
                 else
                   cell->face(f)->set_boundary_id(strip_top);
               }
             else
               {
-                if (c[0] < eps)
+                if (!s.full_width && std::abs(c[0]) < eps)
                   cell->face(f)->set_boundary_id(roller_symmetry);
                 else if (std::abs(c[1] - b) < eps)
                   cell->face(f)->set_boundary_id(roller_bottom);
-                else if (std::abs(c[0] - info.roller_size) < eps)
+                else if (std::abs(std::abs(c[0]) - info.roller_size) < eps)
                   cell->face(f)->set_boundary_id(roller_side);
                 else
                   cell->face(f)->set_boundary_id(roller_top);

@@ -52,6 +52,10 @@ namespace stripcheck::meshes
     double strip_length_factor  = 8;   // L_strip = 1.25 a_H + factor * b, factor > 0
     double roller_size_factor   = 16;  // L_roller = factor * a_H, factor >= 2
     double grading_ratio        = 1.25; // 1 < q <= 2
+    /// false: the half model x >= 0 (symmetric scenes); true: the full model, mirrored
+    /// about x = 0 (-strip_length <= x <= strip_length, likewise the roller), with no
+    /// symmetry boundaries: both ends of the strip are strip_end, both roller sides roller_side.
+    bool full_width = false;
   };
 
   /// The mesh as built: actual sizes (the far boundaries fall on the graded grid).

@@ -88,6 +88,16 @@ namespace stripcheck::app
       prm.declare_entry("linear solver", "direct", Selection("direct|amg cg"),
                         "direct: Trilinos Amesos KLU sparse LU. amg cg: conjugate gradients with "
                         "Trilinos ML algebraic multigrid (for large meshes).");
+      prm.declare_entry("load increments", "40", Integer(),
+                        "adhesive, frictional, mindlin: normal-load steps P_k = P (k/n)^2 (a grows by "
+                        "about a/n per step); the slip is measured from the last converged step. 1..100000.");
+      prm.declare_entry("tangential increments", "20", Integer(),
+                        "mindlin: equal steps of Q up to Q = (tangential load ratio) f P. 1..100000.");
+      prm.declare_entry("max cutbacks", "8", Integer(),
+                        "A load step that fails is halved and retried from the last converged state at "
+                        "most this many times before the run stops (exit 3). 0..30.");
+      prm.declare_entry("tangential penalty factor", "1000", Double(),
+                        "Penalty method: tangential stick stiffness per unit area k_t = factor E/h, > 0.");
       prm.leave_subsection();
       prm.enter_subsection("compare");
       prm.declare_entry("a over aH tolerance", "0.01", Double(),
@@ -237,6 +247,10 @@ namespace stripcheck::app
     s.fem_tolerance                       = prm.get_double("tolerance");
     const long fem_max_iterations         = prm.get_integer("max iterations");
     s.fem_linear_solver                   = prm.get("linear solver");
+    const long fem_load_increments        = prm.get_integer("load increments");
+    const long fem_tangential_increments  = prm.get_integer("tangential increments");
+    const long fem_max_cutbacks           = prm.get_integer("max cutbacks");
+    s.fem_tangential_penalty_factor       = prm.get_double("tangential penalty factor");
     prm.leave_subsection();
     prm.enter_subsection("compare");
     s.tolerance_a_over_aH         = prm.get_double("a over aH tolerance");
@@ -306,6 +320,17 @@ namespace stripcheck::app
     require(fem_max_iterations >= 1 && fem_max_iterations <= 10000, "fem/max iterations",
             std::to_string(fem_max_iterations), "must satisfy 1 <= n <= 10000");
     s.fem_max_iterations = static_cast<unsigned int>(fem_max_iterations);
+    require(fem_load_increments >= 1 && fem_load_increments <= 100000, "fem/load increments",
+            std::to_string(fem_load_increments), "must satisfy 1 <= n <= 100000");
+    s.fem_load_increments = static_cast<unsigned int>(fem_load_increments);
+    require(fem_tangential_increments >= 1 && fem_tangential_increments <= 100000, "fem/tangential increments",
+            std::to_string(fem_tangential_increments), "must satisfy 1 <= n <= 100000");
+    s.fem_tangential_increments = static_cast<unsigned int>(fem_tangential_increments);
+    require(fem_max_cutbacks >= 0 && fem_max_cutbacks <= 30, "fem/max cutbacks", std::to_string(fem_max_cutbacks),
+            "must satisfy 0 <= n <= 30");
+    s.fem_max_cutbacks = static_cast<unsigned int>(fem_max_cutbacks);
+    require(finite(s.fem_tangential_penalty_factor) && s.fem_tangential_penalty_factor > 0.0,
+            "fem/tangential penalty factor", fmt(s.fem_tangential_penalty_factor), "must be > 0");
     for (const auto &[entry, v] : {std::pair<const char *, double>{"compare/a over aH tolerance", s.tolerance_a_over_aH},
                                    {"compare/peak pressure tolerance", s.tolerance_peak_pressure},
                                    {"compare/eccentricity tolerance", s.tolerance_eccentricity},

@@ -49,6 +49,10 @@ namespace stripcheck::app
     double fem_tolerance = 1e-10;                      // max penetration / a_H
     unsigned int fem_max_iterations = 50;              // contact active-set iterations
     std::string fem_linear_solver = "direct";          // direct | amg cg
+    unsigned int fem_load_increments = 40;             // P steps (history regimes)
+    unsigned int fem_tangential_increments = 20;       // Q steps (mindlin)
+    unsigned int fem_max_cutbacks = 8;                 // halvings of a failed step
+    double fem_tangential_penalty_factor = 1e3;        // k_t = factor E/h (penalty)
 
     // subsection compare: tolerances of `stripcheck compare` (relative for a/a_H and
     // p_max/p_H, absolute otherwise; tractions in p_H, positions in x/a)

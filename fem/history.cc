@@ -1,0 +1,848 @@
+// Friction and load history (fem/fem.h, "Friction and load history"): the elastic bodies are
+// condensed onto the candidate contact pairs, and each load step solves a small dense contact
+// problem (pair forces and the roller's rigid translations) by the Alart–Curnier semismooth
+// Newton active-set iteration (as step-41/step-42 do on the full system).
+#include "fem/model_impl.h"
+
+#include <deal.II/base/data_out_base.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/lac/lapack_full_matrix.h>
+#include <deal.II/numerics/data_out.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace stripcheck::fem
+{
+  using namespace internal;
+
+  namespace
+  {
+    double seconds_since(std::chrono::steady_clock::time_point t0)
+    {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  } // namespace
+
+  // The condensed contact problem of a history run. Unknowns z = [lambda_n (m), lambda_t (mt,
+  // the candidates with free x dofs), delta_n, delta_t (full model)]; relative displacements
+  // of candidate i (roller minus strip), for loads P and Q (far traction of the contact force
+  // (-Q, P) on the roller):
+  //   g_i     = g0_i + P sPy_i - Q sQy_i + sum_j Ry_ij z_j + delta_n
+  //   u_rel_i =        P sPx_i - Q sQx_i + sum_j Rx_ij z_j + delta_t
+  struct Condensed
+  {
+    unsigned int m = 0, mt = 0, n = 0; // candidates, tangential unknowns, all unknowns
+    bool         full = false;
+    std::vector<int>    t_index;       // candidate -> tangential unknown (-1: none)
+    std::vector<double> x, g0, w, k_n, k_t; // position, initial gap, weight, penalty springs
+    FullMatrix<double>  Ry, Rx;        // m x (m + mt)
+    std::vector<double> sPy, sPx, sQy, sQx;
+    std::vector<double> c_n, c_t;      // augmentation constants (inverse pair compliances)
+    unsigned int col_dn() const { return m + mt; }
+    unsigned int col_dt() const { return m + mt + 1; }
+  };
+
+  namespace
+  {
+    struct Iterate
+    {
+      std::vector<NodeState> state;
+      std::vector<int>       direction;
+      bool operator==(const Iterate &o) const { return state == o.state && direction == o.direction; }
+    };
+
+    struct Attempt
+    {
+      unsigned int n_iterations = 0, n_cycle_breaks = 0;
+      std::string  why; // of a failure
+    };
+  } // namespace
+
+  namespace
+  {
+    // Everything of one history run that the step solver needs.
+    class HistorySolver
+    {
+    public:
+      HistorySolver(const Condensed &c, const Problem &p, double weight, std::size_t centre)
+        : c_(c), prm_(p), w_(weight), centre_(centre)
+      {}
+
+      // Solve the step to loads (P, Q) from the converged state `prev`; false on failure.
+      bool step(double P, double Q, const HistoryState &prev,
+                HistoryState &out, Attempt &info) const
+      {
+        Iterate it{prev.state, prev.direction};
+        it.state[centre_] = it.state[centre_] == NodeState::open ? initial_closed_state() : it.state[centre_];
+        std::vector<Iterate> seen{it};
+        Vector<double>       z;
+        for (unsigned int k = 1; k <= prm_.max_iterations; ++k)
+          {
+            info.n_iterations = k;
+            LAPACKFullMatrix<double> A;
+            if (!solve(it, P, Q, prev, A, z))
+              {
+                info.why = "singular contact system";
+                return false;
+              }
+            std::vector<double> g, u;
+            relative(z, P, Q, g, u);
+            std::vector<double> violation;
+            Iterate             next = predict(z, g, u, prev, violation);
+            if (next == it)
+              {
+                fill(out, it, z, g, u, P, Q);
+                edges(A, it, z, g, out);
+                return true;
+              }
+            if (std::find(seen.begin(), seen.end(), next) != seen.end())
+              {
+                // Ping-pong: take only the most violated change from the current set.
+                ++info.n_cycle_breaks;
+                std::size_t best = c_.m;
+                double      vmax = -1;
+                for (std::size_t i = 0; i < c_.m; ++i)
+                  if ((next.state[i] != it.state[i] || next.direction[i] != it.direction[i]) && violation[i] > vmax)
+                    {
+                      vmax = violation[i];
+                      best = i;
+                    }
+                Iterate one = it;
+                one.state[best]     = next.state[best];
+                one.direction[best] = next.direction[best];
+                next                = one;
+              }
+            seen.push_back(next);
+            it = next;
+          }
+        info.why = "active set did not settle in " + std::to_string(prm_.max_iterations) + " iterations";
+        return false;
+      }
+
+    private:
+      NodeState initial_closed_state() const
+      {
+        return prm_.regime == Regime::sliding || prm_.friction_coefficient == 0.0 ? NodeState::slip : NodeState::stick;
+      }
+      bool penalty() const { return prm_.method == ContactMethod::penalty; }
+      double f() const { return prm_.friction_coefficient; }
+
+      // The linear system of a fixed set, factorised into A; z its solution.
+      bool solve(const Iterate &it, double P, double Q, const HistoryState &prev,
+                 LAPACKFullMatrix<double> &A, Vector<double> &z) const
+      {
+        const unsigned int m = c_.m, n = c_.n;
+        A.reinit(n, n);
+        A = 0;
+        z.reinit(n);
+        const double Fx = -Q;
+        bool         any_stick = false;
+        for (unsigned int i = 0; i < m; ++i)
+          {
+            if (it.state[i] == NodeState::open)
+              A(i, i) = 1;
+            else
+              {
+                const double kn = penalty() ? c_.k_n[i] : 1.0;
+                for (unsigned int j = 0; j < m + c_.mt; ++j)
+                  A(i, j) = kn * c_.Ry(i, j);
+                A(i, c_.col_dn()) = kn;
+                if (penalty())
+                  A(i, i) += 1;
+                z(i) = -kn * (c_.g0[i] + P * c_.sPy[i] + Fx * c_.sQy[i]);
+              }
+            const int t = c_.t_index[i];
+            if (t < 0)
+              continue;
+            const unsigned int r = m + t;
+            if (it.state[i] == NodeState::stick)
+              {
+                any_stick = true;
+                const double kt = penalty() ? c_.k_t[i] : 1.0;
+                for (unsigned int j = 0; j < m + c_.mt; ++j)
+                  A(r, j) = kt * c_.Rx(i, j);
+                if (c_.full)
+                  A(r, c_.col_dt()) = kt;
+                if (penalty())
+                  A(r, r) += 1;
+                z(r) = kt * (prev.u_rel[i] - (P * c_.sPx[i] + Fx * c_.sQx[i]));
+              }
+            else
+              {
+                A(r, r) = 1; // open: lambda_t = 0; slip: lambda_t + dir f lambda_n = 0
+                if (it.state[i] == NodeState::slip)
+                  A(r, i) = it.direction[i] * f();
+              }
+          }
+        const unsigned int rn = c_.col_dn();
+        for (unsigned int i = 0; i < m; ++i)
+          A(rn, i) = 1;
+        z(rn) = w_ * P;
+        if (c_.full)
+          {
+            const unsigned int rt = c_.col_dt();
+            if (any_stick)
+              {
+                for (unsigned int t = 0; t < c_.mt; ++t)
+                  A(rt, m + t) = 1;
+                z(rt) = -Q;
+              }
+            else
+              {
+                A(rt, rt) = 1; // gross slip: the roller's x position is free; keep the last one
+                z(rt)     = prev.delta_t;
+              }
+          }
+        try
+          {
+            A.compute_lu_factorization();
+            A.solve(z);
+          }
+        catch (...)
+          {
+            return false;
+          }
+        for (unsigned int i = 0; i < n; ++i)
+          if (!std::isfinite(z(i)))
+            return false;
+        return true;
+      }
+
+    public:
+      void relative(const Vector<double> &z, double P, double Q, std::vector<double> &g, std::vector<double> &u) const
+      {
+        const double Fx = -Q;
+        g.assign(c_.m, 0.0);
+        u.assign(c_.m, 0.0);
+        for (unsigned int i = 0; i < c_.m; ++i)
+          {
+            double gy = c_.g0[i] + P * c_.sPy[i] + Fx * c_.sQy[i] + z(c_.col_dn());
+            double ux = P * c_.sPx[i] + Fx * c_.sQx[i] + (c_.full ? z(c_.col_dt()) : 0.0);
+            for (unsigned int j = 0; j < c_.m + c_.mt; ++j)
+              {
+                gy += c_.Ry(i, j) * z(j);
+                ux += c_.Rx(i, j) * z(j);
+              }
+            g[i] = gy;
+            u[i] = c_.t_index[i] < 0 ? 0.0 : ux;
+          }
+      }
+
+    private:
+      double lambda_t(const Vector<double> &z, unsigned int i) const
+      {
+        return c_.t_index[i] < 0 ? 0.0 : z(c_.m + c_.t_index[i]);
+      }
+
+      // Alart–Curnier prediction: closed where lambda_n - c_n g > 0 (penalty: g < 0); stick
+      // where the trial tangential force lambda_t - c_t du_rel lies inside the cone.
+      Iterate predict(const Vector<double> &z, const std::vector<double> &g, const std::vector<double> &u,
+                      const HistoryState &prev, std::vector<double> &violation) const
+      {
+        Iterate next{std::vector<NodeState>(c_.m, NodeState::open), std::vector<int>(c_.m, 0)};
+        violation.assign(c_.m, 0.0);
+        for (unsigned int i = 0; i < c_.m; ++i)
+          {
+            const double ln  = z(i);
+            double       sig = penalty() ? -c_.k_n[i] * g[i] : ln - c_.c_n[i] * g[i];
+            if (i == centre_)
+              sig = std::max(sig, std::numeric_limits<double>::min()); // P > 0 closes the centre
+            if (!(sig > 0))
+              {
+                violation[i] = std::abs(sig);
+                continue;
+              }
+            violation[i] = sig;
+            if (c_.t_index[i] < 0)
+              {
+                next.state[i] = initial_closed_state();
+                continue;
+              }
+            if (prm_.regime == Regime::adhesive)
+              next.state[i] = NodeState::stick;
+            else if (prm_.regime == Regime::sliding)
+              {
+                next.state[i]     = NodeState::slip;
+                next.direction[i] = 1;
+              }
+            else if (f() == 0.0)
+              next.state[i] = NodeState::slip;
+            else
+              {
+                const double du  = u[i] - prev.u_rel[i];
+                const double tau = penalty() ? -c_.k_t[i] * du : lambda_t(z, i) - c_.c_t[i] * du;
+                const double bound = f() * sig;
+                if (std::abs(tau) <= bound)
+                  next.state[i] = NodeState::stick;
+                else
+                  {
+                    next.state[i]     = NodeState::slip;
+                    next.direction[i] = tau > 0 ? -1 : 1;
+                  }
+                violation[i] = std::max(violation[i], std::abs(std::abs(tau) - bound));
+              }
+          }
+        return next;
+      }
+
+      void fill(HistoryState &out, const Iterate &it, const Vector<double> &z,
+                const std::vector<double> &g, const std::vector<double> &u, double P, double Q) const
+      {
+        out.P = P;
+        out.Q = Q;
+        out.state     = it.state;
+        out.direction = it.direction;
+        out.gap       = g;
+        out.u_rel     = u;
+        out.lambda_n.assign(c_.m, 0.0);
+        out.lambda_t.assign(c_.m, 0.0);
+        for (unsigned int i = 0; i < c_.m; ++i)
+          {
+            out.lambda_n[i] = it.state[i] == NodeState::open ? 0.0 : z(i);
+            out.lambda_t[i] = lambda_t(z, i);
+          }
+        out.delta_n = z(c_.col_dn());
+        out.delta_t = c_.full ? z(c_.col_dt()) : 0.0;
+      }
+
+      // Contact edges by the frozen-set bracket (see Result::contact_half_width): with the
+      // sets fixed, the state is affine in P; the loads at which the last closed pair's force
+      // vanishes and the first open pair closes bracket the edge; a^2 linear in P between.
+      void edges(LAPACKFullMatrix<double> &A, const Iterate &it, const Vector<double> &z,
+                 const std::vector<double> &g, HistoryState &out) const
+      {
+        const unsigned int m = c_.m;
+        Vector<double>     d(c_.n);
+        for (unsigned int i = 0; i < m; ++i)
+          {
+            if (it.state[i] != NodeState::open)
+              d(i) = -(penalty() ? c_.k_n[i] : 1.0) * c_.sPy[i];
+            const int t = c_.t_index[i];
+            if (t >= 0 && it.state[i] == NodeState::stick)
+              d(m + t) = -(penalty() ? c_.k_t[i] : 1.0) * c_.sPx[i];
+          }
+        d(c_.col_dn()) = w_;
+        A.solve(d);
+        auto dgap = [&](unsigned int i) {
+          double s = c_.sPy[i] + d(c_.col_dn());
+          for (unsigned int j = 0; j < m + c_.mt; ++j)
+            s += c_.Ry(i, j) * d(j);
+          return s;
+        };
+        auto bracket = [&](unsigned int k, unsigned int nb) {
+          const double dl = d(k); // lambda_n is an unknown in both methods
+          const double s_lo = -z(k) / dl, s_hi = -g[nb] / dgap(nb);
+          double       t    = -s_lo / (s_hi - s_lo);
+          if (!std::isfinite(t))
+            t = 0;
+          t = std::min(1.0, std::max(0.0, t));
+          const double x0 = std::abs(c_.x[k]), x1 = std::abs(c_.x[nb]);
+          return std::sqrt(x0 * x0 + t * (x1 * x1 - x0 * x0));
+        };
+        unsigned int kr = 0, kl = m;
+        for (unsigned int i = 0; i < m; ++i)
+          if (it.state[i] != NodeState::open)
+            {
+              kr = i;
+              kl = std::min(kl, i);
+            }
+        if (kr + 1 >= m || (c_.full && kl == 0))
+          throw NoConvergence("the contact reached the end of the candidate zone |x| <= 1.25 a_H", 0, 0,
+                              static_cast<unsigned int>(m), 0);
+        out.a_right = bracket(kr, kr + 1);
+        out.a_left  = c_.full ? bracket(kl, kl - 1) : out.a_right;
+      }
+
+      const Condensed &c_;
+      const Problem   &prm_;
+      double           w_;      // share of P carried by the model (1/2 half model)
+      std::size_t      centre_; // candidate at x = 0
+    };
+  } // namespace
+
+  Vector<double> StripRollerModel::Impl::field(const State &st)
+  {
+    Vector<double> f(dof_handler.n_dofs()), u(dof_handler.n_dofs());
+    f.add(st.P / prm.normal_load, load);
+    f.add(-st.Q, unit_tangential_load);
+    double moment = 0;
+    for (std::size_t c = 0; c < candidates.size(); ++c)
+      moment += pairs[candidates[c]].x * st.lambda_n[c];
+    f.add(moment, unit_moment_load);
+    for (std::size_t c = 0; c < candidates.size(); ++c)
+      {
+        const Pair &p = pairs[candidates[c]];
+        f(p.roller_y) += st.lambda_n[c];
+        f(p.strip_y) -= st.lambda_n[c];
+        f(p.roller_x) += st.lambda_t[c];
+        f(p.strip_x) -= st.lambda_t[c];
+      }
+    for (unsigned int i = 0; i < f.size(); ++i)
+      if (constraints.is_constrained(i))
+        f(i) = 0;
+    solve_again(f, u);
+    for (unsigned int i = 0; i < u.size(); ++i)
+      if (constraints.is_constrained(i))
+        u(i) = 0;
+    // Rigid parts: the translations, and the tilt of the tangential force Fx = -Q.
+    const double omega = rotation_per_unit_tangential * (-st.Q);
+    const double ytop  = prm.strip_semi_thickness + mesh_info.roller_size;
+    for (auto d : roller_y_dofs)
+      u(d) += st.delta_n + omega * support_points[d][0];
+    for (auto d : roller_x_dofs)
+      u(d) += -omega * (support_points[d][1] - ytop);
+    for (auto d : roller_x_dofs)
+      if (!fixed_constraints.is_constrained(d))
+        u(d) += st.delta_t;
+    return u;
+  }
+
+  void StripRollerModel::Impl::run_history()
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    history_path  = true;
+    const bool full = mesh_spec(prm).full_width;
+    result.regime     = prm.regime;
+    result.full_model = full;
+    make_grid();
+    setup_system();
+    const unsigned int n = dof_handler.n_dofs();
+    unit_tangential_load.reinit(n);
+    unit_moment_load.reinit(n);
+    if (full)
+      {
+        // The far field of the contact forces' resultant: Flamant for (Fx, P) at the centre
+        // plus, for an eccentric pressure, the couple M = sum x lambda_n (the force P at the
+        // pressure centroid x_c = M/P; d/dx0 by a central difference, error (delta/L)^2).
+        AffineConstraints<double> none;
+        none.close();
+        assemble_system(none, 0.0, system_matrix, unit_tangential_load, 1.0);
+        const double   delta = 1e-3 * h;
+        Vector<double> plus(n), minus(n);
+        assemble_system(none, 1.0 / prm.normal_load, system_matrix, plus, 0.0, delta);
+        assemble_system(none, 1.0 / prm.normal_load, system_matrix, minus, 0.0, -delta);
+        unit_moment_load = plus;
+        unit_moment_load -= minus;
+        unit_moment_load /= 2 * delta;
+      }
+
+    // Pins on the roller's far top boundary remove its rigid modes (translations become the
+    // unknowns delta_n, delta_t, closed by the force balance; the tilt stays held).
+    support_points.resize(n);
+    DoFTools::map_dofs_to_support_points(MappingQ1<2>(), dof_handler, support_points);
+    const auto &support = support_points;
+    const double ytop = prm.strip_semi_thickness + mesh_info.roller_size;
+    std::vector<bool> is_roller(n, false);
+    {
+      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->material_id() == meshes::roller_material)
+          {
+            cell->get_dof_indices(dofs);
+            for (auto d : dofs)
+              is_roller[d] = true;
+          }
+    }
+    roller_x_dofs.clear();
+    roller_y_dofs.clear();
+    {
+      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      std::vector<bool>                    seen(n, false);
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->material_id() == meshes::roller_material)
+          {
+            cell->get_dof_indices(dofs);
+            for (unsigned int k = 0; k < dofs.size(); ++k)
+              if (!seen[dofs[k]])
+                {
+                  seen[dofs[k]] = true;
+                  (fe.system_to_component_index(k).first == 0 ? roller_x_dofs : roller_y_dofs).push_back(dofs[k]);
+                }
+          }
+    }
+    auto nearest = [&](const std::vector<types::global_dof_index> &set, Point<2> target) {
+      types::global_dof_index best = set.front();
+      for (auto d : set)
+        if (support[d].distance(target) < support[best].distance(target))
+          best = d;
+      return best;
+    };
+    constraints.clear();
+    constraints.merge(fixed_constraints);
+    std::vector<types::global_dof_index> pins{nearest(roller_y_dofs, Point<2>(0.0, ytop))};
+    if (full)
+      pins.push_back(nearest(roller_x_dofs, Point<2>(0.0, ytop)));
+    for (auto d : pins)
+      if (!constraints.is_constrained(d))
+        constraints.add_line(d);
+    // Full model: the tilt. The half-plane's surface normal displacement under a tangential
+    // point force T (on the roller at the centre, +x) is the exact step of size
+    // (1 - 2 nu) T/(4 mu) (Johnson, Contact Mechanics, eq. 2.19), odd in x, and it is even
+    // under the normal force. So the bottom corners x = +-L of the roller are held level,
+    // u_y(L) = u_y(-L), and the step's difference u_y(L) - u_y(-L) = +(1 - 2 nu) T/(2 mu)
+    // (y into the roller) is added afterwards as the rigid rotation it implies (omega per unit
+    // T below): no spurious tilt of the symmetric part, the half-plane's tilt for the
+    // tangential part. The sign is the one that makes the result independent of the
+    // truncation: sliding, b/a = 0.5, f = 0.3 gives e/a = -0.06343 at L = 16 a_H and -0.06339
+    // at 32 a_H with it (BEM -0.0635 at S = 80); the opposite sign gives -0.0592 and -0.0612,
+    // and holding the corners level without the step -0.0613 and -0.0623.
+    rotation_per_unit_tangential = 0;
+    if (full)
+      {
+        const double L  = mesh_info.roller_size;
+        const auto   yl = nearest(roller_y_dofs, Point<2>(-L, prm.strip_semi_thickness));
+        const auto   yr = nearest(roller_y_dofs, Point<2>(L, prm.strip_semi_thickness));
+        constraints.add_line(yr);
+        constraints.add_entry(yr, yl, 1.0);
+        rotation_per_unit_tangential =
+          (1 - 2 * prm.roller.poisson_ratio) / (2 * prm.roller.shear_modulus) / (2 * L);
+      }
+    constraints.close();
+    {
+      DynamicSparsityPattern sp(n, n);
+      DoFTools::make_sparsity_pattern(dof_handler, sp, constraints, false);
+      system_matrix.reinit(all_dofs, all_dofs, sp, MPI_COMM_SELF);
+      Vector<double> dummy(n);
+      assemble_system(constraints, 0.0, system_matrix, dummy);
+    }
+    seconds_assembly = seconds_since(t0);
+    factorize();
+
+    // Candidates and their responses (one back-substitution per unit pair force and load).
+    const auto ts = std::chrono::steady_clock::now();
+    candidates.clear();
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      if (std::abs(pairs[i].x) <= 1.25 * aH * (1 + 1e-9))
+        candidates.push_back(i);
+    Condensed c;
+    c.full = full;
+    c.m    = static_cast<unsigned int>(candidates.size());
+    c.t_index.assign(c.m, -1);
+    std::size_t centre = 0;
+    for (unsigned int i = 0; i < c.m; ++i)
+      {
+        const Pair &p = pairs[candidates[i]];
+        if (!constraints.is_constrained(p.strip_x) && !constraints.is_constrained(p.roller_x))
+          c.t_index[i] = static_cast<int>(c.mt++);
+        c.x.push_back(p.x);
+        c.g0.push_back(initial_gap(p.x));
+        c.w.push_back(p.weight);
+        c.k_n.push_back(p.spring);
+        c.k_t.push_back(prm.tangential_penalty_factor * prm.strip.youngs_modulus() / h * p.weight);
+        if (std::abs(p.x) < std::abs(pairs[candidates[centre]].x))
+          centre = i;
+      }
+    c.n = c.m + c.mt + 1 + (full ? 1 : 0);
+    c.Ry.reinit(c.m, c.m + c.mt);
+    c.Rx.reinit(c.m, c.m + c.mt);
+    Vector<double> f(n), u(n);
+    auto respond = [&](std::vector<double> *ry, std::vector<double> *rx, unsigned int column) {
+      for (unsigned int i = 0; i < n; ++i)
+        if (constraints.is_constrained(i))
+          f(i) = 0;
+      solve_again(f, u);
+      for (unsigned int i = 0; i < c.m; ++i)
+        {
+          const Pair  &p  = pairs[candidates[i]];
+          const double gy = u(p.roller_y) - u(p.strip_y), gx = u(p.roller_x) - u(p.strip_x);
+          if (ry)
+            {
+              ry->push_back(gy);
+              rx->push_back(gx);
+            }
+          else
+            {
+              c.Ry(i, column) = gy;
+              c.Rx(i, column) = gx;
+            }
+        }
+    };
+    f = load;
+    f /= prm.normal_load;
+    respond(&c.sPy, &c.sPx, 0);
+    f = unit_tangential_load;
+    respond(&c.sQy, &c.sQx, 0);
+    for (unsigned int i = 0; i < c.m; ++i) // the rigid rotation omega about the pin (0, y_top)
+      {
+        c.sQy[i] += rotation_per_unit_tangential * c.x[i];
+        c.sQx[i] += -rotation_per_unit_tangential * (prm.strip_semi_thickness - ytop);
+      }
+    std::vector<double> sMy, sMx;
+    f = unit_moment_load;
+    respond(&sMy, &sMx, 0);
+    for (unsigned int j = 0; j < c.m; ++j)
+      {
+        const Pair &p = pairs[candidates[j]];
+        f             = 0;
+        f(p.roller_y) = 1;
+        f(p.strip_y)  = -1;
+        respond(nullptr, nullptr, j);
+        if (c.t_index[j] >= 0)
+          {
+            f             = 0;
+            f(p.roller_x) = 1;
+            f(p.strip_x)  = -1;
+            respond(nullptr, nullptr, c.m + c.t_index[j]);
+          }
+      }
+    for (unsigned int i = 0; i < c.m; ++i) // the couple x_j lambda_n,j of each normal force
+      for (unsigned int j = 0; j < c.m; ++j)
+        {
+          c.Ry(i, j) += c.x[j] * sMy[i];
+          c.Rx(i, j) += c.x[j] * sMx[i];
+        }
+    for (unsigned int i = 0; i < c.m; ++i)
+      {
+        c.c_n.push_back(1.0 / c.Ry(i, i));
+        c.c_t.push_back(c.t_index[i] >= 0 ? 1.0 / c.Rx(i, c.m + c.t_index[i]) : 0.0);
+      }
+    result.n_candidate_pairs = c.m;
+
+    // ---- the load history
+    const double w = full ? 1.0 : 0.5, P = prm.normal_load, fr = prm.friction_coefficient;
+    HistorySolver solver(c, prm, w, centre);
+    State         prev;
+    prev.lambda_n.assign(c.m, 0.0);
+    prev.lambda_t.assign(c.m, 0.0);
+    prev.state.assign(c.m, NodeState::open);
+    prev.direction.assign(c.m, 0);
+    prev.gap   = c.g0;
+    prev.u_rel.assign(c.m, 0.0);
+    states.clear();
+    result.steps.clear();
+    unsigned int total_iterations = 0;
+
+    std::vector<std::pair<double, double>> targets; // (P, Q) of each step
+    if (prm.regime == Regime::sliding)
+      {
+        for (unsigned int i = 0; i < c.m; ++i) // gross slip does not depend on the history
+          if (std::abs(c.x[i]) <= 0.8 * aH)
+            {
+              prev.state[i]     = NodeState::slip;
+              prev.direction[i] = 1;
+            }
+        targets.emplace_back(P, fr * P);
+      }
+    else
+      {
+        const unsigned int nP = prm.load_increments;
+        for (unsigned int k = 1; k <= nP; ++k)
+          targets.emplace_back(P * (double(k) / nP) * (double(k) / nP), 0.0);
+        if (prm.regime == Regime::mindlin)
+          for (unsigned int k = 1; k <= prm.tangential_increments; ++k)
+            targets.emplace_back(P, prm.tangential_load_ratio * fr * P * k / prm.tangential_increments);
+      }
+
+    for (const auto &[Pb, Qb] : targets)
+      {
+        const double Pa = prev.P, Qa = prev.Q;
+        double       th_done = 0, th_try = 1;
+        unsigned int cuts = 0;
+        while (th_done < 1)
+          {
+            const auto   tstep = std::chrono::steady_clock::now();
+            const double Pk = Pa + th_try * (Pb - Pa), Qk = Qa + th_try * (Qb - Qa);
+            State        next;
+            Attempt      info;
+            if (!solver.step(Pk, Qk, prev, next, info))
+              {
+                ++result.n_cutbacks;
+                if (++cuts > prm.max_cutbacks)
+                  {
+                    unsigned int n_closed = 0;
+                    for (auto s : prev.state)
+                      n_closed += s != NodeState::open;
+                    throw NoConvergence("load step to P = " + fmt(Pk) + ", Q = " + fmt(Qk) + " failed (" + info.why +
+                                          ") after " + std::to_string(prm.max_cutbacks) +
+                                          " cutbacks from the last converged state",
+                                        info.n_iterations, th_try - th_done, n_closed, c.m - n_closed);
+                  }
+                th_try = th_done + 0.5 * (th_try - th_done);
+                continue;
+              }
+            total_iterations += info.n_iterations;
+            result.n_cycle_breaks += info.n_cycle_breaks;
+            th_done = th_try;
+            th_try  = 1;
+            prev    = next;
+            states.push_back(next);
+
+            // The step's record: nodes, edges, checks.
+            Step s;
+            s.index           = static_cast<unsigned int>(states.size());
+            s.normal_load     = next.P;
+            s.tangential_load = next.Q;
+            s.n_iterations    = info.n_iterations;
+            s.n_cutbacks      = cuts;
+            s.n_cycle_breaks  = info.n_cycle_breaks;
+            s.n_stick = s.n_slip = s.n_open = 0;
+            active.assign(pairs.size(), false);
+            std::vector<double> ln(pairs.size(), 0.0), qt(pairs.size(), 0.0);
+            double sum_n = 0, sum_t = 0, coulomb = 0, compl_ = 0, moment = 0;
+            for (unsigned int i = 0; i < c.m; ++i)
+              {
+                const std::size_t pi = candidates[i];
+                active[pi]          = next.state[i] != NodeState::open;
+                ln[pi]              = next.lambda_n[i];
+                qt[pi]              = -next.lambda_t[i]; // on the strip
+                sum_n += next.lambda_n[i];
+                sum_t += next.lambda_t[i];
+                moment += c.x[i] * next.lambda_n[i];
+                (next.state[i] == NodeState::stick ? s.n_stick : next.state[i] == NodeState::slip ? s.n_slip : s.n_open)++;
+                if (active[pi] && fr > 0 && prm.regime != Regime::adhesive)
+                  coulomb = std::max(coulomb, (std::abs(next.lambda_t[i]) - fr * next.lambda_n[i]) / (fr * w * next.P));
+                compl_ = std::max({compl_, std::min(std::abs(next.lambda_n[i]) / (w * next.P), std::abs(next.gap[i]) / aH),
+                                   -next.lambda_n[i] / (w * next.P), -next.gap[i] / aH});
+              }
+            s.coulomb_violation      = std::max(0.0, coulomb);
+            s.complementarity        = compl_;
+            s.normal_equilibrium     = std::abs(sum_n - w * next.P) / (w * next.P);
+            s.tangential_equilibrium = full ? std::abs(sum_t + next.Q) / next.P : 0.0;
+            std::vector<double> pc = consistent_pressure(ln), qc = consistent_pressure(qt);
+            for (std::size_t i = 0; i < pairs.size(); ++i)
+              if (active[i])
+                {
+                  const bool edge = (i + 1 == pairs.size() || !active[i + 1]) || (full && (i == 0 || !active[i - 1]));
+                  if (edge)
+                    {
+                      pc[i] = ln[i] / pairs[i].weight;
+                      qc[i] = qt[i] / pairs[i].weight;
+                    }
+                }
+            auto corrected = [&](double a) {
+              return prm.edge_correction ? a - edge_offset(fe.degree, a / h, aH / h, prm.strip.poisson_ratio) * h : a;
+            };
+            const double ar = corrected(next.a_right), al = corrected(next.a_left);
+            s.contact_half_width = 0.5 * (ar + al);
+            s.eccentricity       = full ? -0.5 * (ar - al) : 0.0;
+            s.tangential_shift   = next.delta_t;
+            for (unsigned int i = 0; i < c.m; ++i)
+              {
+                const std::size_t pi = candidates[i];
+                ContactNode       nd;
+                nd.x                = c.x[i];
+                nd.pressure         = active[pi] ? pc[pi] : 0.0;
+                nd.gap              = next.gap[i];
+                nd.active           = active[pi];
+                nd.shear            = active[pi] ? qc[pi] : 0.0;
+                nd.state            = next.state[i];
+                nd.slip             = next.u_rel[i];
+                nd.normal_force     = next.lambda_n[i];
+                nd.tangential_force = next.lambda_t[i];
+                s.nodes.push_back(nd);
+              }
+            s.seconds = seconds_since(tstep);
+            result.max_coulomb_violation = std::max(result.max_coulomb_violation, s.coulomb_violation);
+            result.max_complementarity   = std::max(result.max_complementarity, s.complementarity);
+            result.steps.push_back(s);
+            result.contact_moment = full ? moment / (next.P * aH) : 0.0;
+            result.contact_half_width_right = ar;
+            result.contact_half_width_left  = al;
+            result.contact_half_width_uncorrected = 0.5 * (next.a_right + next.a_left);
+            result.edge_offset = result.contact_half_width_uncorrected - s.contact_half_width;
+          }
+      }
+
+    // Final state: the result, and the pairs outside the candidate zone must be open.
+    const State &last = states.back();
+    const Step  &fin  = result.steps.back();
+    solution          = field(last);
+    double worst_outside = 0;
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      if (std::abs(pairs[i].x) > 1.25 * aH * (1 + 1e-9))
+        worst_outside = std::min(worst_outside, initial_gap(pairs[i].x) + solution(pairs[i].roller_y) - solution(pairs[i].strip_y));
+    if (worst_outside < -prm.tolerance * aH)
+      throw NoConvergence("a pair outside the candidate zone |x| <= 1.25 a_H penetrates by " + fmt(-worst_outside / aH) +
+                            " a_H",
+                          total_iterations, -worst_outside / aH, 0, 0);
+    result.normal_load         = P;
+    result.hertz_half_width    = aH;
+    result.hertz_peak_pressure = pH;
+    result.contact_half_width  = fin.contact_half_width;
+    result.eccentricity        = fin.eccentricity;
+    result.tangential_load     = last.Q;
+    result.tangential_shift    = last.delta_t;
+    result.nodes               = fin.nodes;
+    double force = 0, pmax = 0, pen = 0;
+    for (unsigned int i = 0; i < c.m; ++i)
+      {
+        force += last.lambda_n[i];
+        pen = std::max(pen, -last.gap[i]);
+      }
+    for (const auto &nd : fin.nodes)
+      pmax = std::max(pmax, nd.pressure);
+    result.contact_force        = force / w;
+    result.pmax                 = pmax;
+    result.max_penetration      = std::max(0.0, pen);
+    result.contact_residual     = result.max_complementarity;
+    result.nonlinear_iterations = total_iterations;
+    result.active_set_sizes.clear();
+    for (const auto &st : result.steps)
+      result.active_set_sizes.push_back(st.n_stick + st.n_slip);
+    result.h            = h;
+    result.strip_length = mesh_info.strip_length;
+    result.roller_size  = mesh_info.roller_size;
+    result.wall_seconds          = seconds_since(t0);
+    result.assembly_seconds      = seconds_assembly;
+    result.factorization_seconds = seconds_factorization;
+    result.solve_seconds         = seconds_since(ts);
+    done = true;
+  }
+
+  void StripRollerModel::Impl::output_history(const std::string &dir, const std::string &stem) const
+  {
+    auto *self = const_cast<StripRollerModel::Impl *>(this); // field() reuses the factorisation
+    const std::filesystem::path d(dir);
+    std::vector<std::pair<double, std::string>> series;
+    for (std::size_t k = 0; k <= states.size(); ++k)
+      {
+        const bool   final = k == states.size();
+        const auto  &st    = final ? states.back() : states[k];
+        const auto  &rec   = final ? result.steps.back() : result.steps[k];
+        const Vector<double> u = final ? solution : self->field(st);
+        Vector<double> contact(dof_handler.n_dofs()), shear(dof_handler.n_dofs());
+        for (std::size_t c = 0; c < candidates.size(); ++c)
+          {
+            const Pair &p = pairs[candidates[c]];
+            const auto &nd = rec.nodes[c];
+            contact(p.strip_x) = contact(p.roller_x) = static_cast<double>(static_cast<int>(nd.state));
+            contact(p.strip_y) = contact(p.roller_y) = nd.pressure;
+            shear(p.strip_x) = shear(p.roller_x) = nd.shear;
+            shear(p.strip_y) = shear(p.roller_y) = nd.slip;
+          }
+        for (std::size_t i = 0; i < pairs.size(); ++i)
+          if (std::abs(pairs[i].x) > 1.25 * aH * (1 + 1e-9))
+            contact(pairs[i].strip_x) = contact(pairs[i].roller_x) = 1.0;
+        StressPostprocessor stress(prm.strip, prm.roller);
+        DataOut<2>          out;
+        out.attach_dof_handler(dof_handler);
+        out.add_data_vector(u, std::vector<std::string>{"displacement", "displacement"}, DataOut<2>::type_dof_data,
+                            std::vector<DataComponentInterpretation::DataComponentInterpretation>(
+                              2, DataComponentInterpretation::component_is_part_of_vector));
+        out.add_data_vector(u, stress);
+        out.add_data_vector(contact, std::vector<std::string>{"contact_state", "contact_pressure"});
+        out.add_data_vector(shear, std::vector<std::string>{"contact_shear", "contact_slip"});
+        out.build_patches(fe.degree);
+        std::ostringstream name;
+        if (final)
+          name << stem << ".vtu";
+        else
+          name << "step-" << std::setw(3) << std::setfill('0') << (k + 1) << ".vtu";
+        std::ofstream f(d / name.str());
+        if (!f)
+          throw std::runtime_error("cannot write " + (d / name.str()).string());
+        out.write_vtu(f);
+        if (!final)
+          series.emplace_back(static_cast<double>(k + 1), name.str());
+      }
+    std::ofstream f(d / (stem + ".pvd"));
+    DataOutBase::write_pvd_record(f, series);
+  }
+} // namespace stripcheck::fem

@@ -1,0 +1,165 @@
+// Internal to stripcheck_fem: the model's implementation object, shared by model.cc (mesh,
+// system, frictionless active set, output) and history.cc (friction and load history).
+#pragma once
+
+#include "fem/fem.h"
+#include "meshes/meshes.h"
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/point.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/vector.h>
+#include <deal.II/numerics/data_postprocessor.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace stripcheck::fem
+{
+  using namespace dealii;
+
+  namespace internal
+  {
+    void        ensure_mpi();
+    double      edge_offset(unsigned int order, double a_over_h, double N, double nu);
+    std::string fmt(double v);
+    void        require(bool ok, const std::string &field, double value, const std::string &rule);
+
+    // Stresses (plane strain, with sigma_zz), von Mises, from the displacement gradient.
+    class StressPostprocessor : public DataPostprocessor<2>
+    {
+    public:
+      StressPostprocessor(Material strip, Material roller) : strip_(strip), roller_(roller) {}
+      void evaluate_vector_field(const DataPostprocessorInputs::Vector<2> &in,
+                                 std::vector<Vector<double>> &out) const override
+      {
+        const auto      cell = in.template get_cell<2>();
+        const Material &m    = cell->material_id() == meshes::roller_material ? roller_ : strip_;
+        const double    mu = m.shear_modulus, nu = m.poisson_ratio;
+        const double    lambda = 2 * mu * nu / (1 - 2 * nu);
+        for (unsigned int q = 0; q < in.solution_gradients.size(); ++q)
+          {
+            const auto  &g   = in.solution_gradients[q];
+            const double exx = g[0][0], eyy = g[1][1], exy = 0.5 * (g[0][1] + g[1][0]);
+            const double tr  = exx + eyy;
+            const double sxx = lambda * tr + 2 * mu * exx, syy = lambda * tr + 2 * mu * eyy;
+            const double sxy = 2 * mu * exy, szz = lambda * tr;
+            const double vm  = std::sqrt(0.5 * ((sxx - syy) * (sxx - syy) + (syy - szz) * (syy - szz) +
+                                               (szz - sxx) * (szz - sxx)) +
+                                        3 * sxy * sxy);
+            out[q](0) = sxx;
+            out[q](1) = syy;
+            out[q](2) = sxy;
+            out[q](3) = szz;
+            out[q](4) = vm;
+          }
+      }
+      std::vector<std::string> get_names() const override
+      {
+        return {"stress_xx", "stress_yy", "stress_xy", "stress_zz", "von_mises"};
+      }
+      std::vector<DataComponentInterpretation::DataComponentInterpretation>
+      get_data_component_interpretation() const override
+      {
+        return std::vector<DataComponentInterpretation::DataComponentInterpretation>(
+          5, DataComponentInterpretation::component_is_scalar);
+      }
+      UpdateFlags get_needed_update_flags() const override { return update_gradients; }
+
+    private:
+      Material strip_, roller_;
+    };
+    /// A converged state: loads, forces on the candidate pairs, roller rigid translations.
+    struct HistoryState
+    {
+      double P = 0, Q = 0;
+      std::vector<double> lambda_n, lambda_t; // per candidate (lambda_t 0 where no x dof)
+      double delta_n = 0, delta_t = 0;
+      std::vector<NodeState> state;          // per candidate
+      std::vector<int>    direction;           // slip direction of the roller (+1, -1; 0 none)
+      std::vector<double> gap, u_rel;          // per candidate
+      double a_right = 0, a_left = 0;          // bracket edges (uncorrected)
+    };
+  } // namespace internal
+
+  // ------------------------------------------------------------------ the model
+  struct StripRollerModel::Impl
+  {
+    // One matched pair of contact-surface nodes.
+    struct Pair
+    {
+      double                  x;
+      types::global_dof_index strip_y, roller_y, strip_x, roller_x;
+      double                  weight; // int phi ds over the strip top (tributary length)
+      double                  spring; // penalty / active-set constant k = eps * weight
+    };
+
+    explicit Impl(const Problem &p);
+    void make_grid();
+    void setup_system();
+    /// K and the far-boundary traction of the contact force (0, P load_scale) on the roller
+    /// at the contact centre, plus (tangential, 0) when given (Flamant for an inclined force).
+    void assemble_system(const AffineConstraints<double> &c, double load_scale,
+                         TrilinosWrappers::SparseMatrix &matrix, Vector<double> &rhs,
+                         double tangential = 0.0, double load_position = 0.0) const;
+    void assemble_contact(double load_scale);
+    void solve();
+    void factorize(); // of system_matrix (direct) or its AMG preconditioner
+    void solve_again(const Vector<double> &rhs, Vector<double> &u); // same matrix, new rhs
+    void contact_state(std::vector<double> &lambda, std::vector<double> &gap) const;
+    double initial_gap(double x) const
+    {
+      return prm.loading == Problem::Loading::flamant ? x * x / (2 * prm.roller_radius) : 0.0;
+    }
+    void run();
+    void output_results(const std::string &dir, const std::string &stem) const;
+
+    Problem            prm;
+    Result             result;
+    double             aH = 0, pH = 0, h = 0, eps = 0;
+    Triangulation<2>   tria;
+    meshes::Info       mesh_info;
+    FESystem<2>        fe;
+    DoFHandler<2>      dof_handler;
+    AffineConstraints<double> fixed_constraints, constraints;
+    DynamicSparsityPattern    dsp;
+    IndexSet                  all_dofs;
+    TrilinosWrappers::SparseMatrix stiffness, system_matrix; // unconstrained K; the system
+    Vector<double>                 load, system_rhs, solution;  // far-boundary load f; rhs; u
+    std::vector<Pair>              pairs;
+    std::vector<std::vector<double>> surface_mass; // band of int phi_i phi_j ds, pairs i, j
+    unsigned int                     band = 0;
+    std::vector<double> consistent_pressure(const std::vector<double> &lambda) const;
+    std::vector<bool>              active;
+    unsigned int                   linear_iterations = 0;
+    SolverControl                                   direct_control;
+    std::unique_ptr<TrilinosWrappers::SolverDirect> direct;   // factorisation of the last system
+    std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;   // preconditioner of the last system
+    bool                           done = false;
+    double seconds_assembly = 0, seconds_factorization = 0, seconds_solve = 0;
+
+    // ---------------- history path (history.cc): friction and load history
+    void run_history();
+    void output_history(const std::string &dir, const std::string &stem) const;
+    using State = internal::HistoryState;
+    Vector<double> field(const State &s);    // the displacement field of a state
+    std::vector<std::size_t> candidates;     // pair indices with |x| <= 1.25 a_H
+    std::vector<types::global_dof_index> roller_y_dofs, roller_x_dofs;
+    Vector<double>           unit_tangential_load;
+    Vector<double>           unit_moment_load; // far traction of a unit couple (d/dx0 of the unit normal force at x0) // far traction of a unit +x contact force on the roller
+    std::vector<State>       states;               // every converged step
+    bool                     history_path = false;
+    double                   rotation_per_unit_tangential = 0; // tilt of the roller per unit +x contact force
+    std::vector<Point<2>>    support_points;
+  };
+
+} // namespace stripcheck::fem
