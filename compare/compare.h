@@ -95,7 +95,9 @@ namespace stripcheck::compare
 {
   /// Stick zones read off the node states: each maximal run of `stick` nodes is one zone;
   /// a boundary sits half-way between the last stick node and the first node that is not
-  /// (at the node itself at the end of the profile). Boundaries, never node by node.
+  /// (at the node itself at the end of the profile), except that a stick zone whose
+  /// neighbour is open and outside the contact (|x/a| >= 1) ends at the contact edge x/a =
+  /// +-1. Boundaries, never node by node.
   std::vector<std::pair<double, double>> stick_zones_from_states(const std::vector<double> &x,
                                                                  const std::vector<std::string> &state);
 

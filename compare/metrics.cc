@@ -21,8 +21,15 @@ namespace stripcheck::compare
         std::size_t j = i;
         while (j + 1 < n && state[j + 1] == "stick")
           ++j;
-        const double x1 = i == 0 ? x[0] : 0.5 * (x[i - 1] + x[i]);
-        const double x2 = j + 1 == n ? x[n - 1] : 0.5 * (x[j] + x[j + 1]);
+        // A neighbour that is open and outside the contact (|x/a| >= 1): the stick zone ends
+        // at the contact edge itself (full stick reaches the edge; no node sits there).
+        auto boundary = [&](std::size_t in, std::size_t out) {
+          if (state[out] == "open" && std::abs(x[out]) >= 1.0)
+            return x[out] > 0 ? 1.0 : -1.0;
+          return 0.5 * (x[in] + x[out]);
+        };
+        const double x1 = i == 0 ? x[0] : boundary(i, i - 1);
+        const double x2 = j + 1 == n ? x[n - 1] : boundary(j, j + 1);
         zones.emplace_back(x1, x2);
         i = j + 1;
       }

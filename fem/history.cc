@@ -306,7 +306,7 @@ namespace stripcheck::fem
         for (unsigned int i = 0; i < c_.m; ++i)
           {
             out.lambda_n[i] = it.state[i] == NodeState::open ? 0.0 : z(i);
-            out.lambda_t[i] = lambda_t(z, i);
+            out.lambda_t[i] = it.state[i] == NodeState::open ? 0.0 : lambda_t(z, i); // open: exactly 0
           }
         out.delta_n = z(c_.col_dn());
         out.delta_t = c_.full ? z(c_.col_dt()) : 0.0;
@@ -684,14 +684,13 @@ namespace stripcheck::fem
             s.n_cycle_breaks  = info.n_cycle_breaks;
             s.n_stick = s.n_slip = s.n_open = 0;
             active.assign(pairs.size(), false);
-            std::vector<double> ln(pairs.size(), 0.0), qt(pairs.size(), 0.0);
+            std::vector<double> ln(pairs.size(), 0.0);
             double sum_n = 0, sum_t = 0, coulomb = 0, compl_ = 0, moment = 0;
             for (unsigned int i = 0; i < c.m; ++i)
               {
                 const std::size_t pi = candidates[i];
                 active[pi]          = next.state[i] != NodeState::open;
                 ln[pi]              = next.lambda_n[i];
-                qt[pi]              = -next.lambda_t[i]; // on the strip
                 sum_n += next.lambda_n[i];
                 sum_t += next.lambda_t[i];
                 moment += c.x[i] * next.lambda_n[i];
@@ -705,16 +704,13 @@ namespace stripcheck::fem
             s.complementarity        = compl_;
             s.normal_equilibrium     = std::abs(sum_n - w * next.P) / (w * next.P);
             s.tangential_equilibrium = full ? std::abs(sum_t + next.Q) / next.P : 0.0;
-            std::vector<double> pc = consistent_pressure(ln), qc = consistent_pressure(qt);
+            std::vector<double> pc = consistent_pressure(ln);
             for (std::size_t i = 0; i < pairs.size(); ++i)
               if (active[i])
                 {
                   const bool edge = (i + 1 == pairs.size() || !active[i + 1]) || (full && (i == 0 || !active[i - 1]));
                   if (edge)
-                    {
-                      pc[i] = ln[i] / pairs[i].weight;
-                      qc[i] = qt[i] / pairs[i].weight;
-                    }
+                    pc[i] = ln[i] / pairs[i].weight;
                 }
             auto corrected = [&](double a) {
               return prm.edge_correction ? a - edge_offset(fe.degree, a / h, aH / h, prm.strip.poisson_ratio) * h : a;
@@ -731,7 +727,10 @@ namespace stripcheck::fem
                 nd.pressure         = active[pi] ? pc[pi] : 0.0;
                 nd.gap              = next.gap[i];
                 nd.active           = active[pi];
-                nd.shear            = active[pi] ? qc[pi] : 0.0;
+                // q from the recovered pressure and the nodal force ratio: |q| <= f p holds
+                // exactly (the consistent projection of lambda_t overshoots at the stick/slip
+                // kink), and q = -+f p in the slip zones.
+                nd.shear = active[pi] && next.lambda_n[i] > 0 ? -next.lambda_t[i] / next.lambda_n[i] * nd.pressure : 0.0;
                 nd.state            = next.state[i];
                 nd.slip             = next.u_rel[i];
                 nd.normal_force     = next.lambda_n[i];

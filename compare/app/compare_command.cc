@@ -102,7 +102,14 @@ namespace stripcheck::app
     // Stick-zone boundaries, as positions in x/a of the BEM.
     const auto fem_x = compare::x_over_reference_a(F, B);
     const auto zb = B.stick_zones;
-    const auto zf = compare::stick_zones_from_states(fem_x, F.state);
+    // The FEM's zones (its own rule, compare::stick_zones_from_states) in x/a of the BEM.
+    auto zf = F.stick_zones;
+    for (auto &z : zf)
+      {
+        z.first *= F.contact_half_width / B.contact_half_width;
+        z.second *= F.contact_half_width / B.contact_half_width;
+      }
+    (void)fem_x;
     if (zb.size() != zf.size())
       checks.push_back({"stick zones", "count", static_cast<double>(zb.size()), static_cast<double>(zf.size()),
                         static_cast<double>(zf.size()) - zb.size(), 0.5, false,

@@ -61,10 +61,6 @@ namespace stripcheck::app
     const bool want_fem = solvers == "fem" || solvers == "both";
     if (!want_bem && !want_fem)
       throw InputError("option --solver = " + solvers + ": must be bem, fem or both");
-    if (want_fem && base.regime != "frictionless")
-      throw InputError("option --solver = " + solvers + ": the FEM of this build solves regime frictionless only, "
-                                                        "the scene's regime is " +
-                       base.regime);
     // One physical load for every run: the scene's, or the BEM's for its b/a.
     const double load = scene_normal_load(base);
     auto with = [&](std::vector<std::string> extra) {

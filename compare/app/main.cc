@@ -180,6 +180,14 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
     return 0;
   }
 
+  double extra_number(const compare::TractionProfile &p, const std::string &key)
+  {
+    for (const auto &[k, v] : p.extra_numbers)
+      if (k == key)
+        return v;
+    return 0.0;
+  }
+
   int compare_command(const Args &args)
   {
     if (args.scene.empty())
@@ -200,6 +208,10 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
     folder.write("fem-summary.json", compare::summary_json(c.fem));
     folder.write("bem-tractions.csv", compare::tractions_csv(c.bem));
     folder.write("fem-tractions.csv", compare::tractions_csv(c.fem));
+    for (const auto &[name, content] : c.bem.extra_files)
+      folder.write("bem-" + name, content);
+    for (const auto &[name, content] : c.fem.extra_files)
+      folder.write("fem-" + name, content);
     c.fem_model->output_results(folder.path().string(), "fem-fields");
     const bool plotted = compare::run_gnuplot(folder, "overlay_p.gp", r.plot_p) &&
                          compare::run_gnuplot(folder, "overlay_q.gp", r.plot_q);
@@ -210,7 +222,10 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
               << (r.all_pass ? "PASS" : "FAIL") << "\n"
               << "  a/a_H      BEM " << c.bem.a_over_aH << "  FEM " << c.fem.a_over_aH << "\n"
               << "  p_max/p_H  BEM " << c.bem.pmax_over_pH() << "  FEM " << c.fem.pmax_over_pH() << "\n"
-              << "  time: BEM " << c.bem_seconds << " s, FEM " << c.fem_seconds << " s, output " << t_out << " s\n"
+              << "  time: BEM " << c.bem_seconds << " s, FEM " << c.fem_seconds << " s (assembly "
+              << extra_number(c.fem, "assembly_seconds") << " s, factorization "
+              << extra_number(c.fem, "factorization_seconds") << " s, solves "
+              << extra_number(c.fem, "solve_seconds") << " s), output " << t_out << " s\n"
               << "  report in " << out << "/comparison.md" << (plotted ? "" : " (gnuplot failed: no PNG)") << "\n";
     return r.all_pass ? 0 : 1;
   }

@@ -102,19 +102,24 @@ namespace stripcheck::app
            "normal_equilibrium,tangential_equilibrium,stick_start_over_a,stick_end_over_a,seconds\n";
       for (const auto &st : r.steps)
         {
-          double x1 = 0, x2 = 0;
-          bool   any = false;
           const double a = st.contact_half_width, c0 = -st.eccentricity;
-          for (std::size_t i = 0; i < st.nodes.size(); ++i)
-            if (st.nodes[i].state == fem::NodeState::stick)
+          std::vector<double>      x;
+          std::vector<std::string> w;
+          if (!r.full_model)
+            for (std::size_t k = st.nodes.size(); k-- > 1;)
               {
-                const double x = (st.nodes[i].x - c0) / a;
-                x1  = any ? std::min(x1, x) : x;
-                x2  = any ? std::max(x2, x) : x;
-                any = true;
+                x.push_back(-st.nodes[k].x / a);
+                w.push_back(state_word(st.nodes[k].state));
               }
-          if (!r.full_model && any)
-            x1 = -x2;
+          for (const auto &n : st.nodes)
+            if (r.full_model || n.x >= 0)
+              {
+                x.push_back((n.x - c0) / a);
+                w.push_back(state_word(n.state));
+              }
+          const auto   zones = compare::stick_zones_from_states(x, w);
+          const bool   any   = !zones.empty();
+          const double x1 = any ? zones.front().first : 0.0, x2 = any ? zones.back().second : 0.0;
           const double fP = friction_coefficient * st.normal_load;
           o << st.index << ',' << st.normal_load << ',' << (fP > 0 ? st.tangential_load / fP : 0.0) << ','
             << a / r.hertz_half_width * std::sqrt(r.normal_load / st.normal_load) << ',' << st.eccentricity / a << ','

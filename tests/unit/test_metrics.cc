@@ -140,4 +140,10 @@ TEST(Metrics, StickBoundaryExtraction)
   ASSERT_EQ(two.size(), 2u);
   EXPECT_DOUBLE_EQ(two[0].second, -0.75);
   EXPECT_DOUBLE_EQ(two[1].first, 0.25);
+  // Full stick up to an open node outside the contact: the zone ends at the edge x/a = 1.
+  const std::vector<double> xo = {-1.1, -0.55, 0, 0.55, 1.1};
+  const auto edge = stick_zones_from_states(xo, {"open", "stick", "stick", "stick", "open"});
+  ASSERT_EQ(edge.size(), 1u);
+  EXPECT_DOUBLE_EQ(edge[0].first, -1);
+  EXPECT_DOUBLE_EQ(edge[0].second, 1);
 }
