@@ -318,7 +318,10 @@ TEST(FemCli, BadFemEntriesExitTwo)
     {"fem/max iterations=0", "fem/max iterations", "1 <= n <= 10000"},
     {"fem/contact method=lagrange", "contact method", "lagrange"},
     {"fem/linear solver=gmres", "linear solver", "gmres"},
-    {"regime=sliding", "regime", "frictionless contact only"}};
+    {"fem/load increments=0", "fem/load increments", "1 <= n <= 100000"},
+    {"fem/tangential increments=0", "fem/tangential increments", "1 <= n <= 100000"},
+    {"fem/max cutbacks=31", "fem/max cutbacks", "0 <= n <= 30"},
+    {"fem/tangential penalty factor=0", "fem/tangential penalty factor", "> 0"}};
   for (const auto &[set, entry, rule] : cases)
     {
       const fs::path out = scratch("rejected");

@@ -41,7 +41,7 @@ namespace
 
 TEST(Compare, PaperScenesPassWithDefaultTolerances)
 {
-  for (const char *scene : {"default", "frictionless-b05", "frictionless-b3"})
+  for (const char *scene : {"default", "frictionless-b05", "frictionless-b3", "frictional-f02-b06", "sliding-f03-b05"})
     {
       const Outcome o = compare(scene);
       EXPECT_EQ(o.code, 0) << scene << "\n" << o.err;
@@ -74,11 +74,22 @@ TEST(Compare, TooCoarseFemIsReportedAsFailing)
   EXPECT_NE(slurp(o.out / "comparison.json").find("\"verdict\": \"fail\""), std::string::npos);
 }
 
-TEST(Compare, RegimeTheFemCannotSolveIsSaidPlainly)
+// Mindlin through both solvers: the stick-zone boundaries agree within the default 0.05 a
+// (the pressure L2 differs by about 1 %, at the tolerance, which the report shows as it is),
+// and the FEM's load history is in the folder.
+TEST(Compare, MindlinStickBoundariesAgree)
 {
   const Outcome o = compare("mindlin-b1-q05");
-  EXPECT_EQ(o.code, 2);
-  EXPECT_NE(o.err.find("mindlin"), std::string::npos) << o.err;
-  EXPECT_NE(o.err.find("frictionless"), std::string::npos) << o.err;
-  EXPECT_FALSE(fs::exists(o.out));
+  EXPECT_TRUE(o.code == 0 || o.code == 1) << o.err;
+  const std::string md = slurp(o.out / "comparison.md");
+  for (const char *row : {"| stick zone 1 start |", "| stick zone 1 end |", "| e/a |"})
+    {
+      ASSERT_NE(md.find(row), std::string::npos) << row;
+      const auto line = md.substr(md.find(row), md.find('\n', md.find(row)) - md.find(row));
+      EXPECT_NE(line.find("| pass |"), std::string::npos) << line;
+    }
+  EXPECT_EQ(slurp(o.out / "comparison.json").find("nan"), std::string::npos);
+  for (const char *f : {"fem-steps.csv", "fem-step-001.csv", "fem-step-060.csv", "fem-fields.pvd", "step-060.vtu",
+                        "bem-steps.csv"})
+    EXPECT_TRUE(fs::exists(o.out / f)) << f;
 }
