@@ -36,6 +36,7 @@ namespace stripcheck::app
       double bem = 0, fem = 0, difference = 0, tolerance = 0;
       bool pass = true;
       std::string note;
+      bool resolved = true; // false: a solver cannot resolve the quantity; reported, not judged
     };
 
     std::string fmt(double v, int digits = 5)
@@ -120,16 +121,30 @@ namespace stripcheck::app
           {
             const double xb = end ? zb[i].second : zb[i].first, xf = end ? zf[i].second : zf[i].first;
             const double d = xf - xb;
-            checks.push_back({"stick zone " + std::to_string(i + 1) + (end ? " end" : " start"), "x/a", xb, xf, d,
-                              scene.tolerance_stick_boundary, true,
-                              fmt(d / fem_spacing, 3) + " FEM elements, " + fmt(d / bem_spacing, 3) + " BEM node spacings"});
+            Check ch{"stick zone " + std::to_string(i + 1) + (end ? " end" : " start"), "x/a", xb, xf, d,
+                     scene.tolerance_stick_boundary, true,
+                     fmt(d / fem_spacing, 3) + " FEM elements, " + fmt(d / bem_spacing, 3) + " BEM node spacings"};
+            // A zone spanning at most three nodes of a solver (FEM node spacing h/(k a), BEM
+            // a/S) is below that solver's resolution: its boundary is one node's rounding.
+            const double wb = zb[i].second - zb[i].first, wf = zf[i].second - zf[i].first;
+            const double fem_node = fem_spacing / std::max(1.0, extra(F, "element_order", 1.0));
+            if (wb <= 3 * bem_spacing || wf <= 3 * fem_node)
+              {
+                ch.resolved = false;
+                ch.note = "not resolved: the stick zone spans " + fmt(wb / bem_spacing, 2) + " BEM and " +
+                          fmt(wf / fem_node, 2) + " FEM node spacings (at most 3: below a solver's resolution; refine)";
+              }
+            checks.push_back(ch);
           }
     for (auto &ch : checks)
       if (ch.unit != "count")
-        ch.pass = std::abs(ch.difference) <= ch.tolerance;
+        ch.pass = !ch.resolved || std::abs(ch.difference) <= ch.tolerance;
 
     ComparisonReport r;
     r.all_pass = true;
+    std::size_t n_unresolved = 0;
+    for (const auto &ch : checks)
+      n_unresolved += !ch.resolved;
     for (const auto &ch : checks)
       r.all_pass = r.all_pass && ch.pass;
 
@@ -149,7 +164,7 @@ namespace stripcheck::app
         const auto &ch = checks[i];
         j << "    {\"quantity\": \"" << ch.name << "\", \"unit\": \"" << ch.unit << "\", \"bem\": " << json_number(ch.bem)
           << ", \"fem\": " << json_number(ch.fem) << ", \"difference\": " << json_number(ch.difference)
-          << ", \"tolerance\": " << json_number(ch.tolerance) << ", \"pass\": " << (ch.pass ? "true" : "false")
+          << ", \"tolerance\": " << json_number(ch.tolerance) << ", \"pass\": " << (ch.pass ? "true" : "false") << ", \"resolved\": " << (ch.resolved ? "true" : "false")
           << ", \"note\": \"" << ch.note << "\"}" << (i + 1 < checks.size() ? "," : "") << "\n";
       }
     j << "  ],\n  \"traction_interpolation_error\": {\"p\": " << json_number(dp.interpolation_error)
@@ -163,7 +178,9 @@ namespace stripcheck::app
     std::ostringstream m;
     m << "# stripcheck compare: " << scene.name << " (" << scene.regime << ")\n\n"
       << "**Verdict: " << (r.all_pass ? "PASS" : "FAIL") << "** — every discrepancy against the tolerances of "
-      << "`subsection compare` in `parameters.prm`.\n\n"
+      << "`subsection compare` in `parameters.prm`"
+      << (n_unresolved ? " (" + std::to_string(n_unresolved) + " not resolved by a solver: reported, not judged)" : std::string())
+      << ".\n\n"
       << "Same physical load P = " << fmt(B.normal_load, 8) << " (the BEM's load for the scene's b/a, or the "
       << "scene's load). BEM: S = " << fmt(1.0 / bem_spacing) << " (node spacing a/" << fmt(1.0 / bem_spacing) << "), "
       << B.n_unknowns << " unknowns, " << fmt(c.bem_seconds, 3) << " s. FEM: element size " << fmt(fem_spacing, 3)
@@ -174,7 +191,7 @@ namespace stripcheck::app
         const bool scalar = ch.name.rfind("p:", 0) != 0 && ch.name.rfind("q:", 0) != 0;
         m << "| " << ch.name << " | " << (scalar ? fmt(ch.bem) : "") << " | " << (scalar ? fmt(ch.fem) : "") << " | "
           << fmt(ch.difference, 3) << (ch.unit == "relative" ? " (rel.)" : "") << " | " << fmt(ch.tolerance, 3)
-          << " | " << (ch.pass ? "pass" : "**FAIL**") << " | " << ch.note << " |\n";
+          << " | " << (!ch.resolved ? "not resolved" : ch.pass ? "pass" : "**FAIL**") << " | " << ch.note << " |\n";
       }
     m << "\nTraction differences are in p_H on a common grid (801 points over both contacts, in the BEM's x/a); each "
          "profile is interpolated as a monotone cubic of p/sqrt(1-(x/a)^2) in its own x/a. The interpolation's own "

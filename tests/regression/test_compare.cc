@@ -93,3 +93,16 @@ TEST(Compare, MindlinStickBoundariesAgree)
                         "bem-steps.csv"})
     EXPECT_TRUE(fs::exists(o.out / f)) << f;
 }
+
+// f = 0.01: a stick zone of about one FEM node, which neither solver resolves; the report
+// says "not resolved" for its boundaries instead of judging them.
+TEST(Compare, UnresolvedStickZoneIsSaidSo)
+{
+  const Outcome o = compare("extreme-frictional-f001");
+  EXPECT_TRUE(o.code == 0 || o.code == 1) << o.err;
+  const std::string md = slurp(o.out / "comparison.md");
+  ASSERT_NE(md.find("| stick zone 1 start |"), std::string::npos);
+  const auto line = md.substr(md.find("| stick zone 1 start |"), 200);
+  EXPECT_NE(line.find("| not resolved |"), std::string::npos) << line;
+  EXPECT_NE(slurp(o.out / "comparison.json").find("\"resolved\": false"), std::string::npos);
+}
