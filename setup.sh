@@ -11,6 +11,7 @@ packages=(
   libgtest-dev                       # tests
   libbenchmark-dev                   # benchmarks
   gnuplot-nox                        # PNG plots
+  openmpi-bin                        # mpirun for parallel FEM runs (and the np = 2 test)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -259,6 +259,12 @@ namespace stripcheck::fem
     Impl *impl_;
   };
 
+  /// The MPI world of the FEM (initialised on first use): this process's rank and the number
+  /// of processes. Under `mpirun -np N` the model runs on all N ranks (each must construct and
+  /// run it, and call output_results, which writes on rank 0 only).
+  unsigned int mpi_rank();
+  unsigned int mpi_size();
+
   /// Convenience: run one problem.
   Result solve(const Problem &problem);
 

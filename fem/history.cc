@@ -129,10 +129,10 @@ namespace stripcheck::fem
     private:
       NodeState initial_closed_state() const
       {
-        return prm_.regime == Regime::sliding || prm_.friction_coefficient == 0.0 ? NodeState::slip : NodeState::stick;
+        return prm_.regime == Regime::sliding || f() == 0.0 ? NodeState::slip : NodeState::stick;
       }
       bool penalty() const { return prm_.method == ContactMethod::penalty; }
-      double f() const { return prm_.friction_coefficient; }
+      double f() const { return prm_.regime == Regime::frictionless ? 0.0 : prm_.friction_coefficient; }
 
       // The linear system of a fixed set, factorised into A; z its solution.
       bool solve(const Iterate &it, double P, double Q, const HistoryState &prev,
@@ -435,8 +435,7 @@ namespace stripcheck::fem
 
     // Pins on the roller's far top boundary remove its rigid modes (translations become the
     // unknowns delta_n, delta_t, closed by the force balance; the tilt stays held).
-    support_points.resize(n);
-    DoFTools::map_dofs_to_support_points(MappingQ1<2>(), dof_handler, support_points);
+    support_points = all_support_points();
     const auto &support = support_points;
     const double ytop = prm.strip_semi_thickness + mesh_info.roller_size;
     std::vector<bool> is_roller(n, false);
@@ -506,9 +505,16 @@ namespace stripcheck::fem
       }
     constraints.close();
     {
-      DynamicSparsityPattern sp(n, n);
-      DoFTools::make_sparsity_pattern(dof_handler, sp, constraints, false);
-      system_matrix.reinit(all_dofs, all_dofs, sp, MPI_COMM_SELF);
+      // Every cell (the parallel mesh is shared): rows owned here get the couplings of cells
+      // owned elsewhere too.
+      DynamicSparsityPattern               sp(n, n);
+      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          cell->get_dof_indices(dofs);
+          constraints.add_entries_local_to_global(dofs, sp, false);
+        }
+      system_matrix.reinit(locally_owned, locally_owned, sp, parallel() ? comm : MPI_COMM_SELF, parallel());
       Vector<double> dummy(n);
       assemble_system(constraints, 0.0, system_matrix, dummy);
     }
@@ -620,15 +626,17 @@ namespace stripcheck::fem
     unsigned int total_iterations = 0;
 
     std::vector<std::pair<double, double>> targets; // (P, Q) of each step
-    if (prm.regime == Regime::sliding)
+    if (prm.regime == Regime::sliding || prm.regime == Regime::frictionless)
       {
-        for (unsigned int i = 0; i < c.m; ++i) // gross slip does not depend on the history
+        // Gross slip (and frictionless contact) does not depend on the history: one step.
+        const bool sliding = prm.regime == Regime::sliding;
+        for (unsigned int i = 0; i < c.m; ++i)
           if (std::abs(c.x[i]) <= 0.8 * aH)
             {
               prev.state[i]     = NodeState::slip;
-              prev.direction[i] = 1;
+              prev.direction[i] = sliding ? 1 : 0;
             }
-        targets.emplace_back(P, fr * P);
+        targets.emplace_back(P, sliding ? fr * P : 0.0);
       }
     else
       {
@@ -695,7 +703,7 @@ namespace stripcheck::fem
                 sum_t += next.lambda_t[i];
                 moment += c.x[i] * next.lambda_n[i];
                 (next.state[i] == NodeState::stick ? s.n_stick : next.state[i] == NodeState::slip ? s.n_slip : s.n_open)++;
-                if (active[pi] && fr > 0 && prm.regime != Regime::adhesive)
+                if (active[pi] && fr > 0 && prm.regime != Regime::adhesive && prm.regime != Regime::frictionless)
                   coulomb = std::max(coulomb, (std::abs(next.lambda_t[i]) - fr * next.lambda_n[i]) / (fr * w * next.P));
                 compl_ = std::max({compl_, std::min(std::abs(next.lambda_n[i]) / (w * next.P), std::abs(next.gap[i]) / aH),
                                    -next.lambda_n[i] / (w * next.P), -next.gap[i] / aH});
@@ -805,7 +813,7 @@ namespace stripcheck::fem
         const bool   final = k == states.size();
         const auto  &st    = final ? states.back() : states[k];
         const auto  &rec   = final ? result.steps.back() : result.steps[k];
-        const Vector<double> u = final ? solution : self->field(st);
+        const Vector<double> u = final ? solution : self->field(st); // collective in parallel
         Vector<double> contact(dof_handler.n_dofs()), shear(dof_handler.n_dofs());
         for (std::size_t c = 0; c < candidates.size(); ++c)
           {
@@ -822,13 +830,26 @@ namespace stripcheck::fem
         StressPostprocessor stress(prm.strip, prm.roller);
         DataOut<2>          out;
         out.attach_dof_handler(dof_handler);
+        if (parallel()) // every cell, not only this rank's
+          {
+            using cell_iterator = Triangulation<2>::cell_iterator;
+            out.set_cell_selection(
+              [](const Triangulation<2> &t) { return cell_iterator(t.begin_active()); },
+              [](const Triangulation<2> &, const cell_iterator &c) {
+                Triangulation<2>::active_cell_iterator a(c);
+                ++a;
+                return cell_iterator(a);
+              });
+          }
         out.add_data_vector(u, std::vector<std::string>{"displacement", "displacement"}, DataOut<2>::type_dof_data,
                             std::vector<DataComponentInterpretation::DataComponentInterpretation>(
                               2, DataComponentInterpretation::component_is_part_of_vector));
         out.add_data_vector(u, stress);
         out.add_data_vector(contact, std::vector<std::string>{"contact_state", "contact_pressure"});
         out.add_data_vector(shear, std::vector<std::string>{"contact_shear", "contact_slip"});
-        out.build_patches(fe.degree);
+        out.build_patches(fe.degree); // (add_data_vector is collective on a parallel mesh)
+        if (rank != 0)                 // rank 0 writes the whole (replicated) field
+          continue;
         std::ostringstream name;
         if (final)
           name << stem << ".vtu";
@@ -841,6 +862,8 @@ namespace stripcheck::fem
         if (!final)
           series.emplace_back(static_cast<double>(k + 1), name.str());
       }
+    if (rank != 0)
+      return;
     std::ofstream f(d / (stem + ".pvd"));
     DataOutBase::write_pvd_record(f, series);
   }

@@ -14,6 +14,8 @@
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/distributed/shared_tria.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
@@ -189,8 +191,10 @@ namespace stripcheck::fem
   } // namespace
 
   StripRollerModel::Impl::Impl(const Problem &p)
-    : prm(p), fe(FE_Q<2>(std::max(1u, std::min(p.element_order, 4u))), 2), dof_handler(tria)
+    : prm(p), fe(FE_Q<2>(std::max(1u, std::min(p.element_order, 4u))), 2)
   {
+    n_ranks = Utilities::MPI::n_mpi_processes(comm);
+    rank    = Utilities::MPI::this_mpi_process(comm);
     check_material(p.strip, "strip");
     check_material(p.roller, "roller");
     require(std::isfinite(p.roller_radius) && p.roller_radius > 0, "roller radius", p.roller_radius, "must be > 0");
@@ -242,7 +246,13 @@ namespace stripcheck::fem
     meshes::Spec s = mesh_spec(prm);
     if (prm.loading == Problem::Loading::uniform_pressure) // the block as wide as the strip
       s.roller_size_factor = (1.25 * aH + s.strip_length_factor * s.strip_semi_thickness) / aH;
-    mesh_info = meshes::build(s, tria);
+    if (parallel())
+      tria = std::make_unique<parallel::shared::Triangulation<2>>(comm, Triangulation<2>::none, false,
+                                                                   parallel::shared::Triangulation<2>::partition_metis);
+    else
+      tria = std::make_unique<Triangulation<2>>();
+    mesh_info = meshes::build(s, *tria);
+    dof_handler.reinit(*tria);
     h         = mesh_info.element_size;
     eps       = prm.penalty_factor * prm.strip.youngs_modulus() / h;
   }
@@ -252,6 +262,7 @@ namespace stripcheck::fem
     dof_handler.distribute_dofs(fe);
     const unsigned int n = dof_handler.n_dofs();
     all_dofs             = complete_index_set(n);
+    locally_owned        = dof_handler.locally_owned_dofs();
 
     // Fixed constraints: symmetry (u_x = 0 on x = 0), base (u_y = 0), strip end (u_x = 0).
     fixed_constraints.clear();
@@ -264,8 +275,7 @@ namespace stripcheck::fem
     fixed_constraints.close();
 
     // Contact pairs: strip-top and roller-bottom support points at the same x.
-    std::vector<Point<2>> support(n);
-    DoFTools::map_dofs_to_support_points(MappingQ1<2>(), dof_handler, support);
+    const std::vector<Point<2>> support = all_support_points();
     auto collect = [&](meshes::BoundaryId id, unsigned int comp) {
       std::map<long long, types::global_dof_index> m;
       const IndexSet s = DoFTools::extract_boundary_dofs(dof_handler, fe.component_mask(comp == 0 ? ux : uy), {id});
@@ -365,8 +375,8 @@ namespace stripcheck::fem
           for (auto j : ext)
             dsp.add(i, j);
       }
-    stiffness.reinit(all_dofs, all_dofs, dsp, MPI_COMM_SELF);
-    system_matrix.reinit(all_dofs, all_dofs, dsp, MPI_COMM_SELF);
+    stiffness.reinit(locally_owned, locally_owned, dsp, parallel() ? comm : MPI_COMM_SELF, parallel());
+    system_matrix.reinit(locally_owned, locally_owned, dsp, parallel() ? comm : MPI_COMM_SELF, parallel());
     load.reinit(n);
     system_rhs.reinit(n);
     solution.reinit(n);
@@ -376,7 +386,19 @@ namespace stripcheck::fem
     assemble_system(none, 1.0, stiffness, load);
 
     result.n_dofs  = n;
-    result.n_cells = tria.n_active_cells();
+    result.n_cells = tria->n_active_cells();
+  }
+
+  // Support points of every DoF (the map form works on the shared parallel mesh too, where
+  // every DoF is locally relevant).
+  std::vector<Point<2>> StripRollerModel::Impl::all_support_points() const
+  {
+    std::map<types::global_dof_index, Point<2>> m;
+    DoFTools::map_dofs_to_support_points(MappingQ1<2>(), dof_handler, m);
+    std::vector<Point<2>> v(dof_handler.n_dofs());
+    for (const auto &[d, x] : m)
+      v[d] = x;
+    return v;
   }
 
   // Elastic stiffness (step-8, material per body) and the far-boundary half-plane traction
@@ -399,6 +421,8 @@ namespace stripcheck::fem
     const double b = prm.strip_semi_thickness, P = prm.normal_load * load_scale;
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
+        if (!cell->is_locally_owned())
+          continue;
         const Material &m = cell->material_id() == meshes::roller_material ? prm.roller : prm.strip;
         const double    mu = m.shear_modulus, lambda = 2 * mu * m.poisson_ratio / (1 - 2 * m.poisson_ratio);
         fv.reinit(cell);
@@ -450,6 +474,9 @@ namespace stripcheck::fem
         c.distribute_local_to_global(cm, cr, dofs, matrix, rhs);
       }
     matrix.compress(VectorOperation::add);
+    if (parallel()) // rhs is replicated: sum the ranks' cell contributions
+      Utilities::MPI::sum(ArrayView<const double>(rhs.begin(), rhs.size()), comm,
+                          ArrayView<double>(rhs.begin(), rhs.size()));
   }
 
   // The linear system of the current active set: augmented Lagrangian — each active pair
@@ -527,8 +554,9 @@ namespace stripcheck::fem
 
   void StripRollerModel::Impl::solve_again(const Vector<double> &rhs, Vector<double> &u)
   {
-    TrilinosWrappers::MPI::Vector x(all_dofs, MPI_COMM_SELF), f(all_dofs, MPI_COMM_SELF);
-    for (unsigned int i = 0; i < rhs.size(); ++i)
+    const MPI_Comm c = parallel() ? comm : MPI_COMM_SELF;
+    TrilinosWrappers::MPI::Vector x(locally_owned, c), f(locally_owned, c);
+    for (const auto i : locally_owned)
       f[i] = rhs[i];
     f.compress(VectorOperation::insert);
     if (prm.linear_solver == LinearSolver::direct)
@@ -549,8 +577,11 @@ namespace stripcheck::fem
           }
         linear_iterations += sc.last_step();
       }
-    for (unsigned int i = 0; i < u.size(); ++i)
+    u = 0;
+    for (const auto i : locally_owned)
       u[i] = x[i];
+    if (parallel()) // replicate the solution on every rank
+      Utilities::MPI::sum(ArrayView<const double>(u.begin(), u.size()), comm, ArrayView<double>(u.begin(), u.size()));
   }
 
   // p = M_AA^{-1} lambda_A: the trace-space pressure, supported on the active pairs, whose
@@ -607,7 +638,9 @@ namespace stripcheck::fem
   {
     const auto t0 = std::chrono::steady_clock::now();
     ensure_mpi();
-    if (prm.regime != Regime::frictionless)
+    // In parallel every regime takes the condensed path (frictionless as one step in which
+    // every closed pair slips without friction: the same discrete problem).
+    if (prm.regime != Regime::frictionless || parallel())
       {
         run_history();
         return;
@@ -781,8 +814,8 @@ namespace stripcheck::fem
                           2, DataComponentInterpretation::component_is_part_of_vector));
     out.add_data_vector(solution, stress);
     out.add_data_vector(contact, std::vector<std::string>{"contact_state", "contact_pressure"});
-    Vector<float> material(tria.n_active_cells());
-    for (const auto &cell : tria.active_cell_iterators())
+    Vector<float> material(tria->n_active_cells());
+    for (const auto &cell : tria->active_cell_iterators())
       material[cell->active_cell_index()] = cell->material_id();
     out.add_data_vector(material, "material_id");
     out.build_patches(fe.degree);
@@ -810,6 +843,17 @@ namespace stripcheck::fem
     if (!impl_->done)
       throw std::logic_error("StripRollerModel::output_results before run()");
     impl_->output_results(dir, stem);
+  }
+
+  unsigned int mpi_rank()
+  {
+    ensure_mpi();
+    return Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+  }
+  unsigned int mpi_size()
+  {
+    ensure_mpi();
+    return Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
   }
 
   Result solve(const Problem &p)

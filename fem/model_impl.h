@@ -19,6 +19,8 @@
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
+#include <mpi.h>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -114,6 +116,7 @@ namespace stripcheck::fem
     void assemble_contact(double load_scale);
     void solve();
     void factorize(); // of system_matrix (direct) or its AMG preconditioner
+    std::vector<Point<2>> all_support_points() const;
     void solve_again(const Vector<double> &rhs, Vector<double> &u); // same matrix, new rhs
     void contact_state(std::vector<double> &lambda, std::vector<double> &gap) const;
     double initial_gap(double x) const
@@ -126,7 +129,14 @@ namespace stripcheck::fem
     Problem            prm;
     Result             result;
     double             aH = 0, pH = 0, h = 0, eps = 0;
-    Triangulation<2>   tria;
+    // Serial: a Triangulation. Under mpirun -np N > 1: a parallel::shared::Triangulation
+    // (every rank holds the mesh, cells and DoFs are partitioned, the matrices are Trilinos
+    // distributed matrices); vectors stay replicated (solve_again gathers its result).
+    std::unique_ptr<Triangulation<2>> tria;
+    MPI_Comm     comm = MPI_COMM_WORLD;
+    unsigned int n_ranks = 1, rank = 0;
+    bool parallel() const { return n_ranks > 1; }
+    IndexSet locally_owned; // DoFs of this rank (all of them in a serial run)
     meshes::Info       mesh_info;
     FESystem<2>        fe;
     DoFHandler<2>      dof_handler;

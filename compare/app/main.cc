@@ -12,6 +12,8 @@
 
 #include <chrono>
 #include <cstring>
+#include <algorithm>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -117,6 +119,17 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
     return a;
   }
 
+  // Under mpirun -np N > 1 (only `solve --solver fem` runs in parallel): every rank runs the
+  // FEM; rank 0 alone writes and prints.
+  unsigned int launched_ranks()
+  {
+    for (const char *v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
+      if (const char *s = std::getenv(v))
+        return static_cast<unsigned int>(std::max(1, std::atoi(s)));
+    return 1;
+  }
+  bool quiet_rank = false; // a rank other than 0 of a parallel run
+
   int solve(const Args &args)
   {
     if (args.scene.empty())
@@ -135,6 +148,11 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
       profile = app::run_bem(scene);
     compare::check_finite(profile);
 
+    if (quiet_rank)
+      {
+        fem_run.model->output_results("", "fields"); // collective; rank 0 writes
+        return 0;
+      }
     const std::string out = args.out.empty() ? "out/" + scene.name : args.out;
     compare::OutputFolder folder(out);
     if (fem_run.model)
@@ -291,6 +309,13 @@ int main(int argc, char **argv)
           return 0;
         }
       const Args args = parse_args(argc, argv);
+      if (launched_ranks() > 1)
+        {
+          quiet_rank = fem::mpi_rank() != 0;
+          if (args.command != "solve" || args.solver != "fem")
+            throw app::InputError("command '" + args.command + "' under mpirun -np " + std::to_string(fem::mpi_size()) +
+                                  ": only 'solve --solver fem' runs in parallel");
+        }
       if (args.command == "solve")
         return solve(args);
       if (args.command == "paper")
@@ -310,41 +335,41 @@ int main(int argc, char **argv)
     }
   catch (const app::InputError &e)
     {
-      std::cerr << "stripcheck: error: " << e.what() << "\n";
+      if (!quiet_rank) std::cerr << "stripcheck: error: " << e.what() << "\n";
       return 2;
     }
   catch (const bem::InvalidArgument &e)
     {
-      std::cerr << "stripcheck: error: " << e.what() << "\n";
+      if (!quiet_rank) std::cerr << "stripcheck: error: " << e.what() << "\n";
       return 2;
     }
   catch (const bem::NoConvergence &e)
     {
-      std::cerr << "stripcheck: no convergence: " << e.what() << " (iterations " << e.n_iterations
+      if (!quiet_rank) std::cerr << "stripcheck: no convergence: " << e.what() << " (iterations " << e.n_iterations
                 << ", residual " << e.residual << ", stick nodes " << e.n_stick_nodes << ", slip nodes "
                 << e.n_slip_nodes << "); nothing written\n";
       return 3;
     }
   catch (const fem::InvalidArgument &e)
     {
-      std::cerr << "stripcheck: error: " << e.what() << "\n";
+      if (!quiet_rank) std::cerr << "stripcheck: error: " << e.what() << "\n";
       return 2;
     }
   catch (const fem::NoConvergence &e)
     {
-      std::cerr << "stripcheck: no convergence: " << e.what() << " (iterations " << e.n_iterations
+      if (!quiet_rank) std::cerr << "stripcheck: no convergence: " << e.what() << " (iterations " << e.n_iterations
                 << ", residual " << e.residual << ", active pairs " << e.n_active << ", open pairs "
                 << e.n_open << "); nothing written\n";
       return 3;
     }
   catch (const compare::NonFiniteResult &e)
     {
-      std::cerr << "stripcheck: no convergence: " << e.what() << "\n";
+      if (!quiet_rank) std::cerr << "stripcheck: no convergence: " << e.what() << "\n";
       return 3;
     }
   catch (const std::exception &e)
     {
-      std::cerr << "stripcheck: error: " << e.what() << "\n";
+      if (!quiet_rank) std::cerr << "stripcheck: error: " << e.what() << "\n";
       return 4;
     }
 }
