@@ -10,6 +10,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -68,9 +69,59 @@ namespace
     getrusage(RUSAGE_SELF, &u);
     state.counters["peak_rss_MiB"] = u.ru_maxrss / 1024.0;
   }
+
+  // The Mindlin history run of issue 5 (b/a = 1 by a_H: b/a_H = 0.92, f = 0.2, Q/fP = 0.5,
+  // 40 + 20 increments) at N = 2^level: whole-run time, time and iterations per increment,
+  // the stick boundaries, and their change from the level before (the convergence the
+  // "1 % of a" aim is read from).
+  void BM_fem_mindlin(benchmark::State &state)
+  {
+    const double aH = (1.0 / 0.92);
+    fem::Problem p;
+    p.regime                        = fem::Regime::mindlin;
+    p.friction_coefficient          = 0.2;
+    p.tangential_load_ratio         = 0.5;
+    p.normal_load                   = M_PI * aH * aH / (4 * 0.7 * 1000);
+    p.element_order                 = order_arg;
+    p.elements_per_hertz_half_width = std::pow(2.0, static_cast<double>(state.range(0)));
+    fem::Result r{};
+    for (auto _ : state)
+      {
+        r = fem::solve(p);
+        benchmark::DoNotOptimize(r.nodes.data());
+      }
+    double x1 = 1e300, x2 = -1e300, seconds = 0;
+    unsigned int iterations = 0;
+    for (std::size_t i = 0; i < r.nodes.size(); ++i)
+      if (r.nodes[i].state == fem::NodeState::stick)
+        {
+          x1 = std::min(x1, i > 0 ? 0.5 * (r.nodes[i].x + r.nodes[i - 1].x) : r.nodes[i].x);
+          x2 = std::max(x2, i + 1 < r.nodes.size() ? 0.5 * (r.nodes[i].x + r.nodes[i + 1].x) : r.nodes[i].x);
+        }
+    for (const auto &s : r.steps)
+      {
+        seconds += s.seconds;
+        iterations += s.n_iterations;
+      }
+    const double a = r.contact_half_width, c0 = -r.eccentricity;
+    static double last_x1 = 0, last_x2 = 0;
+    state.counters["N"]                  = p.elements_per_hertz_half_width;
+    state.counters["n_dofs"]             = r.n_dofs;
+    state.counters["n_steps"]            = r.steps.size();
+    state.counters["ms_per_step"]        = 1e3 * seconds / r.steps.size();
+    state.counters["iterations_per_step"] = double(iterations) / r.steps.size();
+    state.counters["setup_s"]            = r.assembly_seconds + r.factorization_seconds;
+    state.counters["stick_start_over_a"] = (x1 - c0) / a;
+    state.counters["stick_end_over_a"]   = (x2 - c0) / a;
+    state.counters["change_start_over_a"] = (x1 - c0) / a - last_x1;
+    state.counters["change_end_over_a"]   = (x2 - c0) / a - last_x2;
+    last_x1 = (x1 - c0) / a;
+    last_x2 = (x2 - c0) / a;
+  }
 } // namespace
 
 BENCHMARK(BM_fem_solve)->DenseRange(1, 6)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_fem_mindlin)->DenseRange(1, 5)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 int main(int argc, char **argv)
 {
