@@ -9,7 +9,7 @@
 //
 // Model (half model x >= 0, symmetric scenes):
 //   * strip 0 < y < b on a rigid frictionless base (u_y = 0, no shear at y = 0), u_x = 0 on
-//     x = 0 (symmetry) and on its far end x = L_strip;
+//     x = 0 (symmetry); its far end x = L_strip is free (as the infinite strip's far field);
 //   * roller: the truncated half-plane y > b (the BEM's roller) meshed over a square of side
 //     L_roller, u_x = 0 on x = 0; on its far boundary it carries the traction of the
 //     half-plane (Flamant) stress field of the point load P at the contact centre, so the
@@ -109,7 +109,7 @@ namespace stripcheck::fem
     double   tangential_load_ratio = 0.5; // Q/(fP), mindlin: 0 <= ratio < 1
     unsigned int load_increments       = 40; // normal-load steps (adhesive, frictional, mindlin)
     unsigned int tangential_increments = 20; // Q steps (mindlin)
-    unsigned int max_cutbacks          = 8;  // halvings of a failed step before NoConvergence
+    unsigned int max_cutbacks          = 8;  // consecutive halvings of a failed step before NoConvergence
     double       tangential_penalty_factor = 1e3; // penalty method: k_t = factor E/h per area
     Material strip, roller;           // same mu and nu in this build (the scene has one material)
     double   roller_radius        = 1000.0; // R > 0

@@ -5,7 +5,9 @@
 #include "fem/model_impl.h"
 
 #include <deal.II/base/data_out_base.h>
+#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/lac/lapack_full_matrix.h>
 #include <deal.II/numerics/data_out.h>
@@ -16,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 namespace stripcheck::fem
@@ -76,9 +79,26 @@ namespace stripcheck::fem
       {}
 
       // Solve the step to loads (P, Q) from the converged state `prev`; false on failure.
-      bool step(double P, double Q, const HistoryState &prev,
+      bool step(double P, double Q, const HistoryState &prev_in, const HistoryState *prev2,
                 HistoryState &out, Attempt &info) const
       {
+        // Closure interpolation: a pair open in the last two converged states that closes in
+        // this step sticks with its open-path u_rel at the load where the edge reaches it
+        // (a^2 ~ P within the step), extrapolated linearly in P from those two states, not
+        // with the last step's u_rel (an O(step) error: adhesive b/a = 0.343, N = 16, q L2
+        // against the BEM 0.0142 -> 0.0071 p_H at 40 steps with the free strip end).
+        HistoryState prev = prev_in;
+        if (prev2)
+          for (unsigned int i = 0; i < c_.m; ++i)
+            if (prev.state[i] == NodeState::open && prev2->state[i] == NodeState::open)
+              {
+                const double ae = c_.x[i] >= 0 ? prev.a_right : prev.a_left;
+                const double dP = prev.P - prev2->P;
+                if (!(ae > 0) || !(dP > 0) || !(P > prev.P))
+                  continue;
+                const double Pc = std::min(P, std::max(prev.P, prev.P * c_.x[i] * c_.x[i] / (ae * ae)));
+                prev.u_rel[i] += (Pc - prev.P) * (prev.u_rel[i] - prev2->u_rel[i]) / dP;
+              }
         Iterate it{prev.state, prev.direction};
         it.state[centre_] = it.state[centre_] == NodeState::open ? initial_closed_state() : it.state[centre_];
         std::vector<Iterate> seen{it};
@@ -367,6 +387,81 @@ namespace stripcheck::fem
     };
   } // namespace
 
+  std::vector<double> StripRollerModel::Impl::edge_aware_pressure(const std::vector<double> &lambda, double ar,
+                                                                 double al) const
+  {
+    // Measured (helper study, mindlin b/a = 1 against the BEM at S = 80): the pressure L2
+    // falls from 0.0112 / 0.0293 to 0.0041 / 0.0036 p_H at N = 8 / 16; the lumped edge value
+    // lambda/w (a tributary average, 0.06 p_H at x/a = -0.9999) and the overshooting projection
+    // next to it were the whole difference.
+    auto psi = [&](double x) { return std::sqrt(std::max(0.0, (ar - x) * (x + al))); };
+    const unsigned int np = static_cast<unsigned int>(pairs.size());
+    std::vector<char>  edge(np, 0);
+    for (unsigned int i = 0; i < np; ++i)
+      if (active[i] && (pairs[i].x > ar - h || pairs[i].x < -al + h))
+        edge[i] = 1;
+    std::map<types::global_dof_index, unsigned int> pair_of_dof;
+    for (unsigned int i = 0; i < np; ++i)
+      if (edge[i])
+        pair_of_dof[pairs[i].strip_y] = i;
+    std::vector<double> wpsi(np, 0.0);
+    const QIterated<1>  fq(QGauss<1>(4), 32); // psi has a sqrt edge inside the face
+    FEFaceValues<2>     fv(fe, fq, update_values | update_JxW_values | update_quadrature_points);
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == meshes::strip_top &&
+            std::abs(cell->face(f)->center()[0]) > std::min(ar, al) - 2 * h)
+          {
+            fv.reinit(cell, f);
+            cell->get_dof_indices(dofs);
+            for (unsigned int k = 0; k < fe.n_dofs_per_cell(); ++k)
+              {
+                if (fe.system_to_component_index(k).first != 1)
+                  continue;
+                const auto it = pair_of_dof.find(dofs[k]);
+                if (it == pair_of_dof.end())
+                  continue;
+                for (unsigned int q = 0; q < fq.size(); ++q)
+                  wpsi[it->second] += fv.shape_value(k, q) * psi(fv.quadrature_point(q)[0]) * fv.JxW(q);
+              }
+          }
+    const int bw = static_cast<int>(band), n = static_cast<int>(np);
+    std::vector<std::vector<double>> m = surface_mass;
+    std::vector<double>              x = lambda;
+    for (int i = 0; i < n; ++i)
+      if (!active[i] || edge[i])
+        {
+          std::fill(m[i].begin(), m[i].end(), 0.0);
+          m[i][bw] = 1.0;
+          x[i]     = !active[i] ? 0.0 : (std::abs(wpsi[i]) > 0 ? psi(pairs[i].x) * lambda[i] / wpsi[i] : 0.0);
+        }
+    // Held rows are identity rows: move their values to the right-hand side of the others.
+    for (int i = 0; i < n; ++i)
+      if (!active[i] || edge[i])
+        for (int r = std::max(0, i - bw); r <= std::min(n - 1, i + bw); ++r)
+          if (r != i && active[r] && !edge[r])
+            {
+              x[r] -= m[r][bw + i - r] * x[i];
+              m[r][bw + i - r] = 0.0;
+            }
+    for (int i = 0; i < n; ++i)
+      for (int r = i + 1; r <= std::min(n - 1, i + bw); ++r)
+        {
+          const double fct = m[r][bw + i - r] / m[i][bw];
+          for (int cc = i; cc <= std::min(n - 1, i + bw); ++cc)
+            m[r][bw + cc - r] -= fct * m[i][bw + cc - i];
+          x[r] -= fct * x[i];
+        }
+    for (int i = n - 1; i >= 0; --i)
+      {
+        for (int cc = i + 1; cc <= std::min(n - 1, i + bw); ++cc)
+          x[i] -= m[i][bw + cc - i] * x[cc];
+        x[i] /= m[i][bw];
+      }
+    return x;
+  }
+
   Vector<double> StripRollerModel::Impl::field(const State &st)
   {
     Vector<double> f(dof_handler.n_dofs()), u(dof_handler.n_dofs());
@@ -477,7 +572,26 @@ namespace stripcheck::fem
     constraints.merge(fixed_constraints);
     std::vector<types::global_dof_index> pins{nearest(roller_y_dofs, Point<2>(0.0, ytop))};
     if (full)
-      pins.push_back(nearest(roller_x_dofs, Point<2>(0.0, ytop)));
+      {
+        pins.push_back(nearest(roller_x_dofs, Point<2>(0.0, ytop)));
+        // The strip's rigid x mode (its ends are free): u_x = 0 at the centre of the base;
+        // its reaction vanishes, the end tractions balancing the contact's tangential force.
+        std::vector<types::global_dof_index> strip_x;
+        std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+        std::vector<bool>                    seen(n, false);
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (cell->material_id() == meshes::strip_material)
+            {
+              cell->get_dof_indices(dofs);
+              for (unsigned int k = 0; k < dofs.size(); ++k)
+                if (!seen[dofs[k]] && fe.system_to_component_index(k).first == 0)
+                  {
+                    seen[dofs[k]] = true;
+                    strip_x.push_back(dofs[k]);
+                  }
+            }
+        pins.push_back(nearest(strip_x, Point<2>(0.0, 0.0)));
+      }
     for (auto d : pins)
       if (!constraints.is_constrained(d))
         constraints.add_line(d);
@@ -652,17 +766,18 @@ namespace stripcheck::fem
       {
         const double Pa = prev.P, Qa = prev.Q;
         double       th_done = 0, th_try = 1;
-        unsigned int cuts = 0;
+        unsigned int cuts = 0, cuts_in_a_row = 0;
         while (th_done < 1)
           {
             const auto   tstep = std::chrono::steady_clock::now();
             const double Pk = Pa + th_try * (Pb - Pa), Qk = Qa + th_try * (Qb - Qa);
             State        next;
             Attempt      info;
-            if (!solver.step(Pk, Qk, prev, next, info))
+            if (!solver.step(Pk, Qk, prev, states.empty() ? nullptr : (states.size() > 1 ? &states[states.size() - 2] : nullptr), next, info))
               {
                 ++result.n_cutbacks;
-                if (++cuts > prm.max_cutbacks)
+                ++cuts;
+                if (++cuts_in_a_row > prm.max_cutbacks)
                   {
                     unsigned int n_closed = 0;
                     for (auto s : prev.state)
@@ -677,8 +792,13 @@ namespace stripcheck::fem
               }
             total_iterations += info.n_iterations;
             result.n_cycle_breaks += info.n_cycle_breaks;
-            th_done = th_try;
-            th_try  = 1;
+            // After a success, grow the sub-step again (doubling, up to the rest of the
+            // step); `max cutbacks` counts consecutive halvings, so a long run of small
+            // sub-steps is not mistaken for a failure.
+            const double done_now = th_try - th_done;
+            th_done               = th_try;
+            th_try                = std::min(1.0, th_done + 2 * done_now);
+            cuts_in_a_row         = 0;
             prev    = next;
             states.push_back(next);
 
@@ -724,6 +844,7 @@ namespace stripcheck::fem
               return prm.edge_correction ? a - edge_offset(fe.degree, a / h, aH / h, prm.strip.poisson_ratio) * h : a;
             };
             const double ar = corrected(next.a_right), al = corrected(next.a_left);
+            pc = edge_aware_pressure(ln, ar, full ? al : ar);
             s.contact_half_width = 0.5 * (ar + al);
             s.eccentricity       = full ? -0.5 * (ar - al) : 0.0;
             s.tangential_shift   = next.delta_t;

@@ -268,7 +268,12 @@ namespace stripcheck::fem
     fixed_constraints.clear();
     const FEValuesExtractors::Scalar ux(0), uy(1);
     const Functions::ZeroFunction<2> zero(2);
-    for (auto id : {meshes::strip_symmetry, meshes::roller_symmetry, meshes::strip_end})
+    // The strip's far end is free: a fixed end restrains its Poisson expansion under the load,
+    // an axial strain that shows as a 1/L error in the shear wherever the contact sticks
+    // (adhesive b/a = 0.343: q(0.3a)/p_H = -0.1778, -0.1804, -0.1819, -0.1827 for strip
+    // length factors 8, 16, 32, 64 with the end held, BEM -0.1840). The half model is held
+    // in x by symmetry; the full model by a pin at the centre of the base (history.cc).
+    for (auto id : {meshes::strip_symmetry, meshes::roller_symmetry})
       VectorTools::interpolate_boundary_values(dof_handler, id, zero, fixed_constraints, fe.component_mask(ux));
     VectorTools::interpolate_boundary_values(dof_handler, meshes::strip_base, zero, fixed_constraints,
                                              fe.component_mask(uy));
@@ -449,6 +454,19 @@ namespace stripcheck::fem
                 for (unsigned int k = 0; k < fq.size(); ++k)
                   for (unsigned int i = 0; i < nd; ++i)
                     cr(i) -= p * ffv[u].value(i, k)[1] * ffv.JxW(k);
+              }
+        if (tangential != 0.0 && prm.loading == Problem::Loading::flamant)
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == meshes::strip_end)
+              {
+                // The strip carries the tangential force to both ends equally, as the infinite
+                // strip does: a uniform traction (tangential/(2b), 0) on each end face (the
+                // force on the roller is `tangential`, so the strip gets -tangential from the
+                // contact and tangential/2 from each end).
+                ffv.reinit(cell, f);
+                for (unsigned int k = 0; k < fq.size(); ++k)
+                  for (unsigned int i = 0; i < nd; ++i)
+                    cr(i) += ffv[u].value(i, k)[0] * tangential / (2 * b) * ffv.JxW(k);
               }
         if ((P != 0.0 || tangential != 0.0) && prm.loading == Problem::Loading::flamant)
           for (const unsigned int f : cell->face_indices())
@@ -781,6 +799,19 @@ namespace stripcheck::fem
     result.edge_offset =
       prm.edge_correction ? edge_offset(fe.degree, a / h, aH / h, prm.strip.poisson_ratio) * h : 0.0;
     result.contact_half_width = a - result.edge_offset;
+    // Near a smooth edge the pressure is recovered with the edge's sqrt shape (see
+    // edge_aware_pressure); not for the patch test (no edge) and not with lumped_pressure.
+    if (!prm.lumped_pressure && prm.loading == Problem::Loading::flamant && last + 1 < pairs.size())
+      {
+        const std::vector<double> pe = edge_aware_pressure(lambda_active, result.contact_half_width,
+                                                           result.contact_half_width);
+        result.pmax = 0;
+        for (std::size_t i = 0; i < pairs.size(); ++i)
+          {
+            result.nodes[i].pressure = active[i] ? pe[i] : 0.0;
+            result.pmax              = std::max(result.pmax, result.nodes[i].pressure);
+          }
+      }
     result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     result.assembly_seconds      = seconds_assembly;
     result.factorization_seconds = seconds_factorization;

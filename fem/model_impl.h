@@ -149,6 +149,11 @@ namespace stripcheck::fem
     std::vector<std::vector<double>> surface_mass; // band of int phi_i phi_j ds, pairs i, j
     unsigned int                     band = 0;
     std::vector<double> consistent_pressure(const std::vector<double> &lambda) const;
+    /// The consistent pressure, except on the active pairs within one element of a smooth
+    /// contact edge (at +a_right, -a_left): there p_i = psi(x_i) lambda_i / int phi_i psi ds,
+    /// psi = sqrt((a_right - x)(x + a_left))^+ (the local shape of every smooth edge; exact for
+    /// Hertz, zero beyond the edge); the consistent projection of the rest with those held.
+    std::vector<double> edge_aware_pressure(const std::vector<double> &lambda, double a_right, double a_left) const;
     std::vector<bool>              active;
     unsigned int                   linear_iterations = 0;
     SolverControl                                   direct_control;

@@ -30,7 +30,7 @@ namespace stripcheck::meshes
   {
     strip_symmetry = 0, // x = 0 of the strip: u_x = 0
     strip_base     = 1, // y = 0: rigid frictionless base, u_y = 0
-    strip_end      = 2, // x = strip_length: held in x
+    strip_end      = 2, // x = +-strip_length: the free end (tractions of Q/2 in the full model)
     strip_top      = 3, // y = b: contact surface of the strip (free outside the contact)
     roller_symmetry = 10, // x = 0 of the roller: u_x = 0
     roller_bottom   = 11, // y = b: contact surface of the roller

@@ -68,7 +68,7 @@ namespace stripcheck::app
                         "(1.25 a_H square at the contact), 1 <= N <= 1000.");
       prm.declare_entry("strip length factor", "8", Double(),
                         "The meshed strip is 0 <= x <= L (half model) with L = 1.25 a_H + factor b; "
-                        "its end x = L is held in x. > 0.");
+                        "its end x = L is free (the full model: -L <= x <= L, ends free). > 0.");
       prm.declare_entry("roller size factor", "16", Double(),
                         "The roller (a half-plane, as in the BEM) is meshed over a square of side "
                         "factor a_H loaded on its far sides by the half-plane (Flamant) traction of P. >= 2.");
@@ -94,8 +94,8 @@ namespace stripcheck::app
       prm.declare_entry("tangential increments", "20", Integer(),
                         "mindlin: equal steps of Q up to Q = (tangential load ratio) f P. 1..100000.");
       prm.declare_entry("max cutbacks", "8", Integer(),
-                        "A load step that fails is halved and retried from the last converged state at "
-                        "most this many times before the run stops (exit 3). 0..30.");
+                        "A load step that fails is halved and retried from the last converged state (the "
+                        "sub-step doubles again after a success), at most this many times in a row before the run stops (exit 3). 0..30.");
       prm.declare_entry("tangential penalty factor", "1000", Double(),
                         "Penalty method: tangential stick stiffness per unit area k_t = factor E/h, > 0.");
       prm.leave_subsection();

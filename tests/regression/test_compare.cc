@@ -41,7 +41,8 @@ namespace
 
 TEST(Compare, PaperScenesPassWithDefaultTolerances)
 {
-  for (const char *scene : {"default", "frictionless-b05", "frictionless-b3", "frictional-f02-b06", "sliding-f03-b05"})
+  for (const char *scene : {"default", "frictionless-b05", "frictionless-b3", "frictional-f02-b06", "sliding-f03-b05",
+                            "adhesive-b0343", "mindlin-b1-q05"})
     {
       const Outcome o = compare(scene);
       EXPECT_EQ(o.code, 0) << scene << "\n" << o.err;
