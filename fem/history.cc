@@ -605,7 +605,8 @@ namespace stripcheck::fem
     // tangential part. The sign is the one that makes the result independent of the
     // truncation: sliding, b/a = 0.5, f = 0.3 gives e/a = -0.06343 at L = 16 a_H and -0.06339
     // at 32 a_H with it (BEM -0.0635 at S = 80); the opposite sign gives -0.0592 and -0.0612,
-    // and holding the corners level without the step -0.0613 and -0.0623.
+    // and holding the corners level without the step -0.0613 and -0.0623 (measured with the
+    // strip end held; with the free end: -0.06372 and -0.06368).
     rotation_per_unit_tangential = 0;
     if (full)
       {
