@@ -104,7 +104,8 @@ TEST(FemFriction, CattaneoMindlinThickStrip)
           EXPECT_NEAR(r.tangential_load, ratio * p.friction_coefficient * r.normal_load, 1e-12 * r.normal_load);
           EXPECT_LT(r.steps.back().tangential_equilibrium, 1e-10);
         }
-      // Bound, not rate: the deviation does not fall monotonically (0.0104 at N = 8, 0.0133 at
+      // Bound, not rate: the deviation does not fall monotonically (measured with the strip end
+      // held: 0.0104 at N = 8, 0.0133 at
       // N = 16 for Q/fP = 0.3) because the stick boundary jumps from node to node; at
       // b/a_H = 20 it stalls near 0.031 for every N (the shear locked in during the
       // frictional indentation, about 0.5/B p_H, which Cattaneo does not have), so the test
