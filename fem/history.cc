@@ -97,7 +97,7 @@ namespace stripcheck::fem
                 if (!(ae > 0) || !(dP > 0) || !(P > prev.P))
                   continue;
                 const double Pc = std::min(P, std::max(prev.P, prev.P * c_.x[i] * c_.x[i] / (ae * ae)));
-                prev.u_rel[i] += (Pc - prev.P) * (prev.u_rel[i] - prev2->u_rel[i]) / dP;
+                prev.anchor[i] += (Pc - prev.P) * (prev.anchor[i] - prev2->anchor[i]) / dP;
               }
         Iterate it{prev.state, prev.direction};
         it.state[centre_] = it.state[centre_] == NodeState::open ? initial_closed_state() : it.state[centre_];
@@ -192,7 +192,7 @@ namespace stripcheck::fem
                   A(r, c_.col_dt()) = kt;
                 if (penalty())
                   A(r, r) += 1;
-                z(r) = kt * (prev.u_rel[i] - (P * c_.sPx[i] + Fx * c_.sQx[i]));
+                z(r) = kt * (prev.anchor[i] - (P * c_.sPx[i] + Fx * c_.sQx[i]));
               }
             else
               {
@@ -296,8 +296,13 @@ namespace stripcheck::fem
               next.state[i] = NodeState::slip;
             else
               {
-                const double du  = u[i] - prev.u_rel[i];
-                const double tau = penalty() ? -c_.k_t[i] * du : lambda_t(z, i) - c_.c_t[i] * du;
+                const double du  = u[i] - prev.anchor[i];
+                // The augmented trial force for both methods: the penalty method's own trial
+                // -k_t du flips a whole slip zone between the two directions when k_t is stiff
+                // (either direction's solution has du of the other sign); with lambda_t in it,
+                // a sign-inconsistent slip is predicted to stick. At convergence the penalty
+                // stick force lies inside the cone (|lambda_t| <= f lambda_n/(1 + c_t/k_t)).
+                const double tau = lambda_t(z, i) - c_.c_t[i] * du;
                 const double bound = f() * sig;
                 if (std::abs(tau) <= bound)
                   next.state[i] = NodeState::stick;
@@ -321,6 +326,14 @@ namespace stripcheck::fem
         out.direction = it.direction;
         out.gap       = g;
         out.u_rel     = u;
+        // The stick reference of the next step: u_rel itself (exact stick), or for the
+        // penalty method the anchor of the tangential spring, u_rel + lambda_t/k_t, so that
+        // a slipping pair keeps its force (without it the slip direction flip-flops).
+        out.anchor = u;
+        if (penalty())
+          for (unsigned int i = 0; i < c_.m; ++i)
+            if (c_.t_index[i] >= 0 && it.state[i] != NodeState::open)
+              out.anchor[i] = u[i] + z(c_.m + c_.t_index[i]) / c_.k_t[i];
         out.lambda_n.assign(c_.m, 0.0);
         out.lambda_t.assign(c_.m, 0.0);
         for (unsigned int i = 0; i < c_.m; ++i)
@@ -736,6 +749,7 @@ namespace stripcheck::fem
     prev.direction.assign(c.m, 0);
     prev.gap   = c.g0;
     prev.u_rel.assign(c.m, 0.0);
+    prev.anchor.assign(c.m, 0.0);
     states.clear();
     result.steps.clear();
     unsigned int total_iterations = 0;

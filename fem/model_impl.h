@@ -89,6 +89,7 @@ namespace stripcheck::fem
       std::vector<NodeState> state;          // per candidate
       std::vector<int>    direction;           // slip direction of the roller (+1, -1; 0 none)
       std::vector<double> gap, u_rel;          // per candidate
+      std::vector<double> anchor;              // stick reference for the next step (see fill)
       double a_right = 0, a_left = 0;          // bracket edges (uncorrected)
     };
   } // namespace internal

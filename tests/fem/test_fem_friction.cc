@@ -312,3 +312,31 @@ TEST(FemFriction, StickBoundariesAgreeWithBem)
       EXPECT_NEAR(F.profile.stick_zones[0].second * scale, B.stick_zones[0].second, tol) << scene;
     }
 }
+
+// The penalty method (normal and tangential springs) approaches the augmented Lagrangian as
+// the factors grow: the shear difference falls about like 1/factor (the penetration and the
+// elastic stick slip are lambda/k), and the stick zone is the same within one node.
+TEST(FemFriction, PenaltyApproachesAugmentedLagrangian)
+{
+  fem::Problem p = problem(fem::Regime::frictional, load_for_b_over_aH(0.6 / 0.866));
+  p.friction_coefficient = 0.2;
+  p.load_increments      = 20;
+  const fem::Result al   = fem::solve(p);
+  std::vector<double> d;
+  for (double factor : {1e2, 1e3, 1e4})
+    {
+      fem::Problem q             = p;
+      q.method                   = fem::ContactMethod::penalty;
+      q.penalty_factor           = factor;
+      q.tangential_penalty_factor = factor;
+      const fem::Result r        = fem::solve(q);
+      double m = 0;
+      for (std::size_t i = 0; i < r.nodes.size(); ++i)
+        m = std::max(m, std::abs(r.nodes[i].shear - al.nodes[i].shear) / al.hertz_peak_pressure);
+      d.push_back(m);
+      EXPECT_LT(r.max_coulomb_violation, 1e-10);
+      EXPECT_NEAR(stick_zone(r).second, stick_zone(al).second, al.h / 2 + 1e-12) << "factor " << factor;
+    }
+  EXPECT_LT(d[1], 0.5 * d[0]) << d[0] << ", " << d[1] << ", " << d[2];
+  EXPECT_LT(d[2], 0.5 * d[1]) << d[0] << ", " << d[1] << ", " << d[2];
+}

@@ -55,6 +55,20 @@ TEST(Compare, PaperScenesPassWithDefaultTolerances)
     }
 }
 
+// The extremes: b/a = 0.05 and 20, nu = 0 and 0.49, f = 0.01 and 2, Q/(fP) = 0.95, each
+// within the default tolerances (what a solver cannot resolve is marked so, not judged).
+TEST(Compare, ExtremeScenesPassWithDefaultTolerances)
+{
+  for (const char *scene : {"extreme-frictionless-b005", "extreme-frictionless-b20", "extreme-frictionless-nu0",
+                            "extreme-frictionless-nu049", "extreme-frictional-f001", "extreme-frictional-f2",
+                            "extreme-mindlin-q095"})
+    {
+      const Outcome o = compare(scene);
+      EXPECT_EQ(o.code, 0) << scene << "\n" << o.err;
+      EXPECT_EQ(slurp(o.out / "comparison.json").find("nan"), std::string::npos) << scene;
+    }
+}
+
 TEST(Compare, TooCoarseBemIsReportedAsFailing)
 {
   // S = 5: a/a_H carries a +2.7 % O(1/S) bias, beyond the 1 % tolerance.
