@@ -458,20 +458,7 @@ namespace stripcheck::fem
               x[r] -= m[r][bw + i - r] * x[i];
               m[r][bw + i - r] = 0.0;
             }
-    for (int i = 0; i < n; ++i)
-      for (int r = i + 1; r <= std::min(n - 1, i + bw); ++r)
-        {
-          const double fct = m[r][bw + i - r] / m[i][bw];
-          for (int cc = i; cc <= std::min(n - 1, i + bw); ++cc)
-            m[r][bw + cc - r] -= fct * m[i][bw + cc - i];
-          x[r] -= fct * x[i];
-        }
-    for (int i = n - 1; i >= 0; --i)
-      {
-        for (int cc = i + 1; cc <= std::min(n - 1, i + bw); ++cc)
-          x[i] -= m[i][bw + cc - i] * x[cc];
-        x[i] /= m[i][bw];
-      }
+    solve_banded(m, x, bw);
     return x;
   }
 
@@ -546,34 +533,25 @@ namespace stripcheck::fem
     support_points = all_support_points();
     const auto &support = support_points;
     const double ytop = prm.strip_semi_thickness + mesh_info.roller_size;
-    std::vector<bool> is_roller(n, false);
-    {
-      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->material_id() == meshes::roller_material)
-          {
-            cell->get_dof_indices(dofs);
-            for (auto d : dofs)
-              is_roller[d] = true;
-          }
-    }
-    roller_x_dofs.clear();
-    roller_y_dofs.clear();
-    {
-      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    // The DoFs of one component (0: x, 1: y) of one body, each once.
+    auto body_dofs = [&](unsigned int material, unsigned int component) {
+      std::vector<types::global_dof_index> out, dofs(fe.n_dofs_per_cell());
       std::vector<bool>                    seen(n, false);
       for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->material_id() == meshes::roller_material)
+        if (cell->material_id() == material)
           {
             cell->get_dof_indices(dofs);
             for (unsigned int k = 0; k < dofs.size(); ++k)
-              if (!seen[dofs[k]])
+              if (!seen[dofs[k]] && fe.system_to_component_index(k).first == component)
                 {
                   seen[dofs[k]] = true;
-                  (fe.system_to_component_index(k).first == 0 ? roller_x_dofs : roller_y_dofs).push_back(dofs[k]);
+                  out.push_back(dofs[k]);
                 }
           }
-    }
+      return out;
+    };
+    roller_x_dofs = body_dofs(meshes::roller_material, 0);
+    roller_y_dofs = body_dofs(meshes::roller_material, 1);
     auto nearest = [&](const std::vector<types::global_dof_index> &set, Point<2> target) {
       types::global_dof_index best = set.front();
       for (auto d : set)
@@ -589,21 +567,7 @@ namespace stripcheck::fem
         pins.push_back(nearest(roller_x_dofs, Point<2>(0.0, ytop)));
         // The strip's rigid x mode (its ends are free): u_x = 0 at the centre of the base;
         // its reaction vanishes, the end tractions balancing the contact's tangential force.
-        std::vector<types::global_dof_index> strip_x;
-        std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
-        std::vector<bool>                    seen(n, false);
-        for (const auto &cell : dof_handler.active_cell_iterators())
-          if (cell->material_id() == meshes::strip_material)
-            {
-              cell->get_dof_indices(dofs);
-              for (unsigned int k = 0; k < dofs.size(); ++k)
-                if (!seen[dofs[k]] && fe.system_to_component_index(k).first == 0)
-                  {
-                    seen[dofs[k]] = true;
-                    strip_x.push_back(dofs[k]);
-                  }
-            }
-        pins.push_back(nearest(strip_x, Point<2>(0.0, 0.0)));
+        pins.push_back(nearest(body_dofs(meshes::strip_material, 0), Point<2>(0.0, 0.0)));
       }
     for (auto d : pins)
       if (!constraints.is_constrained(d))

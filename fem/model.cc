@@ -618,6 +618,13 @@ namespace stripcheck::fem
           m[i][w] = 1.0;
           x[i]    = 0.0;
         }
+    solve_banded(m, x, w);
+    return x;
+  }
+
+  void internal::solve_banded(std::vector<std::vector<double>> &m, std::vector<double> &x, int w)
+  {
+    const int n = static_cast<int>(x.size());
     for (int i = 0; i < n; ++i)
       for (int r = i + 1; r <= std::min(n - 1, i + w); ++r)
         {
@@ -632,7 +639,6 @@ namespace stripcheck::fem
           x[i] -= m[i][w + c - i] * x[c];
         x[i] /= m[i][w];
       }
-    return x;
   }
 
   // Contact force lambda_i (on the roller, +y; the reaction K u - f of the unconstrained

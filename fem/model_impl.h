@@ -35,6 +35,9 @@ namespace stripcheck::fem
     double      edge_offset(unsigned int order, double a_over_h, double N, double nu);
     std::string fmt(double v);
     void        require(bool ok, const std::string &field, double value, const std::string &rule);
+    /// Solve the banded SPD system m x = x in place (row i holds columns i-w..i+w as
+    /// m[i][0..2w]); Gaussian elimination without pivoting (the surface mass matrices).
+    void        solve_banded(std::vector<std::vector<double>> &m, std::vector<double> &x, int w);
 
     // Stresses (plane strain, with sigma_zz), von Mises, from the displacement gradient.
     class StressPostprocessor : public DataPostprocessor<2>
