@@ -87,12 +87,25 @@ namespace stripcheck::app
       }
     else if (study == "increments")
       {
-        if (!history(base) || !want_bem || want_fem)
-          throw InputError("option --study = increments: needs --solver bem and a history regime (adhesive, frictional, "
-                           "mindlin)");
-        for (double step : {0.04, 0.02, 0.01, 0.005, 0.0025})
-          runs.push_back(run_one("bem", scene_file, with({"bem/b over a step=" + fmt(step)}), "b/a step", step, load));
-        reference_rule = "the finest increment (0.0025)";
+        if (!history(base) || want_bem == want_fem)
+          throw InputError("option --study = increments: needs --solver bem or --solver fem and a history regime "
+                           "(adhesive, frictional, mindlin)");
+        if (want_bem)
+          {
+            for (double step : {0.04, 0.02, 0.01, 0.005, 0.0025})
+              runs.push_back(run_one("bem", scene_file, with({"bem/b over a step=" + fmt(step)}), "b/a step", step, load));
+            reference_rule = "the finest increment (0.0025)";
+          }
+        else
+          {
+            // The FEM's normal-load steps (and, mindlin, its Q steps in proportion).
+            for (unsigned n : {10u, 20u, 40u, 80u, 160u})
+              runs.push_back(run_one("fem", scene_file,
+                                     with({"fem/load increments=" + std::to_string(n),
+                                           "fem/tangential increments=" + std::to_string(std::max(1u, n / 2))}),
+                                     "load increments", n, load));
+            reference_rule = "the finest increments (160 normal-load steps, 80 tangential)";
+          }
       }
     else if (study == "domain" || study == "penalty")
       {

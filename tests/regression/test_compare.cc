@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -120,4 +121,30 @@ TEST(Compare, UnresolvedStickZoneIsSaidSo)
   const auto line = md.substr(md.find("| stick zone 1 start |"), 200);
   EXPECT_NE(line.find("| not resolved |"), std::string::npos) << line;
   EXPECT_NE(slurp(o.out / "comparison.json").find("\"resolved\": false"), std::string::npos);
+}
+
+// The FEM's increment study (converge --study increments --solver fem): five runs from 10
+// to 160 normal-load steps; the traction difference from the finest run falls from the
+// coarsest to the next-to-finest (the stick reference error is O(step)).
+TEST(Converge, FemIncrementStudyConverges)
+{
+  const fs::path out = fs::temp_directory_path() / ("stripcheck-converge-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string cmd = std::string(STRIPCHECK_EXE) + " converge " + STRIPCHECK_SOURCE_DIR +
+                          "/compare/scenes/frictional-f02-b06.prm --solver fem --study increments --out " +
+                          out.string() + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::istringstream csv(slurp(out / "converge.csv"));
+  std::string        line;
+  std::getline(csv, line);
+  std::vector<double> l2;
+  while (std::getline(csv, line))
+    {
+      if (line.rfind("fem,load increments,", 0) != 0)
+        continue;
+      l2.push_back(std::stod(line.substr(line.rfind(',') + 1)));
+    }
+  ASSERT_EQ(l2.size(), 5u);
+  EXPECT_EQ(l2.back(), 0.0); // the reference itself
+  EXPECT_LT(l2[3], l2[0]) << l2[0] << " (10 steps), " << l2[3] << " (80 steps)";
 }
