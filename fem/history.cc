@@ -44,7 +44,7 @@ namespace stripcheck::fem
     unsigned int m = 0, mt = 0, n = 0; // candidates, tangential unknowns, all unknowns
     bool         full = false;
     std::vector<int>    t_index;       // candidate -> tangential unknown (-1: none)
-    std::vector<double> x, g0, w, k_n, k_t; // position, initial gap, weight, penalty springs
+    std::vector<double> x, g0, k_n, k_t; // position, initial gap, penalty springs
     FullMatrix<double>  Ry, Rx;        // m x (m + mt)
     std::vector<double> sPy, sPx, sQy, sQx;
     std::vector<double> c_n, c_t;      // augmentation constants (inverse pair compliances)
@@ -631,7 +631,6 @@ namespace stripcheck::fem
           c.t_index[i] = static_cast<int>(c.mt++);
         c.x.push_back(p.x);
         c.g0.push_back(initial_gap(p.x));
-        c.w.push_back(p.weight);
         c.k_n.push_back(p.spring);
         c.k_t.push_back(prm.tangential_penalty_factor * prm.strip.youngs_modulus() / h * p.weight);
         if (std::abs(p.x) < std::abs(pairs[candidates[centre]].x))

@@ -101,7 +101,6 @@ namespace stripcheck::app
     checks.push_back({"p: Linf", "p_H", 0, 0, dp.linf, scene.tolerance_pressure_linf, true, traction_note(dp)});
     checks.push_back({"q: L2", "p_H", 0, 0, dq.l2, scene.tolerance_shear_l2, true, ""});
     // Stick-zone boundaries, as positions in x/a of the BEM.
-    const auto fem_x = compare::x_over_reference_a(F, B);
     const auto zb = B.stick_zones;
     // The FEM's zones (its own rule, compare::stick_zones_from_states) in x/a of the BEM.
     auto zf = F.stick_zones;
@@ -110,7 +109,6 @@ namespace stripcheck::app
         z.first *= F.contact_half_width / B.contact_half_width;
         z.second *= F.contact_half_width / B.contact_half_width;
       }
-    (void)fem_x;
     if (zb.size() != zf.size())
       checks.push_back({"stick zones", "count", static_cast<double>(zb.size()), static_cast<double>(zf.size()),
                         static_cast<double>(zf.size()) - zb.size(), 0.5, false,
