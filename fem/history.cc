@@ -926,38 +926,12 @@ namespace stripcheck::fem
         for (std::size_t i = 0; i < pairs.size(); ++i)
           if (std::abs(pairs[i].x) > 1.25 * aH * (1 + 1e-9))
             contact(pairs[i].strip_x) = contact(pairs[i].roller_x) = 1.0;
-        StressPostprocessor stress(prm.strip, prm.roller);
-        DataOut<2>          out;
-        out.attach_dof_handler(dof_handler);
-        if (parallel()) // every cell, not only this rank's
-          {
-            using cell_iterator = Triangulation<2>::cell_iterator;
-            out.set_cell_selection(
-              [](const Triangulation<2> &t) { return cell_iterator(t.begin_active()); },
-              [](const Triangulation<2> &, const cell_iterator &c) {
-                Triangulation<2>::active_cell_iterator a(c);
-                ++a;
-                return cell_iterator(a);
-              });
-          }
-        out.add_data_vector(u, std::vector<std::string>{"displacement", "displacement"}, DataOut<2>::type_dof_data,
-                            std::vector<DataComponentInterpretation::DataComponentInterpretation>(
-                              2, DataComponentInterpretation::component_is_part_of_vector));
-        out.add_data_vector(u, stress);
-        out.add_data_vector(contact, std::vector<std::string>{"contact_state", "contact_pressure"});
-        out.add_data_vector(shear, std::vector<std::string>{"contact_shear", "contact_slip"});
-        out.build_patches(fe.degree); // (add_data_vector is collective on a parallel mesh)
-        if (rank != 0)                 // rank 0 writes the whole (replicated) field
-          continue;
         std::ostringstream name;
         if (final)
           name << stem << ".vtu";
         else
           name << "step-" << std::setw(3) << std::setfill('0') << (k + 1) << ".vtu";
-        std::ofstream f(d / name.str());
-        if (!f)
-          throw std::runtime_error("cannot write " + (d / name.str()).string());
-        out.write_vtu(f);
+        write_fields(u, contact, &shear, d / name.str()); // collective; rank 0 writes
         if (!final)
           series.emplace_back(static_cast<double>(k + 1), name.str());
       }

@@ -825,6 +825,45 @@ namespace stripcheck::fem
     done = true;
   }
 
+  // One VTU of a displacement field: displacement, stresses, von Mises, the contact-surface
+  // fields (state and pressure; shear and slip when given) and the material. Collective on a
+  // parallel mesh (every rank calls it); rank 0 writes every cell of the replicated field.
+  void StripRollerModel::Impl::write_fields(const Vector<double> &u, const Vector<double> &contact,
+                                            const Vector<double> *shear, const std::filesystem::path &file) const
+  {
+    StressPostprocessor stress(prm.strip, prm.roller);
+    DataOut<2>          out;
+    out.attach_dof_handler(dof_handler);
+    if (parallel()) // every cell, not only this rank's
+      {
+        using cell_iterator = Triangulation<2>::cell_iterator;
+        out.set_cell_selection([](const Triangulation<2> &t) { return cell_iterator(t.begin_active()); },
+                               [](const Triangulation<2> &, const cell_iterator &c) {
+                                 Triangulation<2>::active_cell_iterator a(c);
+                                 ++a;
+                                 return cell_iterator(a);
+                               });
+      }
+    out.add_data_vector(u, std::vector<std::string>{"displacement", "displacement"}, DataOut<2>::type_dof_data,
+                        std::vector<DataComponentInterpretation::DataComponentInterpretation>(
+                          2, DataComponentInterpretation::component_is_part_of_vector));
+    out.add_data_vector(u, stress);
+    out.add_data_vector(contact, std::vector<std::string>{"contact_state", "contact_pressure"});
+    if (shear)
+      out.add_data_vector(*shear, std::vector<std::string>{"contact_shear", "contact_slip"});
+    Vector<float> material(tria->n_active_cells());
+    for (const auto &cell : tria->active_cell_iterators())
+      material[cell->active_cell_index()] = cell->material_id();
+    out.add_data_vector(material, "material_id");
+    out.build_patches(fe.degree); // (add_data_vector is collective on a parallel mesh)
+    if (rank != 0)
+      return;
+    std::ofstream f(file);
+    if (!f)
+      throw std::runtime_error("cannot write " + file.string());
+    out.write_vtu(f);
+  }
+
   void StripRollerModel::Impl::output_results(const std::string &dir, const std::string &stem) const
   {
     if (history_path)
@@ -832,8 +871,8 @@ namespace stripcheck::fem
         output_history(dir, stem);
         return;
       }
-    // Contact state (1 open, 3 slip — frictionless contact slips everywhere; 2 stick is
-    // reserved for friction) and pressure as nodal fields on the contact surfaces.
+    // Contact state (1 open, 3 slip: frictionless contact slips everywhere) and pressure as
+    // nodal fields on the contact surfaces.
     Vector<double> contact(dof_handler.n_dofs());
     for (std::size_t i = 0; i < pairs.size(); ++i)
       {
@@ -842,27 +881,8 @@ namespace stripcheck::fem
         contact(pairs[i].strip_x) = contact(pairs[i].roller_x) = code;
         contact(pairs[i].strip_y) = contact(pairs[i].roller_y) = p;
       }
-    StressPostprocessor stress(prm.strip, prm.roller);
-    DataOut<2>          out;
-    out.attach_dof_handler(dof_handler);
-    out.add_data_vector(solution, std::vector<std::string>{"displacement", "displacement"},
-                        DataOut<2>::type_dof_data,
-                        std::vector<DataComponentInterpretation::DataComponentInterpretation>(
-                          2, DataComponentInterpretation::component_is_part_of_vector));
-    out.add_data_vector(solution, stress);
-    out.add_data_vector(contact, std::vector<std::string>{"contact_state", "contact_pressure"});
-    Vector<float> material(tria->n_active_cells());
-    for (const auto &cell : tria->active_cell_iterators())
-      material[cell->active_cell_index()] = cell->material_id();
-    out.add_data_vector(material, "material_id");
-    out.build_patches(fe.degree);
     const std::filesystem::path d(dir);
-    {
-      std::ofstream f(d / (stem + ".vtu"));
-      if (!f)
-        throw std::runtime_error("cannot write " + (d / (stem + ".vtu")).string());
-      out.write_vtu(f);
-    }
+    write_fields(solution, contact, nullptr, d / (stem + ".vtu"));
     std::ofstream f(d / (stem + ".pvd"));
     DataOutBase::write_pvd_record(f, std::vector<std::pair<double, std::string>>{{0.0, stem + ".vtu"}});
   }

@@ -21,6 +21,7 @@
 
 #include <mpi.h>
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -129,6 +130,8 @@ namespace stripcheck::fem
     }
     void run();
     void output_results(const std::string &dir, const std::string &stem) const;
+    void write_fields(const Vector<double> &u, const Vector<double> &contact, const Vector<double> *shear,
+                      const std::filesystem::path &file) const;
 
     Problem            prm;
     Result             result;
