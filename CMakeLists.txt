@@ -12,6 +12,15 @@ option(STRIPCHECK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STRIPCHECK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} /usr/share/cmake/deal.II)
+
+# deal_ii_setup_target gives a target deal.II's own flags (Debian's: -g -O2 after ours),
+# so a Release build would compile the FEM, the front end and the tests at -O2 -g. Put the
+# project's Release flags back after them: the last -O wins.
+function(stripcheck_setup_deal_ii_target target)
+  deal_ii_setup_target(${target})
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O3 -g0>)
+endfunction()
 
 # Each folder is a small library with one public header.
 add_subdirectory(bem)

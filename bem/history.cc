@@ -597,7 +597,12 @@ namespace stripcheck::bem
           if (!(W < Bs.back() && W >= B1))
             continue;
           const double from = Bs.back();
-          const int n = std::max(1, static_cast<int>(std::ceil(std::log(from / W) / std::log1p(step) - 1e-9)));
+          const double n_real = std::ceil(std::log(from / W) / std::log1p(step) - 1e-9);
+          if (!(n_real <= 1e6))
+            throw InvalidArgument("b over a step = " + std::to_string(step) + ": the march from b/a = " +
+                                  std::to_string(from) + " to " + std::to_string(W) + " would take " +
+                                  std::to_string(n_real) + " steps (at most 1e6)");
+          const int n = std::max(1, static_cast<int>(n_real));
           for (int k = 1; k <= n; ++k)
             Bs.push_back(from * std::pow(W / from, static_cast<double>(k) / n));
           Bs.back() = W;
@@ -627,16 +632,17 @@ namespace stripcheck::bem
     // For a prescribed load, b/a ends in [b/a_H, sqrt(2) b/a_H] (+ the O(1/S) bias): march to
     // 0.95 b/a_H and stop at the load.
     const double B_end = by_load ? 0.95 * p.size.value : p.size.value;
-    if (!(p.initial_b_over_a > B_end))
-      throw InvalidArgument("initial b over a = " + std::to_string(p.initial_b_over_a) +
-                            ": must exceed the final b/a = " + std::to_string(B_end));
+    // The march goes down in b/a from a start where the contact is Hertzian. A target at or
+    // above the configured start (the thick limit, b/a = 20 .. 1e6) moves the start above
+    // the target by itself: at 1.5 x the target the contact is as Hertzian as at the target.
+    const double B0 = std::max(p.initial_b_over_a, 1.5 * B_end);
 
     History hist;
     double c = 0.0; // stick boundary, x~
     std::optional<State> prev;
     NormalStep last;
     Solution sol;
-    const std::vector<double> Bs = march(p.initial_b_over_a, B_end, p.b_over_a_step, p.waypoints);
+    const std::vector<double> Bs = march(B0, B_end, p.b_over_a_step, p.waypoints);
     auto take_step = [&](double B) {
       const InfluenceTable t(S, B, p.quadrature);
       NormalStep st = normal_step(t, hist, c, f, full_stick);
@@ -686,6 +692,7 @@ namespace stripcheck::bem
         for (const auto &r : out.steps)
           against += r.n_slip_against_traction;
         out.extra_numbers = {{"n_load_steps", static_cast<double>(out.steps.size())},
+                             {"march_start_b_over_a", B0},
                              {"n_slip_against_traction_total", static_cast<double>(against)},
                              {"max_q_over_p_x_over_a", out.steps.back().x_of_max_q_over_p},
                              {"friction_coefficient", f}};
@@ -789,6 +796,7 @@ namespace stripcheck::bem
       sumQ += v;
     const Normalised nm = normalise(s);
     out.extra_numbers = {{"n_load_steps", static_cast<double>(out.steps.size())},
+                         {"march_start_b_over_a", B0},
                          {"tangential_load_ratio", r_target},
                          {"tangential_equilibrium_residual", std::abs(sumQ - r_target * f * sumP) / std::max(1e-300, f * sumP)},
                          {"load_change_during_Q", sumP / sumP0 - 1.0},

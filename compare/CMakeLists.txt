@@ -1,14 +1,13 @@
 # compare: solver-neutral profiles and outputs (no solver, no deal.II).
-add_library(stripcheck_compare STATIC output.cc metrics.cc)
+add_library(stripcheck_compare STATIC output.cc output_folder.cc metrics.cc)
 target_include_directories(stripcheck_compare PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(stripcheck_compare PRIVATE -Wall -Wextra)
 
 # The front end: the only place that wires solvers to the comparator. Scene parsing is
 # the only translation unit that needs deal.II.
-find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} /usr/share/cmake/deal.II)
 add_library(stripcheck_scene STATIC app/scene.cc)
 target_include_directories(stripcheck_scene PUBLIC ${PROJECT_SOURCE_DIR})
-deal_ii_setup_target(stripcheck_scene)
+stripcheck_setup_deal_ii_target(stripcheck_scene)
 
 add_library(stripcheck_app STATIC app/run_bem.cc app/run_fem.cc app/paper.cc app/paper_history.cc app/compare_command.cc app/converge_command.cc)
 target_include_directories(stripcheck_app PUBLIC ${PROJECT_SOURCE_DIR})

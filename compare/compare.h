@@ -53,22 +53,59 @@ namespace stripcheck::compare
     using std::runtime_error::runtime_error;
   };
 
-  /// A folder written in full or not at all: files go to a hidden sibling, which commit()
-  /// renames onto `final_path` (replacing an older folder of that name). Dropped
-  /// uncommitted, the sibling is removed.
+  /// An output folder that stripcheck may not use (exit 2): the message names the folder
+  /// and the rule. Nothing has been touched when it is thrown.
+  class OutputRefused : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+  /// The file system failed while writing an output folder (exit 5): disk full, a
+  /// permission changed under the run, ... The message names the path and the reason.
+  class OutputFailed : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+  /// The name of the marker file stripcheck leaves in every folder it makes. It names the
+  /// command and lists the entries stripcheck wrote there: only those are ever replaced.
+  inline constexpr const char *output_marker = ".stripcheck";
+
+  /// Throws OutputRefused when `final_path` may not be used as an output folder:
+  /// - the root folder, the home folder ($HOME), the working folder or any of its ancestors;
+  /// - an existing file (not a folder), or a path below an existing file;
+  /// - an existing folder without stripcheck's marker (a folder stripcheck did not make).
+  /// A folder that does not exist yet, or one that stripcheck made, is accepted.
+  void check_output_target(const std::filesystem::path &final_path);
+
+  /// A folder written in full or not at all, that never deletes what stripcheck did not
+  /// write. Files go to a hidden sibling `.NAME.partial-*`; commit() then
+  /// - renames it onto `final_path` when that does not exist yet;
+  /// - for a folder stripcheck made earlier (marker present): moves the old entries that
+  ///   the marker lists aside, moves the new ones in, then removes the old ones. Entries the
+  ///   marker does not list (a user's files, the output of another command nested inside)
+  ///   stay where they are; a new entry whose name such an entry holds is refused.
+  /// The target is checked (check_output_target) at construction and again at commit.
+  /// Dropped uncommitted, the sibling is removed. Folders created on the way to
+  /// `final_path` get a marker that lists nothing (stripcheck made them, wrote nothing in).
   class OutputFolder
   {
   public:
-    explicit OutputFolder(std::filesystem::path final_path);
+    /// `command`: the command line, recorded in the marker.
+    OutputFolder(std::filesystem::path final_path, std::string command);
     ~OutputFolder();
     OutputFolder(const OutputFolder &) = delete;
     OutputFolder &operator=(const OutputFolder &) = delete;
     const std::filesystem::path &path() const { return tmp_; }
+    const std::filesystem::path &final_path() const { return final_; }
     void write(const std::string &file_name, const std::string &content) const;
     void commit();
 
   private:
     std::filesystem::path final_, tmp_;
+    std::string           command_;
     bool                  committed_ = false;
   };
 

@@ -35,45 +35,6 @@ namespace stripcheck::compare
     return m;
   }
 
-  OutputFolder::OutputFolder(fs::path final_path)
-    : final_(std::move(final_path))
-  {
-    if (final_.filename().empty())
-      final_ = final_.parent_path();
-    const fs::path parent = final_.parent_path().empty() ? fs::path(".") : final_.parent_path();
-    fs::create_directories(parent);
-    std::random_device rd;
-    std::ostringstream tag;
-    tag << "." << final_.filename().string() << ".partial-" << std::hex << rd();
-    tmp_ = parent / tag.str();
-    fs::create_directories(tmp_);
-  }
-
-  OutputFolder::~OutputFolder()
-  {
-    if (!committed_)
-      {
-        std::error_code ec;
-        fs::remove_all(tmp_, ec);
-      }
-  }
-
-  void OutputFolder::write(const std::string &name, const std::string &content) const
-  {
-    std::ofstream f(tmp_ / name);
-    f << content;
-    if (!f)
-      throw std::runtime_error("cannot write " + (tmp_ / name).string());
-  }
-
-  void OutputFolder::commit()
-  {
-    std::error_code ec;
-    fs::remove_all(final_, ec);
-    fs::rename(tmp_, final_);
-    committed_ = true;
-  }
-
   void check_finite(const TractionProfile &p)
   {
     auto check = [](double v, const std::string &what) {

@@ -1,5 +1,7 @@
 # Test programs, one per label; every *.cc in a label's folder belongs to it.
 #   ctest -L unit | verification | regression | cli | fem | heavy
+# Each program links only what it tests: the unit tests (bem kernels, compare metrics and
+# output folders) build without deal.II, so `ctest -L unit` is a fast loop.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -9,13 +11,16 @@ function(stripcheck_test_program label)
     return()
   endif()
   add_executable(test_${label} ${sources})
-  target_link_libraries(test_${label} PRIVATE stripcheck_app GTest::gtest GTest::gtest_main)
+  target_link_libraries(test_${label} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_include_directories(test_${label} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(test_${label} PRIVATE -Wall -Wextra)
   target_compile_definitions(test_${label} PRIVATE
     STRIPCHECK_EXE="$<TARGET_FILE:stripcheck>"
     STRIPCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(test_${label} stripcheck)
-  # Tests named *Heavy* carry the extra label `heavy`.
+  if(NOT label STREQUAL "unit")
+    add_dependencies(test_${label} stripcheck)
+  endif()
+  # Tests named *Heavy* (over about 10 s) carry the extra label `heavy`.
   gtest_discover_tests(test_${label}
     TEST_FILTER "-*Heavy*"
     PROPERTIES LABELS ${label}
@@ -27,8 +32,9 @@ function(stripcheck_test_program label)
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(label unit verification regression cli fem)
-  stripcheck_test_program(${label})
+stripcheck_test_program(unit stripcheck_bem stripcheck_compare)
+foreach(label verification regression cli fem)
+  stripcheck_test_program(${label} stripcheck_app)
 endforeach()
 
 if(STRIPCHECK_BUILD_BENCHMARKS)

@@ -49,3 +49,16 @@ namespace stripcheck::testing
     return std::string(STRIPCHECK_SOURCE_DIR) + "/compare/scenes/" + name + ".prm";
   }
 } // namespace stripcheck::testing
+
+namespace stripcheck::testing
+{
+  /// Run `stripcheck ARGS` from the folder `cwd`, with `env` (e.g. "HOME=/x") set.
+  inline RunResult run_in(const fs::path &cwd, const std::string &args, const std::string &env = "")
+  {
+    const fs::path    o = scratch("stdout.txt"), e = scratch("stderr.txt");
+    const std::string cmd = "cd '" + cwd.string() + "' && " + (env.empty() ? "" : "env " + env + " ") +
+                            std::string(STRIPCHECK_EXE) + " " + args + " >" + o.string() + " 2>" + e.string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
+  }
+} // namespace stripcheck::testing

@@ -1,5 +1,6 @@
-// stripcheck: the command-line front end. Exit codes: 0 success, 1 a comparison outside
-// its tolerance, 2 bad input (scene, option or value), 3 a solver did not converge.
+// stripcheck: the command-line front end. Exit codes (listed in full in the usage text):
+// 0 success, 1 a comparison outside its tolerance, 2 bad input or a refused output folder,
+// 3 no convergence, 4 unresolved (reserved), 5 file-system error, 6 out of memory, 7 internal.
 #include "bem/bem.h"
 #include "compare/app/compare_command.h"
 #include "compare/app/converge_command.h"
@@ -12,6 +13,8 @@
 
 #include <chrono>
 #include <cstring>
+#include <filesystem>
+#include <new>
 #include <algorithm>
 #include <cstdlib>
 #include <iostream>
@@ -22,21 +25,24 @@ namespace
 {
   using namespace stripcheck;
 
-  const char *usage = R"(stripcheck — cross-check of two solutions of the roller/elastic-strip contact problem
-
-Usage:
-  stripcheck solve SCENE.prm [--solver bem|fem] [--out DIR] [--set "path/entry=value"]...
+  // One usage text per command (`stripcheck COMMAND --help`); `stripcheck --help` prints all.
+  const std::vector<std::pair<std::string, std::string>> &command_usage()
+  {
+    static const std::vector<std::pair<std::string, std::string>> u = {
+      {"solve", R"(  stripcheck solve SCENE.prm [--solver bem|fem] [--out DIR] [--set "path/entry=value"]...
       Solve one scene. Writes DIR/summary.json, DIR/tractions.csv, DIR/parameters.prm
       (the fully resolved scene) and DIR/tractions.png, only when the solve succeeds.
       DIR defaults to ./out/<scene name>/. --set overrides one scene entry, e.g.
       --set "load/b over a=0.343" or --set regime=sliding (repeatable).
-  stripcheck compare SCENE.prm [--out DIR] [--set "path/entry=value"]...
+)"},
+      {"compare", R"(  stripcheck compare SCENE.prm [--out DIR] [--set "path/entry=value"]...
       The scene through the BEM and the FEM at the same physical load (the BEM's load for
       the scene's b/a, or the scene's load). Writes DIR/comparison.json, comparison.md,
       overlay_p.png, overlay_q.png, both solvers' summaries and tractions, fem-fields.vtu
       and parameters.prm. DIR defaults to ./out/<scene name>-compare/. Exit 0 when every
       discrepancy is within its tolerance (subsection compare), 1 when one is not.
-  stripcheck converge SCENE.prm --solver bem|fem|both [--study resolution|increments|domain|penalty]
+)"},
+      {"converge", R"(  stripcheck converge SCENE.prm --solver bem|fem|both [--study resolution|increments|domain|penalty]
                      [--out DIR] [--set "path/entry=value"]...
       The speed/accuracy trade: every run timed, its error against a stated reference
       (resolution: the Richardson extrapolation of the two finest BEM runs), observed
@@ -45,26 +51,63 @@ Usage:
       factors x 0.5 .. 4; penalty = FEM penalty factor 1e1 .. 1e6 against augmented
       Lagrangian. Writes DIR/converge.csv, converge.md, converge.png, parameters.prm;
       DIR defaults to ./out/<scene name>-converge/.
-  stripcheck paper [--figure N] [--out DIR]      (N = 3 .. 10)
+)"},
+      {"paper", R"(  stripcheck paper [--figure N] [--out DIR]      (N = 3 .. 10)
       Regenerate figure N of the source paper (data CSV and PNG plot) with the paper's S
       and parameters; without --figure, every figure this build has, with an index page.
-      DIR defaults to ./out/paper/ (./out/paper/fig-N/ for one figure).
-  stripcheck mesh SCENE.prm [--out DIR] [--set "path/entry=value"]...
+      DIR defaults to ./out/paper/ (./out/paper/fig-N/ for one figure); a later run of all
+      figures leaves the fig-N folders alone.
+)"},
+      {"mesh", R"(  stripcheck mesh SCENE.prm [--out DIR] [--set "path/entry=value"]...
       Write the finite-element mesh of the scene (subsection fem; sized from b and the
       load's a_H) as DIR/mesh.vtu. DIR defaults to ./out/<scene name>-mesh/.
-  stripcheck defaults
+)"},
+      {"defaults", R"(  stripcheck defaults
       Print a complete scene file: every entry, its default, allowed values and meaning.
-  stripcheck --help
-      This text.
+)"},
+    };
+    return u;
+  }
 
-Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the message names the entry, its value and the rule);
-3 a solver did not converge (iterations and residual are reported).
+  const char *usage_head = "stripcheck — cross-check of two solutions of the roller/elastic-strip contact problem\n\nUsage:\n";
+
+  const char *usage_tail = R"(  stripcheck --help | stripcheck COMMAND --help
+      This text, or one command's.
+
+Output folders (--out): stripcheck writes a folder in full or not at all, marks it with a
+.stripcheck file listing what it wrote, and on a later run replaces only those entries. It
+refuses (exit 2, nothing touched) the root, home and working folders and their ancestors,
+an existing file, and any existing folder it did not make.
+
+Exit codes:
+  0  success (compare: every quantity agrees)
+  1  compare: a discrepancy outside its tolerance
+  2  bad input: a scene entry, option or value (the message names the entry, its value and
+     the rule), or an output folder stripcheck may not use
+  3  a solver did not converge (iterations, residual and set sizes are reported)
+  4  compare: nothing disagrees, but some quantity is unresolved (reserved for the error-bar
+     verdicts)
+  5  file-system error while writing the outputs (the message names the path and reason)
+  6  out of memory
+  7  internal error (a defect of stripcheck: please report the message)
+In every failing case nothing is written: no output folder appears or changes.
 )";
+
+  std::string usage_text(const std::string &command = "")
+  {
+    std::string s = usage_head;
+    for (const auto &[name, text] : command_usage())
+      if (command.empty() || name == command)
+        s += text;
+    if (command.empty())
+      s += usage_tail;
+    return s;
+  }
 
   struct Args
   {
     std::string              command, scene, solver = "bem", out, study = "resolution";
-    bool                     solver_given = false;
+    bool                     solver_given = false, help = false, figure_given = false;
     int                      figure = 0;
     std::vector<std::string> overrides;
   };
@@ -101,6 +144,7 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
               {
                 std::size_t used = 0;
                 a.figure         = std::stoi(v, &used);
+                a.figure_given   = true;
                 if (used != v.size())
                   throw std::invalid_argument(v);
               }
@@ -109,8 +153,10 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
                 throw app::InputError("option --figure = " + v + ": must be a figure number");
               }
           }
+        else if (s == "--help" || s == "-h")
+          a.help = true;
         else if (!s.empty() && s[0] == '-')
-          throw app::InputError("option " + s + ": unknown (see 'stripcheck --help')");
+          throw app::InputError("option " + s + ": unknown (see 'stripcheck " + a.command + " --help')");
         else if (a.scene.empty())
           a.scene = s;
         else
@@ -128,7 +174,17 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
         return static_cast<unsigned int>(std::max(1, std::atoi(s)));
     return 1;
   }
-  bool quiet_rank = false; // a rank other than 0 of a parallel run
+  bool        quiet_rank = false; // a rank other than 0 of a parallel run
+  std::string command_line;       // recorded in every output folder's marker
+
+  /// The output folder of a command: refused (exit 2) before any solve when it may not
+  /// be used, so that a long run is not wasted on a folder it could not write.
+  std::string output_folder(const Args &args, const std::string &default_path)
+  {
+    const std::string out = args.out.empty() ? default_path : args.out;
+    compare::check_output_target(out);
+    return out;
+  }
 
   int solve(const Args &args)
   {
@@ -136,7 +192,8 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
       throw app::InputError("solve: needs a scene file (stripcheck solve SCENE.prm)");
     if (args.solver != "bem" && args.solver != "fem")
       throw app::InputError("option --solver = " + args.solver + ": must be bem or fem");
-    const app::Scene scene = app::read_scene(args.scene, args.overrides);
+    const app::Scene  scene = app::read_scene(args.scene, args.overrides);
+    const std::string out   = quiet_rank ? std::string() : output_folder(args, "out/" + scene.name);
     app::FemRun              fem_run;
     compare::TractionProfile profile;
     if (args.solver == "fem")
@@ -153,8 +210,7 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
         fem_run.model->output_results("", "fields"); // collective; rank 0 writes
         return 0;
       }
-    const std::string out = args.out.empty() ? "out/" + scene.name : args.out;
-    compare::OutputFolder folder(out);
+    compare::OutputFolder folder(out, command_line);
     if (fem_run.model)
       fem_run.model->output_results(folder.path().string(), "fields");
     folder.write("summary.json", compare::summary_json(profile));
@@ -190,8 +246,8 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
     if (args.scene.empty())
       throw app::InputError("mesh: needs a scene file (stripcheck mesh SCENE.prm)");
     const app::Scene  scene = app::read_scene(args.scene, args.overrides);
-    const std::string out   = args.out.empty() ? "out/" + scene.name + "-mesh" : args.out;
-    compare::OutputFolder folder(out);
+    const std::string out   = output_folder(args, "out/" + scene.name + "-mesh");
+    compare::OutputFolder folder(out, command_line);
     const std::string     info = app::write_fem_mesh(scene, (folder.path() / "mesh.vtu").string());
     folder.commit();
     std::cout << "stripcheck mesh " << args.scene << ": " << info << "\n  written to " << out << "/mesh.vtu\n";
@@ -210,15 +266,15 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
   {
     if (args.scene.empty())
       throw app::InputError("compare: needs a scene file (stripcheck compare SCENE.prm)");
-    const app::Scene scene = app::read_scene(args.scene, args.overrides);
-    app::Comparison  c     = app::compare_scene(scene);
+    const app::Scene  scene = app::read_scene(args.scene, args.overrides);
+    const std::string out   = output_folder(args, "out/" + scene.name + "-compare");
+    app::Comparison   c     = app::compare_scene(scene);
     compare::check_finite(c.bem);
     compare::check_finite(c.fem);
     const app::ComparisonReport r = app::report(scene, c);
 
-    const auto        t0  = std::chrono::steady_clock::now();
-    const std::string out = args.out.empty() ? "out/" + scene.name + "-compare" : args.out;
-    compare::OutputFolder folder(out);
+    const auto            t0 = std::chrono::steady_clock::now();
+    compare::OutputFolder folder(out, command_line);
     folder.write("comparison.json", r.json);
     folder.write("comparison.md", r.markdown);
     folder.write("parameters.prm", scene.resolved_prm);
@@ -254,10 +310,10 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
       throw app::InputError("converge: needs a scene file (stripcheck converge SCENE.prm --solver bem|fem|both)");
     if (!args.solver_given)
       throw app::InputError("converge: needs --solver bem|fem|both");
-    const app::Scene scene = app::read_scene(args.scene, args.overrides);
-    const app::ConvergenceStudy cs = app::converge(args.scene, args.overrides, args.solver, args.study);
-    const std::string out = args.out.empty() ? "out/" + scene.name + "-converge" : args.out;
-    compare::OutputFolder folder(out);
+    const app::Scene            scene = app::read_scene(args.scene, args.overrides);
+    const std::string           out   = output_folder(args, "out/" + scene.name + "-converge");
+    const app::ConvergenceStudy cs    = app::converge(args.scene, args.overrides, args.solver, args.study);
+    compare::OutputFolder       folder(out, command_line);
     folder.write("converge.csv", cs.csv);
     folder.write("converge.md", cs.markdown);
     folder.write("parameters.prm", scene.resolved_prm);
@@ -274,7 +330,7 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
   {
     if (!args.scene.empty())
       throw app::InputError("paper: takes no scene file");
-    if (args.figure != 0)
+    if (args.figure_given)
       {
         bool known = false;
         for (int f : app::paper_figures())
@@ -286,13 +342,13 @@ Exit codes: 0 success; 1 a comparison outside its tolerance; 2 bad input (the me
               list += (list.empty() ? "" : "|") + std::to_string(f);
             throw app::InputError("option --figure = " + std::to_string(args.figure) + ": must be one of " + list);
           }
-        const std::string out = args.out.empty() ? "out/paper/fig-" + std::to_string(args.figure) : args.out;
-        std::cout << "Fig. " << args.figure << ": " << app::write_paper_figure(args.figure, out) << "\n"
+        const std::string out = output_folder(args, "out/paper/fig-" + std::to_string(args.figure));
+        std::cout << "Fig. " << args.figure << ": " << app::write_paper_figure(args.figure, out, command_line) << "\n"
                   << "  written to " << out << "/\n";
         return 0;
       }
-    const std::string out = args.out.empty() ? "out/paper" : args.out;
-    app::write_all_paper_figures(out);
+    const std::string out = output_folder(args, "out/paper");
+    app::write_all_paper_figures(out, command_line);
     std::cout << "all figures written to " << out << "/ (index.md)\n";
     return 0;
   }
@@ -302,13 +358,27 @@ int main(int argc, char **argv)
 {
   try
     {
+      for (int i = 0; i < argc; ++i)
+        command_line += (i ? " " : "") + std::string(i == 0 ? "stripcheck" : argv[i]);
       if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 ||
                         std::strcmp(argv[1], "help") == 0))
         {
-          std::cout << usage;
+          const std::string which = argc >= 3 ? argv[2] : "";
+          if (!which.empty() && usage_text(which) == usage_head)
+            throw app::InputError("help " + which + ": no such command (solve | compare | converge | mesh | paper | defaults)");
+          std::cout << usage_text(which);
           return 0;
         }
       const Args args = parse_args(argc, argv);
+      const bool known = std::any_of(command_usage().begin(), command_usage().end(),
+                                     [&](const auto &u) { return u.first == args.command; });
+      if (!known)
+        throw app::InputError("command '" + args.command + "': unknown (solve | compare | converge | mesh | paper | defaults | --help)");
+      if (args.help)
+        {
+          std::cout << usage_text(args.command);
+          return 0;
+        }
       if (launched_ranks() > 1)
         {
           quiet_rank = fem::mpi_rank() != 0;
@@ -326,14 +396,17 @@ int main(int argc, char **argv)
         return converge_command(args);
       if (args.command == "mesh")
         return mesh(args);
-      if (args.command == "defaults")
-        {
-          std::cout << app::default_scene_text();
-          return 0;
-        }
-      throw app::InputError("command '" + args.command + "': unknown (solve | compare | converge | mesh | paper | defaults | --help)");
+      if (!args.scene.empty() || !args.overrides.empty() || !args.out.empty())
+        throw app::InputError("defaults: takes no scene, --set or --out");
+      std::cout << app::default_scene_text();
+      return 0;
     }
   catch (const app::InputError &e)
+    {
+      if (!quiet_rank) std::cerr << "stripcheck: error: " << e.what() << "\n";
+      return 2;
+    }
+  catch (const compare::OutputRefused &e)
     {
       if (!quiet_rank) std::cerr << "stripcheck: error: " << e.what() << "\n";
       return 2;
@@ -367,9 +440,30 @@ int main(int argc, char **argv)
       if (!quiet_rank) std::cerr << "stripcheck: no convergence: " << e.what() << "\n";
       return 3;
     }
+  catch (const compare::OutputFailed &e)
+    {
+      if (!quiet_rank) std::cerr << "stripcheck: file-system error: " << e.what() << "; nothing written\n";
+      return 5;
+    }
+  catch (const std::filesystem::filesystem_error &e)
+    {
+      if (!quiet_rank) std::cerr << "stripcheck: file-system error: " << e.what() << "; nothing written\n";
+      return 5;
+    }
+  catch (const std::bad_alloc &)
+    {
+      if (!quiet_rank) std::cerr << "stripcheck: out of memory: the run needs more memory than this machine gave it "
+                                    "(lower the resolution); nothing written\n";
+      return 6;
+    }
   catch (const std::exception &e)
     {
-      if (!quiet_rank) std::cerr << "stripcheck: error: " << e.what() << "\n";
-      return 4;
+      if (!quiet_rank) std::cerr << "stripcheck: internal error (please report): " << e.what() << "; nothing written\n";
+      return 7;
+    }
+  catch (...)
+    {
+      if (!quiet_rank) std::cerr << "stripcheck: internal error (please report): an unknown exception; nothing written\n";
+      return 7;
     }
 }

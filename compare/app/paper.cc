@@ -238,9 +238,9 @@ namespace stripcheck::app
     return v;
   }
 
-  std::string write_paper_figure(int figure, const std::filesystem::path &out)
+  std::string write_paper_figure(int figure, const std::filesystem::path &out, const std::string &command)
   {
-    compare::OutputFolder folder(out);
+    compare::OutputFolder folder(out, command);
     Runs runs;
     const FigureReport r = makers().at(figure)(folder, runs);
     folder.write("fig-" + std::to_string(figure) + ".md", "# stripcheck: the paper's figures\n\n" + figure_markdown(figure, r));
@@ -248,9 +248,9 @@ namespace stripcheck::app
     return r.title;
   }
 
-  void write_all_paper_figures(const std::filesystem::path &out)
+  void write_all_paper_figures(const std::filesystem::path &out, const std::string &command)
   {
-    compare::OutputFolder folder(out);
+    compare::OutputFolder folder(out, command);
     std::ostringstream index;
     index << "# stripcheck: the source paper's figures, regenerated\n\n"
           << "Each plot is computed by the BEM of this build with the paper's S and parameters; beside it, "

@@ -12,8 +12,8 @@ namespace stripcheck::app
 
   /// Write figure `figure` (CSV + PNG + a short note) into `out`, replacing it whole.
   /// Returns the one-line statement of what the figure shows, for the index.
-  std::string write_paper_figure(int figure, const std::filesystem::path &out);
+  std::string write_paper_figure(int figure, const std::filesystem::path &out, const std::string &command);
 
   /// Every figure into one folder, with an index page (index.md).
-  void write_all_paper_figures(const std::filesystem::path &out);
+  void write_all_paper_figures(const std::filesystem::path &out, const std::string &command);
 } // namespace stripcheck::app

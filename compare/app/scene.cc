@@ -1,4 +1,5 @@
 // The only translation unit of the front end that sees deal.II: the scene format.
+#include <algorithm>
 #include "scene.h"
 
 #include <deal.II/base/exceptions.h>
@@ -52,13 +53,15 @@ namespace stripcheck::app
       prm.leave_subsection();
       prm.enter_subsection("bem");
       prm.declare_entry("elements per half-width", "20", Integer(),
-                        "S: the BEM uses 2S-1 nodal tractions over -a < x < a, 2 <= S <= 2000.");
+                        "S: the BEM uses 2S-1 nodal tractions over -a < x < a, 2 <= S <= 2000 "
+                        "(<= 320 in the history regimes adhesive, frictional, mindlin).");
       prm.declare_entry("initial b over a", "20", Double(),
                         "History regimes: the b/a at which the incremental march starts "
-                        "(there the contact is Hertzian and u_rel is linear in x); must exceed the target.");
+                        "(there the contact is Hertzian and u_rel is linear in x). A target b/a at or above it "
+                        "starts the march at 1.5 x the target instead (summary.json: march_start_b_over_a).");
       prm.declare_entry("b over a step", "0.01", Double(),
                         "History regimes: relative growth of the contact half-width a per "
-                        "load step, 0 < step <= 0.2.");
+                        "load step, 0.001 <= step <= 0.2.");
       prm.leave_subsection();
       prm.enter_subsection("fem");
       prm.declare_entry("element order", "2", Integer(),
@@ -179,6 +182,9 @@ namespace stripcheck::app
       std::stringstream        ss(path);
       for (std::string item; std::getline(ss, item, '/');)
         parts.push_back(trim(item));
+      if (parts.empty() || std::any_of(parts.begin(), parts.end(), [](const std::string &p) { return p.empty(); }))
+        throw InputError("--set '" + assignment + "': the entry name '" + path +
+                         "' is empty or has an empty part; the form is \"path/entry=value\"");
       unsigned int depth = 0;
       try
         {
@@ -296,9 +302,16 @@ namespace stripcheck::app
             "bem/b over a step", fmt(s.b_over_a_step), "must satisfy 0 < step <= 0.2");
     require(finite(s.initial_b_over_a) && s.initial_b_over_a > 0.0 && s.initial_b_over_a <= 1e6,
             "bem/initial b over a", fmt(s.initial_b_over_a), "must satisfy 0 < value <= 1e6");
-    if (s.b_over_a > 0.0 && (s.regime == "adhesive" || s.regime == "frictional" || s.regime == "mindlin"))
-      require(s.initial_b_over_a > s.b_over_a, "bem/initial b over a", fmt(s.initial_b_over_a),
-              "must exceed the target load/b over a (= " + fmt(s.b_over_a) + "): the march goes down in b/a");
+    // A target at or above the march's start is not refused: the BEM starts the march at
+    // 1.5 x the target by itself and reports where it started (march_start_b_over_a).
+    const bool history = s.regime == "adhesive" || s.regime == "frictional" || s.regime == "mindlin";
+    require(s.b_over_a_step >= 1e-3, "bem/b over a step", fmt(s.b_over_a_step),
+            "must be >= 0.001 (smaller steps change nothing measurable and make the march take hours)");
+    if (history)
+      require(S <= 320, "bem/elements per half-width", std::to_string(S),
+              "must be <= 320 in the history regimes (adhesive, frictional, mindlin): each of their "
+              "hundreds of load steps solves a dense system of about 4S unknowns, O(S^3), so S = 320 "
+              "takes about half a minute and S = 2000 would take hours");
 
     require(fem_order >= 1 && fem_order <= 4, "fem/element order", std::to_string(fem_order),
             "must satisfy 1 <= order <= 4");

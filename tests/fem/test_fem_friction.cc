@@ -143,9 +143,11 @@ TEST(FemFriction, CoulombComplementarityEquilibriumEveryStep)
               EXPECT_LE(std::abs(nd.tangential_force), f * nd.normal_force * (1 + 1e-10) + 1e-14 * s.normal_load);
               EXPECT_GE(nd.normal_force, -1e-14 * s.normal_load);
               if (nd.state == fem::NodeState::slip && k > 0)
-                EXPECT_LE(nd.tangential_force * (nd.slip - r.steps[k - 1].nodes[i].slip),
-                          1e-12 * s.normal_load * r.hertz_half_width)
-                  << "step " << s.index << " x = " << nd.x;
+                {
+                  EXPECT_LE(nd.tangential_force * (nd.slip - r.steps[k - 1].nodes[i].slip),
+                            1e-12 * s.normal_load * r.hertz_half_width)
+                    << "step " << s.index << " x = " << nd.x;
+                }
             }
         }
       EXPECT_EQ(r.n_cutbacks, 0u);
@@ -168,10 +170,14 @@ TEST(FemFriction, AdhesiveShearVanishesOnThickStrips)
       EXPECT_LT(qmax, previous) << "b/a_H = " << B;
       previous = qmax;
       if (B >= 10)
-        EXPECT_LT(qmax, 0.5 / B) << "b/a_H = " << B;
+        {
+          EXPECT_LT(qmax, 0.5 / B) << "b/a_H = " << B;
+        }
       for (const auto &nd : r.nodes)
         if (nd.active)
-          EXPECT_EQ(nd.state, fem::NodeState::stick);
+          {
+            EXPECT_EQ(nd.state, fem::NodeState::stick);
+          }
     }
 }
 

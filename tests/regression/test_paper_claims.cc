@@ -46,7 +46,9 @@ TEST(PaperClaims, FrictionalHertzianAboveTwoSlipLargestNearZeroPointSix)
   for (int i = 0; i < n; ++i)
     {
       if (st[i].b_over_a >= 2.0)
-        EXPECT_EQ(st[i].stick_end, 1.0) << "slip at b/a = " << st[i].b_over_a;
+        {
+          EXPECT_EQ(st[i].stick_end, 1.0) << "slip at b/a = " << st[i].b_over_a;
+        }
       if (i < w || i >= n - w)
         continue;
       double sum = 0;
