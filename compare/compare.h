@@ -18,6 +18,40 @@
 
 namespace stripcheck::compare
 {
+  /// A headline number with its error bar. `value`: the solver's best estimate (extrapolated
+  /// where the run extrapolates); `raw`: the value at the run's own resolution; `error`: an
+  /// estimate of |value - exact| in the number's unit, < 0 when the run could not estimate it.
+  struct Estimate
+  {
+    double value = 0, raw = 0, error = -1;
+    bool   estimated() const { return error >= 0; }
+  };
+
+  /// Richardson extrapolation of order p with its own error estimate, from levels (h, v)
+  /// ordered coarse to fine (h: the mesh size in any unit, decreasing), for quantities whose
+  /// leading error is A h^p. `raw` is the finest level's value.
+  /// - two levels: value = the order-p extrapolation; error = |value - v1| (the
+  ///   extrapolation's own error cannot be told from two levels, so the bound is the raw
+  ///   value's error);
+  /// - three levels: value = the extrapolation of the two finest; with v = v* + A h^p +
+  ///   B h^(p+1) the extrapolation of (h_c, h_f) is v* + B r(h_c, h_f), r = h_c^p h_f^p (h_f -
+  ///   h_c)/(h_c^p - h_f^p), so the two extrapolations give B, and error = 3 |B r(h1, h2)|:
+  ///   three times the asymptotic error, a margin for levels not yet fully asymptotic.
+  /// Every error is at least 1e-12 max(1, |value|) (round-off). One level: not estimated.
+  Estimate richardson(const std::vector<std::pair<double, double>> &levels, double order = 1.0);
+  inline Estimate richardson_first_order(const std::vector<std::pair<double, double>> &levels)
+  {
+    return richardson(levels, 1.0);
+  }
+
+  /// Stick-zone boundary errors of a run from a coarser level of the same problem: per
+  /// boundary the larger of `rounding` (a boundary read off node states is rounded to half a
+  /// node spacing) and the first-order estimate |c(h) - c(h_c)| h/(h_c - h) of the raw value's
+  /// error. Empty when the levels do not find the same number of zones.
+  std::vector<std::pair<double, double>> stick_zone_errors(const std::vector<std::pair<double, double>> &fine,
+                                                           const std::vector<std::pair<double, double>> &coarse,
+                                                           double h, double h_coarse, double rounding);
+
   struct TractionProfile
   {
     std::string solver; // "bem" | "fem"
@@ -40,6 +74,21 @@ namespace stripcheck::compare
     std::vector<std::pair<std::string, std::vector<double>>> extra_columns;
     /// Extra files for the output folder (name, content), e.g. the per-step log steps.csv.
     std::vector<std::pair<std::string, std::string>> extra_files;
+
+    /// Error bars of the headline numbers (Estimate): a_over_aH, pmax_over_pH, e_over_a,
+    /// from the solver's own refinement levels. The profile itself (x_over_a, p, q, the
+    /// fields above) stays at the run's own resolution. Not estimated: error < 0.
+    Estimate a_over_aH_estimate, pmax_over_pH_estimate, e_over_a_estimate;
+    /// Per stick zone, the estimated error of its [start, end] in x/a (empty: not estimated).
+    std::vector<std::pair<double, double>> stick_zones_error;
+    /// Where the run leaves the model's assumptions or its resolution (summary.json).
+    std::vector<std::string> warnings;
+    /// How the estimates were made (levels solved, rule), for the reports.
+    std::string error_estimate_method;
+    /// The next coarser level of the estimate (empty when not estimated) with its mesh-size
+    /// ratio h_coarse/h > 1 and wall time: for the traction-norm error bars and the cost growth.
+    std::vector<TractionProfile> coarser;
+    double coarser_h_ratio = 0;
 
     double pmax_over_pH() const;
     double qmax_over_pH() const; // max |q|/p_H
@@ -138,6 +187,18 @@ namespace stripcheck::compare
   std::vector<std::pair<double, double>> stick_zones_from_states(const std::vector<double> &x,
                                                                  const std::vector<std::string> &state);
 
+  /// Stick zones located between nodes from the solution, for boundaries that converge
+  /// smoothly under refinement: zones as stick_zones_from_states, then each boundary between
+  /// a stick node and a slip node is placed where the margin m = f p - |q| reaches zero,
+  /// extrapolating m^2 linearly from the zone's last two nodes (m ~ sqrt(distance) at a
+  /// smooth stick/slip transition), clamped to the interval between the two nodes. Zones of
+  /// one node, and boundaries at open nodes, keep the rule of stick_zones_from_states.
+  std::vector<std::pair<double, double>> stick_zones_between_nodes(const std::vector<double> &x,
+                                                                   const std::vector<double> &p,
+                                                                   const std::vector<double> &q,
+                                                                   const std::vector<std::string> &state,
+                                                                   double friction_coefficient);
+
   /// Monotone piecewise-cubic (Fritsch-Carlson) interpolation of (x, y) at t; 0 outside
   /// [x.front(), x.back()] (the contact tractions vanish outside the contact).
   double interpolate(const std::vector<double> &x, const std::vector<double> &y, double t);
@@ -150,14 +211,16 @@ namespace stripcheck::compare
   {
     double l2 = 0, linf = 0;    // over the contact of the reference, normalised by p_H
     double x_of_linf = 0;       // x/a_ref where |difference| is largest
-    double interpolation_error = 0; // a-posteriori estimate of the interpolation's own error
+    double interpolation_error = 0;    // a-posteriori estimate of the interpolation's own error (largest)
+    double interpolation_error_l2 = 0; // the same as an RMS over the contact (for the L2 norm)
   };
 
   /// Discrepancy between traction columns of two profiles of the same load, on a common
   /// grid of n points over both contacts, in x/a_ref (a_ref: the reference's half-width),
   /// L2 as the RMS per unit reference width 2 a_ref,
   /// both profiles evaluated at the same physical x (through x/a_H). The interpolation
-  /// error is estimated by interpolating from every other node and taking the change.
+  /// error is estimated by interpolating from every other node: the change is the error at
+  /// twice the node spacing, a third of it the error at the spacing (order >= 2).
   TractionDiscrepancy traction_discrepancy(const TractionProfile &reference, const TractionProfile &other,
                                            bool shear, unsigned int n = 801);
 

@@ -36,6 +36,76 @@ namespace stripcheck::compare
     return zones;
   }
 
+  std::vector<std::pair<double, double>> stick_zones_between_nodes(const std::vector<double> &x,
+                                                                   const std::vector<double> &p,
+                                                                   const std::vector<double> &q,
+                                                                   const std::vector<std::string> &state,
+                                                                   double f)
+  {
+    std::vector<std::pair<double, double>> zones = stick_zones_from_states(x, state);
+    if (!(f > 0) || !std::isfinite(f))
+      return zones;
+    const std::size_t n = x.size();
+    // The margin m = f p - |q| >= 0 of a stick node; it vanishes on the slip side.
+    auto m2 = [&](std::size_t i) {
+      const double m = std::max(0.0, f * p[i] - std::abs(q[i]));
+      return m * m;
+    };
+    // Boundary on the side of slip node `out` of the zone [i, j]: m ~ sqrt(distance) at a
+    // smooth stick/slip transition (Cattaneo: q = f p - f p*, p* ~ sqrt(c^2 - x^2)), so m^2
+    // is linear there and its zero is the boundary. Stick nodes already at the Coulomb limit
+    // (m ~ 0: a solver's "stick at the limit") carry no slope and are stepped over; the last
+    // two nodes with a positive margin give the line.
+    double pmax = 0;
+    for (double v : p)
+      pmax = std::max(pmax, v);
+    const double tiny = 1e-9 * f * std::max(pmax, 1e-300);
+    auto sub_node = [&](std::size_t i, std::size_t j, std::size_t out, bool right, double fallback) {
+      if (state[out] != "slip")
+        return fallback;
+      // Innermost-first walk from the boundary into the zone.
+      std::vector<std::size_t> pos;
+      for (std::size_t k = right ? j : i;; k = right ? k - 1 : k + 1)
+        {
+          if (std::sqrt(m2(k)) > tiny)
+            pos.push_back(k);
+          if (pos.size() == 2 || k == (right ? i : j))
+            break;
+        }
+      if (pos.size() < 2)
+        return fallback;
+      const std::size_t in = pos[0], in2 = pos[1];
+      const double      d  = m2(in2) - m2(in);
+      if (!(d > 0))
+        return fallback;
+      const double c  = x[in] + m2(in) * (x[in] - x[in2]) / d;
+      const double lo = std::min(x[in], x[out]), hi = std::max(x[in], x[out]);
+      return std::min(hi, std::max(lo, c));
+    };
+    std::size_t z = 0;
+    for (std::size_t i = 0; i < n && z < zones.size();)
+      {
+        if (state[i] != "stick")
+          {
+            ++i;
+            continue;
+          }
+        std::size_t j = i;
+        while (j + 1 < n && state[j + 1] == "stick")
+          ++j;
+        if (j > i) // at least two stick nodes: the margin's slope can be known
+          {
+            if (i > 0)
+              zones[z].first = sub_node(i, j, i - 1, false, zones[z].first);
+            if (j + 1 < n)
+              zones[z].second = sub_node(i, j, j + 1, true, zones[z].second);
+          }
+        ++z;
+        i = j + 1;
+      }
+    return zones;
+  }
+
   double interpolate(const std::vector<double> &x, const std::vector<double> &y, double t)
   {
     const std::size_t n = x.size();
@@ -121,7 +191,7 @@ namespace stripcheck::compare
     };
     const auto xr2 = thin(xr), yr2 = thin(yr), xo2 = thin(xo), yo2 = thin(yo);
     TractionDiscrepancy d;
-    double sum = 0;
+    double sum = 0, sum_interp = 0;
     // Over the union of both contacts (the other may be wider), per unit length of the
     // reference's contact (2 a_ref).
     const double X = std::max(1.0, 1.0 / scale);
@@ -138,11 +208,16 @@ namespace stripcheck::compare
             d.linf = e;
             d.x_of_linf = t;
           }
-        const double err =
-          std::abs(interpolate_traction(xr2, yr2, t) - a) + std::abs(interpolate_traction(xo2, yo2, t * scale) - b);
+        // The change from every other node is the error at twice the spacing; at the
+        // interpolant's order (at least 2: the monotone limiter flattens extrema) the error
+        // at the nodes' own spacing is a third of it.
+        const double err = (std::abs(interpolate_traction(xr2, yr2, t) - a) +
+                            std::abs(interpolate_traction(xo2, yo2, t * scale) - b)) / 3.0;
         d.interpolation_error = std::max(d.interpolation_error, err);
+        sum_interp += w * err * err * dx;
       }
     d.l2 = std::sqrt(sum / 2.0); // RMS per unit reference contact width
+    d.interpolation_error_l2 = std::sqrt(sum_interp / 2.0);
     return d;
   }
 } // namespace stripcheck::compare

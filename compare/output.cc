@@ -35,6 +35,53 @@ namespace stripcheck::compare
     return m;
   }
 
+  Estimate richardson(const std::vector<std::pair<double, double>> &levels, double p)
+  {
+    Estimate e;
+    if (levels.empty())
+      return e;
+    e.raw = e.value = levels.back().second;
+    if (levels.size() < 2)
+      return e;
+    auto extrapolate = [p](const std::pair<double, double> &c, const std::pair<double, double> &f) {
+      const double wc = std::pow(c.first, p), wf = std::pow(f.first, p);
+      return (f.second * wc - c.second * wf) / (wc - wf);
+    };
+    // The remainder of an order-p extrapolation under a term B h^(p+1), per unit B.
+    auto remainder = [p](double hc, double hf) {
+      const double wc = std::pow(hc, p), wf = std::pow(hf, p);
+      return wc * wf * (hf - hc) / (wc - wf);
+    };
+    const double floor = 1e-12;
+    const std::size_t n = levels.size();
+    e.value = extrapolate(levels[n - 2], levels[n - 1]);
+    if (n == 2)
+      {
+        e.error = std::max(std::abs(e.value - e.raw), floor * std::max(1.0, std::abs(e.value)));
+        return e;
+      }
+    const auto  &l0 = levels[n - 3], &l1 = levels[n - 2], &l2 = levels[n - 1];
+    const double coarse = extrapolate(l0, l1);
+    const double rf = remainder(l1.first, l2.first), rc = remainder(l0.first, l1.first);
+    const double B  = (e.value - coarse) / (rf - rc);
+    e.error         = std::max(3.0 * std::abs(B * rf), floor * std::max(1.0, std::abs(e.value)));
+    return e;
+  }
+
+  std::vector<std::pair<double, double>> stick_zone_errors(const std::vector<std::pair<double, double>> &fine,
+                                                           const std::vector<std::pair<double, double>> &coarse,
+                                                           double h, double h_coarse, double rounding)
+  {
+    std::vector<std::pair<double, double>> e;
+    if (fine.size() != coarse.size() || !(h_coarse > h))
+      return e;
+    const double w = h / (h_coarse - h);
+    for (std::size_t i = 0; i < fine.size(); ++i)
+      e.emplace_back(std::max(rounding, std::abs(fine[i].first - coarse[i].first) * w),
+                     std::max(rounding, std::abs(fine[i].second - coarse[i].second) * w));
+    return e;
+  }
+
   void check_finite(const TractionProfile &p)
   {
     auto check = [](double v, const std::string &what) {
@@ -44,6 +91,18 @@ namespace stripcheck::compare
     check(p.b_over_a, "b/a");
     check(p.a_over_aH, "a/a_H");
     check(p.e_over_a, "e/a");
+    for (const auto &[e, what] : {std::pair<const Estimate *, const char *>{&p.a_over_aH_estimate, "a/a_H estimate"},
+                                  {&p.pmax_over_pH_estimate, "p_max/p_H estimate"},
+                                  {&p.e_over_a_estimate, "e/a estimate"}})
+      {
+        check(e->value, what);
+        check(e->error, std::string(what) + " error");
+      }
+    for (const auto &[x1, x2] : p.stick_zones_error)
+      {
+        check(x1, "stick-zone start error");
+        check(x2, "stick-zone end error");
+      }
     check(p.normal_load, "normal load");
     check(p.contact_half_width, "contact half-width");
     for (std::size_t i = 0; i < p.x_over_a.size(); ++i)
@@ -79,9 +138,17 @@ namespace stripcheck::compare
     s << "  \"regime\": \"" << p.regime << "\",\n";
     auto num = [&](const std::string &k, double v) { s << "  \"" << k << "\": " << json_number(v) << ",\n"; };
     num("b_over_a", p.b_over_a);
-    num("a_over_aH", p.a_over_aH);
-    num("pmax_over_pH", p.pmax_over_pH());
-    num("e_over_a", p.e_over_a);
+    // Headline keys hold the best estimate; _raw the run's own resolution; _error |value -
+    // exact| (JSON null where the run could not estimate it).
+    auto est = [&](const std::string &k, const Estimate &e, double raw) {
+      const bool has = e.estimated();
+      num(k, has ? e.value : raw);
+      num(k + "_raw", raw);
+      s << "  \"" << k << "_error\": " << (has ? json_number(e.error) : std::string("null")) << ",\n";
+    };
+    est("a_over_aH", p.a_over_aH_estimate, p.a_over_aH);
+    est("pmax_over_pH", p.pmax_over_pH_estimate, p.pmax_over_pH());
+    est("e_over_a", p.e_over_a_estimate, p.e_over_a);
     num("qmax_over_pH", p.qmax_over_pH());
     num("max_q_over_p", p.max_q_over_p());
     s << "  \"stick_zones\": [";
@@ -89,6 +156,23 @@ namespace stripcheck::compare
       s << (i ? ", " : "") << "[" << json_number(p.stick_zones[i].first) << ", "
         << json_number(p.stick_zones[i].second) << "]";
     s << "],\n";
+    s << "  \"stick_zones_error\": ";
+    if (p.stick_zones_error.size() == p.stick_zones.size() && !p.stick_zones.empty())
+      {
+        s << "[";
+        for (std::size_t i = 0; i < p.stick_zones_error.size(); ++i)
+          s << (i ? ", " : "") << "[" << json_number(p.stick_zones_error[i].first) << ", "
+            << json_number(p.stick_zones_error[i].second) << "]";
+        s << "],\n";
+      }
+    else
+      s << (p.stick_zones.empty() ? "[]" : "null") << ",\n";
+    s << "  \"warnings\": [";
+    for (std::size_t i = 0; i < p.warnings.size(); ++i)
+      s << (i ? ", " : "") << "\"" << p.warnings[i] << "\"";
+    s << "],\n";
+    if (!p.error_estimate_method.empty())
+      s << "  \"error_estimate_method\": \"" << p.error_estimate_method << "\",\n";
     num("normal_load", p.normal_load);
     num("contact_half_width", p.contact_half_width);
     s << "  \"n_unknowns\": " << p.n_unknowns << ",\n";

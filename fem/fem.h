@@ -95,7 +95,7 @@ namespace stripcheck::fem
 
   enum class Regime
   {
-    frictionless, // no shear (model.cc; the calibrated path)
+    frictionless, // no shear (model.cc)
     sliding,      // gross slip q = f p
     adhesive,     // full stick, incremental indentation
     frictional,   // Coulomb f, incremental indentation
@@ -127,9 +127,6 @@ namespace stripcheck::fem
     double        tolerance      = 1e-10; // max penetration / a_H allowed at convergence
     unsigned int  max_iterations = 50;    // active-set iterations
     LinearSolver  linear_solver  = LinearSolver::direct;
-    /// Correct the contact half-width for the discrete edge offset (see Result); false
-    /// reports the uncorrected bracket estimate (used to calibrate the offset table).
-    bool edge_correction = true;
     /// Pressure recovery: false (default) p = M_AA^{-1} lambda_A with M_AA the consistent
     /// mass matrix of the active part of the contact surface (exact for uniform and, k >= 2,
     /// quadratic pressures), except at the last active pair (its element holds the edge)
@@ -174,7 +171,7 @@ namespace stripcheck::fem
     unsigned int index;          // 1..n_steps
     double normal_load;          // P of the step
     double tangential_load;      // Q of the step (mindlin; sliding: f P)
-    double contact_half_width;   // (a_right + a_left)/2, edge-corrected as Result
+    double contact_half_width;   // (a_right + a_left)/2, the FE's own edges as Result
     double eccentricity;         // e (full model)
     double tangential_shift;     // delta_t: rigid x translation of the roller (full model)
     unsigned int n_iterations;   // active-set iterations of the accepted attempt
@@ -199,14 +196,12 @@ namespace stripcheck::fem
     /// P_k (smooth edge at x_k) and the first open node closes at P_{k+1} (smooth edge at
     /// x_{k+1}); a^2 is interpolated linearly in P between (P_k, x_k^2) and (P_{k+1}, x_{k+1}^2)
     /// (a^2 proportional to P is exact for Hertz).
-    /// Node collocation places the discrete smooth edge a fixed fraction of an element
-    /// inside the true one (an O(h) offset that depends only on where the edge falls within
-    /// its element, by the local sqrt asymptotics of every smooth edge): the reported a is the
-    /// bracket estimate minus beta_k(xi) h, with beta_k tabulated per element order k from
-    /// Hertz runs (tests/benchmarks/calibrate_fem_edge regenerates it; the heavy test FemEdge.OffsetTableReproducesHeavy checks it off the calibration points).
+    /// This is the finite element's own edge, with no correction: node collocation places it
+    /// an O(h) fraction of an element inside the true one (first order in h, the constant
+    /// depending on where the edge falls in its element). The front end removes that error
+    /// by refinement (Richardson between meshes on which the edge sits at the same fraction
+    /// of an element) and reports the estimate of what remains.
     double contact_half_width;
-    double contact_half_width_uncorrected; // the bracket estimate
-    double edge_offset;                    // beta_k(xi) h subtracted
     double pmax;                // max nodal pressure (at x = 0)
     std::vector<ContactNode> nodes; // every strip-top node, by x
 

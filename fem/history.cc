@@ -818,10 +818,7 @@ namespace stripcheck::fem
                   if (edge)
                     pc[i] = ln[i] / pairs[i].weight;
                 }
-            auto corrected = [&](double a) {
-              return prm.edge_correction ? a - edge_offset(fe.degree, a / h, aH / h, prm.strip.poisson_ratio) * h : a;
-            };
-            const double ar = corrected(next.a_right), al = corrected(next.a_left);
+            const double ar = next.a_right, al = next.a_left; // the FE's own edges
             pc = edge_aware_pressure(ln, ar, full ? al : ar);
             s.contact_half_width = 0.5 * (ar + al);
             s.eccentricity       = full ? -0.5 * (ar - al) : 0.0;
@@ -851,8 +848,6 @@ namespace stripcheck::fem
             result.contact_moment = full ? moment / (next.P * aH) : 0.0;
             result.contact_half_width_right = ar;
             result.contact_half_width_left  = al;
-            result.contact_half_width_uncorrected = 0.5 * (next.a_right + next.a_left);
-            result.edge_offset = result.contact_half_width_uncorrected - s.contact_half_width;
           }
       }
 

@@ -108,64 +108,6 @@ namespace stripcheck::fem
   {
     static MpiSession session;
   }
-  namespace
-  {
-
-    // beta_k(xi): offset of the discrete smooth edge, in element sizes h, against the
-    // position xi = frac(a/h) of the edge within its element (32 samples, periodic).
-    double nu_shift(double nu, int i, double t);
-  } // namespace
-  double internal::edge_offset(unsigned int order, double a_over_h, double N, double nu)
-  {
-    using namespace internal;
-    {
-      // Calibrated at b/a_H = 1000 (Hertz, a/a_H = 1 - 1.3e-7) with N = 24 (k = 1),
-      // 16 (k = 2), 12 (k = 3), 8 (k = 4) and 32 edge positions per element; test
-      // FemEdge.OffsetTableReproducesHeavy recomputes samples of it. Regenerate this table
-      // and b16 in nu_shift() with tests/benchmarks/calibrate_fem_edge --rows=all (~20 min;
-      // it also prints each entry's difference from the table compiled in).
-      static const double table[5][32] = {
-        {0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593, 0.2593},
-        {0.06019, 0.06458, 0.06971, 0.07486, 0.07999, 0.08511, 0.09023, 0.09533, 0.10043, 0.10552, 0.11060, 0.11567, 0.12074, 0.12579, 0.13084, 0.13589, 0.13837, 0.13574, 0.13056, 0.12540, 0.12026, 0.11512, 0.11000, 0.10488, 0.09978, 0.09469, 0.08961, 0.08454, 0.07949, 0.07444, 0.06941, 0.06439},
-        // k = 2 again, calibrated at N = 32 (for the O(h^2) part of the offset)
-        {0.05993, 0.06422, 0.06930, 0.07442, 0.07954, 0.08464, 0.08975, 0.09485, 0.09994, 0.10503, 0.11012, 0.11520, 0.12028, 0.12536, 0.13043, 0.13550, 0.13801, 0.13542, 0.13029, 0.12516, 0.12004, 0.11492, 0.10982, 0.10471, 0.09961, 0.09452, 0.08944, 0.08436, 0.07928, 0.07421, 0.06915, 0.06409},
-        {0.02807, 0.03251, 0.03817, 0.04389, 0.04959, 0.05528, 0.06096, 0.06662, 0.07228, 0.07625, 0.07817, 0.07913, 0.08010, 0.08106, 0.08202, 0.08298, 0.08394, 0.08490, 0.08585, 0.08680, 0.08775, 0.08870, 0.08965, 0.08999, 0.08455, 0.07724, 0.06995, 0.06269, 0.05544, 0.04822, 0.04102, 0.03385},
-        {0.01863, 0.02120, 0.02708, 0.03295, 0.03879, 0.04462, 0.04878, 0.05110, 0.05341, 0.05571, 0.05801, 0.06029, 0.06258, 0.06485, 0.06712, 0.06938, 0.07092, 0.07041, 0.06919, 0.06797, 0.06677, 0.06556, 0.06437, 0.06318, 0.06199, 0.06081, 0.05941, 0.05487, 0.04688, 0.03892, 0.03101, 0.02313}};
-      const double xi = (a_over_h - std::floor(a_over_h)) * 32.0;
-      const int    i  = static_cast<int>(std::floor(xi)) % 32;
-      const double t  = xi - std::floor(xi);
-      auto row = [&](const double *b) { return (1 - t) * b[i] + t * b[(i + 1) % 32]; };
-      if (order != 2)
-        return row(table[order == 1 ? 0 : order]);
-      // k = 2: beta(N) = beta_inf + (beta_16 - beta_inf) 16/N, beta_inf = 2 beta_32 - beta_16,
-      // and the nu-dependence of beta_16 (calibrated at nu = 0, 0.2, 0.3, 0.4, 0.45, 0.49).
-      const double b16 = row(table[1]), b32 = row(table[2]), binf = 2 * b32 - b16;
-      return binf + (b16 - binf) * 16.0 / N + nu_shift(nu, i, t);
-    }
-  }
-  namespace
-  {
-
-    // beta_16(xi, nu) - beta_16(xi, 0.3) for k = 2, linear in nu between the samples.
-    double nu_shift(double nu, int i, double t)
-    {
-      static const double nus[6] = {0.0, 0.2, 0.3, 0.4, 0.45, 0.49};
-      static const double b16[6][32] = {
-        {0.05554, 0.05881, 0.06410, 0.06933, 0.07456, 0.07978, 0.08498, 0.09019, 0.09538, 0.10056, 0.10574, 0.11091, 0.11607, 0.12122, 0.12637, 0.13151, 0.13431, 0.13136, 0.12609, 0.12083, 0.11558, 0.11035, 0.10513, 0.09992, 0.09472, 0.08954, 0.08436, 0.07920, 0.07405, 0.06891, 0.06378, 0.05866},
-        {0.05955, 0.06380, 0.06901, 0.07423, 0.07943, 0.08462, 0.08980, 0.09498, 0.10015, 0.10530, 0.11045, 0.11560, 0.12073, 0.12586, 0.13098, 0.13609, 0.13860, 0.13594, 0.13069, 0.12546, 0.12024, 0.11504, 0.10984, 0.10466, 0.09949, 0.09433, 0.08918, 0.08405, 0.07892, 0.07381, 0.06871, 0.06361},
-        {0.06019, 0.06458, 0.06971, 0.07486, 0.07999, 0.08511, 0.09023, 0.09533, 0.10043, 0.10552, 0.11060, 0.11567, 0.12074, 0.12579, 0.13084, 0.13589, 0.13837, 0.13574, 0.13056, 0.12540, 0.12026, 0.11512, 0.11000, 0.10488, 0.09978, 0.09469, 0.08961, 0.08454, 0.07949, 0.07444, 0.06941, 0.06439},
-        {0.05703, 0.06038, 0.06533, 0.07023, 0.07512, 0.08000, 0.08487, 0.08974, 0.09459, 0.09944, 0.10428, 0.10912, 0.11395, 0.11877, 0.12358, 0.12838, 0.13143, 0.12824, 0.12331, 0.11839, 0.11349, 0.10859, 0.10371, 0.09884, 0.09398, 0.08912, 0.08429, 0.07946, 0.07464, 0.06983, 0.06503, 0.06024},
-        {0.04797, 0.05025, 0.05477, 0.05926, 0.06374, 0.06822, 0.07268, 0.07714, 0.08159, 0.08604, 0.09048, 0.09491, 0.09933, 0.10375, 0.10816, 0.11256, 0.11513, 0.11243, 0.10792, 0.10341, 0.09891, 0.09443, 0.08995, 0.08549, 0.08103, 0.07658, 0.07215, 0.06772, 0.06330, 0.05890, 0.05450, 0.05011},
-        {0.00310, 0.00579, 0.00901, 0.01223, 0.01544, 0.01864, 0.02184, 0.02504, 0.02823, 0.03141, 0.03459, 0.03776, 0.04092, 0.04409, 0.04724, 0.05039, 0.05218, 0.05030, 0.04708, 0.04385, 0.04064, 0.03743, 0.03423, 0.03103, 0.02785, 0.02466, 0.02149, 0.01831, 0.01515, 0.01200, 0.00885, 0.00571}};;
-      int j = 0;
-      while (j < 4 && nu > nus[j + 1])
-        ++j;
-      const double s = std::min(1.0, std::max(0.0, (nu - nus[j]) / (nus[j + 1] - nus[j])));
-      auto row = [&](int r) { return (1 - t) * b16[r][i] + t * b16[r][(i + 1) % 32]; };
-      return (1 - s) * row(j) + s * row(j + 1) - row(2);
-    }
-
-  } // namespace
   std::string internal::fmt(double v)
   {
     std::ostringstream s;
@@ -801,10 +743,9 @@ namespace stripcheck::fem
         const double x0 = pk.x, x1 = pn.x;
         a = std::sqrt(x0 * x0 + t * (x1 * x1 - x0 * x0));
       }
-    result.contact_half_width_uncorrected = a;
-    result.edge_offset =
-      prm.edge_correction ? edge_offset(fe.degree, a / h, aH / h, prm.strip.poisson_ratio) * h : 0.0;
-    result.contact_half_width = a - result.edge_offset;
+    // The finite-element edge as it falls out of the discrete solution (no correction: its
+    // O(h) offset is removed by refinement, see compare/app/run_fem.cc).
+    result.contact_half_width = a;
     // Near a smooth edge the pressure is recovered with the edge's sqrt shape (see
     // edge_aware_pressure); not for the patch test (no edge) and not with lumped_pressure.
     if (!prm.lumped_pressure && prm.loading == Problem::Loading::flamant && last + 1 < pairs.size())

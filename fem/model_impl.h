@@ -33,7 +33,6 @@ namespace stripcheck::fem
   namespace internal
   {
     void        ensure_mpi();
-    double      edge_offset(unsigned int order, double a_over_h, double N, double nu);
     std::string fmt(double v);
     void        require(bool ok, const std::string &field, double value, const std::string &rule);
     /// Solve the banded SPD system m x = x in place (row i holds columns i-w..i+w as
@@ -94,7 +93,7 @@ namespace stripcheck::fem
       std::vector<int>    direction;           // slip direction of the roller (+1, -1; 0 none)
       std::vector<double> gap, u_rel;          // per candidate
       std::vector<double> anchor;              // stick reference for the next step (see fill)
-      double a_right = 0, a_left = 0;          // bracket edges (uncorrected)
+      double a_right = 0, a_left = 0;          // bracket edges (the FE's own)
     };
   } // namespace internal
 

@@ -30,13 +30,22 @@ namespace stripcheck::app
       return fallback;
     }
 
+    // One compared quantity. Errors are in the check's unit (relative: over |BEM value|);
+    // < 0: the solver did not estimate it.
     struct Check
     {
       std::string name, unit;
       double bem = 0, fem = 0, difference = 0, tolerance = 0;
-      bool pass = true;
-      std::string note;
-      bool resolved = true; // false: a solver cannot resolve the quantity; reported, not judged
+      double bem_error = -1, fem_error = -1, interpolation_error = 0;
+      bool   scalar = true;
+      std::string verdict, note;
+      Check(std::string n, std::string u, double b, double f, double d, double t)
+        : name(std::move(n)), unit(std::move(u)), bem(b), fem(f), difference(d), tolerance(t)
+      {}
+      double combined() const
+      {
+        return bem_error >= 0 && fem_error >= 0 ? bem_error + fem_error + interpolation_error : -1;
+      }
     };
 
     std::string fmt(double v, int digits = 5)
@@ -83,36 +92,94 @@ namespace stripcheck::app
     const double fem_spacing = extra(F, "element_size_over_aH") / F.a_over_aH; // h/a_fem
     std::vector<Check> checks;
     auto rel = [](double a, double b) { return (b - a) / a; };
-    checks.push_back({"a/a_H", "relative", B.a_over_aH, F.a_over_aH, rel(B.a_over_aH, F.a_over_aH),
-                      scene.tolerance_a_over_aH, true, ""});
-    checks.push_back({"p_max/p_H", "relative", B.pmax_over_pH(), F.pmax_over_pH(),
-                      rel(B.pmax_over_pH(), F.pmax_over_pH()), scene.tolerance_peak_pressure, true, ""});
-    checks.push_back({"e/a", "absolute", B.e_over_a, F.e_over_a, F.e_over_a - B.e_over_a, scene.tolerance_eccentricity,
-                      true, ""});
-    const auto dp = compare::traction_discrepancy(B, F, false);
-    const auto dq = compare::traction_discrepancy(B, F, true);
-    auto traction_note = [](const compare::TractionDiscrepancy &d) {
-      return d.interpolation_error > 0.5 * d.linf && d.linf > 0
-               ? "the interpolation's own error (" + fmt(d.interpolation_error, 2) +
-                   ") is comparable to the difference: not resolved"
-               : "at x/a = " + fmt(d.x_of_linf, 3) + "; interpolation error <= " + fmt(d.interpolation_error, 2);
+    auto err_rel = [](const compare::Estimate &e, double ref) {
+      return e.estimated() ? e.error / std::abs(ref) : -1.0;
     };
-    checks.push_back({"p: L2", "p_H", 0, 0, dp.l2, scene.tolerance_pressure_l2, true, ""});
-    checks.push_back({"p: Linf", "p_H", 0, 0, dp.linf, scene.tolerance_pressure_linf, true, traction_note(dp)});
-    checks.push_back({"q: L2", "p_H", 0, 0, dq.l2, scene.tolerance_shear_l2, true, ""});
+    auto err_abs = [](const compare::Estimate &e) { return e.estimated() ? e.error : -1.0; };
+    auto best = [](const compare::Estimate &e, double raw) { return e.estimated() ? e.value : raw; };
+    {
+      const double b = best(B.a_over_aH_estimate, B.a_over_aH), f = best(F.a_over_aH_estimate, F.a_over_aH);
+      Check ch{"a/a_H", "relative", b, f, rel(b, f), scene.tolerance_a_over_aH};
+      ch.bem_error = err_rel(B.a_over_aH_estimate, b);
+      ch.fem_error = err_rel(F.a_over_aH_estimate, b);
+      checks.push_back(ch);
+    }
+    {
+      const double b = best(B.pmax_over_pH_estimate, B.pmax_over_pH()),
+                   f = best(F.pmax_over_pH_estimate, F.pmax_over_pH());
+      Check ch{"p_max/p_H", "relative", b, f, rel(b, f), scene.tolerance_peak_pressure};
+      ch.bem_error = err_rel(B.pmax_over_pH_estimate, b);
+      ch.fem_error = err_rel(F.pmax_over_pH_estimate, b);
+      checks.push_back(ch);
+    }
+    {
+      const double b = best(B.e_over_a_estimate, B.e_over_a), f = best(F.e_over_a_estimate, F.e_over_a);
+      Check ch{"e/a", "absolute", b, f, f - b, scene.tolerance_eccentricity};
+      ch.bem_error = err_abs(B.e_over_a_estimate);
+      ch.fem_error = err_abs(F.e_over_a_estimate);
+      checks.push_back(ch);
+    }
+    // Traction norms at the runs' own resolutions; each solver's error bar is the norm of the
+    // change from its next coarser level, scaled to the first-order error of the finer
+    // (|v - v_c| h/(h_c - h)); the interpolation's own error is added to the combined error.
+    // Each profile is placed on its best estimate of the contact (x/a times the extrapolated
+    // a): the edge position is judged by a/a_H above, so the norms judge the traction shapes
+    // and do not count the raw edge offset twice. A coarser level is placed on the same a.
+    auto placed = [](const compare::TractionProfile &P, const compare::TractionProfile &owner) {
+      compare::TractionProfile c = P;
+      c.coarser.clear();
+      if (owner.a_over_aH_estimate.estimated())
+        c.a_over_aH = owner.a_over_aH_estimate.value;
+      return c;
+    };
+    const compare::TractionProfile Bp = placed(B, B), Fp = placed(F, F);
+    const auto dp = compare::traction_discrepancy(Bp, Fp, false);
+    const auto dq = compare::traction_discrepancy(Bp, Fp, true);
+    auto own_change = [&](const compare::TractionProfile &P, bool shear) {
+      if (P.coarser.empty() || !(P.coarser_h_ratio > 1.0))
+        return compare::TractionDiscrepancy{-1, -1, 0, 0, 0};
+      compare::TractionDiscrepancy d =
+        compare::traction_discrepancy(placed(P, P), placed(P.coarser.front(), P), shear);
+      d.l2 /= P.coarser_h_ratio - 1.0;
+      d.linf /= P.coarser_h_ratio - 1.0;
+      return d;
+    };
+    const auto bp = own_change(B, false), bq = own_change(B, true), fp = own_change(F, false), fq = own_change(F, true);
+    auto norm_check = [&](const std::string &name, double diff, double tol, double be, double fe, double interp,
+                          const compare::TractionDiscrepancy &d) {
+      Check ch{name, "p_H", 0, 0, diff, tol};
+      ch.scalar              = false;
+      ch.bem_error           = be;
+      ch.fem_error           = fe;
+      ch.interpolation_error = interp;
+      if (name.find("Linf") != std::string::npos)
+        ch.note = "largest at x/a = " + fmt(d.x_of_linf, 3);
+      return ch;
+    };
+    checks.push_back(norm_check("p: L2", dp.l2, scene.tolerance_pressure_l2, bp.l2, fp.l2, dp.interpolation_error_l2, dp));
+    checks.push_back(
+      norm_check("p: Linf", dp.linf, scene.tolerance_pressure_linf, bp.linf, fp.linf, dp.interpolation_error, dp));
+    checks.push_back(norm_check("q: L2", dq.l2, scene.tolerance_shear_l2, bq.l2, fq.l2, dq.interpolation_error_l2, dq));
+    checks.push_back(
+      norm_check("q: Linf", dq.linf, scene.tolerance_shear_linf, bq.linf, fq.linf, dq.interpolation_error, dq));
     // Stick-zone boundaries, as positions in x/a of the BEM.
     const auto zb = B.stick_zones;
     // The FEM's zones (its own rule, compare::stick_zones_from_states) in x/a of the BEM.
-    auto zf = F.stick_zones;
+    const double to_bem = F.contact_half_width / B.contact_half_width;
+    auto         zf     = F.stick_zones;
     for (auto &z : zf)
       {
-        z.first *= F.contact_half_width / B.contact_half_width;
-        z.second *= F.contact_half_width / B.contact_half_width;
+        z.first *= to_bem;
+        z.second *= to_bem;
       }
     if (zb.size() != zf.size())
-      checks.push_back({"stick zones", "count", static_cast<double>(zb.size()), static_cast<double>(zf.size()),
-                        static_cast<double>(zf.size()) - zb.size(), 0.5, false,
-                        "the solvers disagree on the number of stick zones"});
+      {
+        Check ch{"stick zones", "count", static_cast<double>(zb.size()), static_cast<double>(zf.size()),
+                 static_cast<double>(zf.size()) - static_cast<double>(zb.size()), 0.5};
+        ch.bem_error = ch.fem_error = -1;
+        ch.note = "the solvers find different numbers of stick zones";
+        checks.push_back(ch);
+      }
     else
       for (std::size_t i = 0; i < zb.size(); ++i)
         for (int end = 0; end < 2; ++end)
@@ -120,83 +187,170 @@ namespace stripcheck::app
             const double xb = end ? zb[i].second : zb[i].first, xf = end ? zf[i].second : zf[i].first;
             const double d = xf - xb;
             Check ch{"stick zone " + std::to_string(i + 1) + (end ? " end" : " start"), "x/a", xb, xf, d,
-                     scene.tolerance_stick_boundary, true,
-                     fmt(d / fem_spacing, 3) + " FEM elements, " + fmt(d / bem_spacing, 3) + " BEM node spacings"};
-            // A zone spanning at most three nodes of a solver (FEM node spacing h/(k a), BEM
-            // a/S) is below that solver's resolution: its boundary is one node's rounding.
-            const double wb = zb[i].second - zb[i].first, wf = zf[i].second - zf[i].first;
-            const double fem_node = fem_spacing / std::max(1.0, extra(F, "element_order", 1.0));
-            if (wb <= 3 * bem_spacing || wf <= 3 * fem_node)
-              {
-                ch.resolved = false;
-                ch.note = "not resolved: the stick zone spans " + fmt(wb / bem_spacing, 2) + " BEM and " +
-                          fmt(wf / fem_node, 2) + " FEM node spacings (at most 3: below a solver's resolution; refine)";
-              }
+                     scene.tolerance_stick_boundary};
+            if (B.stick_zones_error.size() == zb.size())
+              ch.bem_error = end ? B.stick_zones_error[i].second : B.stick_zones_error[i].first;
+            if (F.stick_zones_error.size() == zf.size())
+              ch.fem_error = to_bem * (end ? F.stick_zones_error[i].second : F.stick_zones_error[i].first);
+            ch.note = fmt(d / fem_spacing, 3) + " FEM elements, " + fmt(d / bem_spacing, 3) + " BEM node spacings";
             checks.push_back(ch);
           }
+
+    // Verdicts against the error bars (README, "Verdicts").
+    auto cost_note = [&](const Check &ch) {
+      // The dominating solver, and the resolution that would bring its error below what the
+      // tolerance leaves, with the time from its measured cost growth between two levels.
+      const bool   bem_dom = ch.bem_error < 0 || (ch.fem_error >= 0 && ch.bem_error >= ch.fem_error);
+      const double e       = bem_dom ? ch.bem_error : ch.fem_error;
+      const double other   = bem_dom ? std::max(0.0, ch.fem_error) : std::max(0.0, ch.bem_error);
+      const compare::TractionProfile &P = bem_dom ? B : F;
+      std::string s = (bem_dom ? "BEM" : "FEM") + std::string(" error dominates");
+      if (e < 0)
+        return s + " (not estimated: enable its 'error estimate' and give it at least 4 elements over the contact)";
+      const double target = 0.8 * (ch.tolerance - other - ch.interpolation_error);
+      if (!(target > 0))
+        return s + "; the other solver's error and the interpolation alone exceed the tolerance";
+      const double order  = ch.scalar ? 2.0 : 1.0; // extrapolated headline numbers: the remainder is second order
+      const double factor = std::pow(e / target, 1.0 / order);
+      const double res    = bem_dom ? 1.0 / bem_spacing : extra(F, "element_size_over_aH") > 0
+                                                                ? 1.0 / extra(F, "element_size_over_aH")
+                                                                : 0.0;
+      s += std::string("; about ") + (bem_dom ? "S = " : "N = ") + fmt(std::ceil(res * factor), 4);
+      if (!P.coarser.empty() && P.coarser.front().wall_seconds > 0 && P.coarser_h_ratio > 1.0)
+        {
+          const double own = P.wall_seconds - extra(P, "error_estimate_seconds");
+          const double q   = std::log(std::max(1e-9, own) / P.coarser.front().wall_seconds) / std::log(P.coarser_h_ratio);
+          const double q_c = std::min(4.0, std::max(1.0, q));
+          s += ", taking about " + fmt(std::max(1e-3, own) * std::pow(factor, q_c), 2) +
+               " s for its own solve (cost growth h^-" + fmt(q_c, 2) + " measured between its two finest levels)";
+        }
+      return s + ", would resolve it";
+    };
     for (auto &ch : checks)
-      if (ch.unit != "count")
-        ch.pass = !ch.resolved || std::abs(ch.difference) <= ch.tolerance;
+      {
+        const double comb = ch.combined();
+        const std::string sep = ch.note.empty() ? "" : "; ";
+        if (comb < 0 || comb > ch.tolerance)
+          {
+            ch.verdict = "unresolved";
+            ch.note += sep + (comb < 0 ? "an error bar is missing" : "combined error " + fmt(comb, 2) + " > tolerance") +
+                       (ch.interpolation_error > 0.5 * std::max(comb, 0.0) && comb > 0
+                          ? " (the traction interpolation's own error dominates)"
+                          : "") +
+                       ": " + cost_note(ch);
+          }
+        else if (std::abs(ch.difference) <= ch.tolerance)
+          ch.verdict = "agree";
+        else
+          {
+            ch.verdict = "disagree";
+            ch.note += sep + (std::abs(ch.difference) > 2 * comb
+                                ? "the difference exceeds twice the combined error: a discrepancy beyond numerical error"
+                                : "the difference is within twice the combined error");
+          }
+      }
 
     ComparisonReport r;
-    r.all_pass = true;
-    std::size_t n_unresolved = 0;
+    std::size_t n_unresolved = 0, n_disagree = 0;
     for (const auto &ch : checks)
-      n_unresolved += !ch.resolved;
-    for (const auto &ch : checks)
-      r.all_pass = r.all_pass && ch.pass;
+      {
+        n_unresolved += ch.verdict == "unresolved";
+        n_disagree += ch.verdict == "disagree";
+      }
+    r.outcome  = n_disagree ? ComparisonReport::Outcome::disagree
+                 : n_unresolved ? ComparisonReport::Outcome::unresolved
+                                : ComparisonReport::Outcome::agree;
+    r.all_pass = r.outcome == ComparisonReport::Outcome::agree;
+    const std::string overall = n_disagree ? "disagree" : n_unresolved ? "unresolved" : "agree";
+    auto json_err = [](double e) { return e >= 0 ? json_number(e) : std::string("null"); };
 
     // comparison.json
     std::ostringstream j;
     j << "{\n  \"scene\": \"" << scene.name << "\",\n  \"regime\": \"" << scene.regime << "\",\n"
-      << "  \"verdict\": \"" << (r.all_pass ? "pass" : "fail") << "\",\n"
+      << "  \"verdict\": \"" << overall << "\",\n"
+      << "  \"verdict_rule\": \"agree: |difference| <= tolerance and combined error <= tolerance; disagree: "
+         "|difference| > tolerance and combined error <= tolerance; unresolved: combined error > tolerance or "
+         "missing. combined error = BEM error + FEM error (+ the traction interpolation's own error for the "
+         "norms)\",\n"
       << "  \"bem\": " << indent(compare::summary_json(B), "  ") << ",\n"
       << "  \"fem\": " << indent(compare::summary_json(F), "  ") << ",\n"
       << "  \"resolution\": {\"bem_node_spacing_over_a\": " << json_number(bem_spacing)
       << ", \"fem_element_size_over_a\": " << json_number(fem_spacing) << "},\n"
       << "  \"traction_grid\": \"801 points over both contacts in x/a of the BEM; each profile interpolated "
-         "as a monotone cubic of p/sqrt(1-(x/a)^2) in its own x/a\",\n"
+         "as a monotone cubic of p/sqrt(1-(x/a)^2) in its own x/a and placed on its best estimate of a\",\n"
       << "  \"discrepancies\": [\n";
     for (std::size_t i = 0; i < checks.size(); ++i)
       {
         const auto &ch = checks[i];
-        j << "    {\"quantity\": \"" << ch.name << "\", \"unit\": \"" << ch.unit << "\", \"bem\": " << json_number(ch.bem)
-          << ", \"fem\": " << json_number(ch.fem) << ", \"difference\": " << json_number(ch.difference)
-          << ", \"tolerance\": " << json_number(ch.tolerance) << ", \"pass\": " << (ch.pass ? "true" : "false") << ", \"resolved\": " << (ch.resolved ? "true" : "false")
-          << ", \"note\": \"" << ch.note << "\"}" << (i + 1 < checks.size() ? "," : "") << "\n";
+        j << "    {\"quantity\": \"" << ch.name << "\", \"unit\": \"" << ch.unit << "\", \"bem\": "
+          << (ch.scalar ? json_number(ch.bem) : "null") << ", \"fem\": " << (ch.scalar ? json_number(ch.fem) : "null")
+          << ", \"difference\": " << json_number(ch.difference) << ", \"bem_error\": " << json_err(ch.bem_error)
+          << ", \"fem_error\": " << json_err(ch.fem_error) << ", \"interpolation_error\": "
+          << json_number(ch.interpolation_error) << ", \"combined_error\": " << json_err(ch.combined())
+          << ", \"tolerance\": " << json_number(ch.tolerance) << ", \"verdict\": \"" << ch.verdict
+          << "\", \"note\": \"" << ch.note << "\"}" << (i + 1 < checks.size() ? "," : "") << "\n";
       }
     j << "  ],\n  \"traction_interpolation_error\": {\"p\": " << json_number(dp.interpolation_error)
       << ", \"q\": " << json_number(dq.interpolation_error) << "},\n"
+      << "  \"warnings\": [";
+    for (std::size_t i = 0; i < scene.warnings.size(); ++i)
+      j << (i ? ", " : "") << "\"" << scene.warnings[i] << "\"";
+    j << "],\n"
       << "  \"timing\": {\"bem_seconds\": " << json_number(c.bem_seconds) << ", \"fem_seconds\": "
-      << json_number(c.fem_seconds) << "},\n"
+      << json_number(c.fem_seconds) << ", \"bem_error_estimate_seconds\": "
+      << json_number(extra(B, "error_estimate_seconds")) << ", \"fem_error_estimate_seconds\": "
+      << json_number(extra(F, "error_estimate_seconds")) << "},\n"
       << "  \"size\": {\"bem_unknowns\": " << B.n_unknowns << ", \"fem_dofs\": " << F.n_unknowns << "}\n}\n";
     r.json = j.str();
 
     // comparison.md
     std::ostringstream m;
+    auto pm = [&](double v, double e, bool rel_unit) {
+      if (e < 0)
+        return fmt(v) + " ± ?";
+      return fmt(v) + " ± " + fmt(rel_unit ? e * std::abs(v) : e, 2);
+    };
     m << "# stripcheck compare: " << scene.name << " (" << scene.regime << ")\n\n"
-      << "**Verdict: " << (r.all_pass ? "PASS" : "FAIL") << "** — every discrepancy against the tolerances of "
-      << "`subsection compare` in `parameters.prm`"
-      << (n_unresolved ? " (" + std::to_string(n_unresolved) + " not resolved by a solver: reported, not judged)" : std::string())
-      << ".\n\n"
-      << "Same physical load P = " << fmt(B.normal_load, 8) << " (the BEM's load for the scene's b/a, or the "
+      << "**Verdict: " << (n_disagree ? "DISAGREE" : n_unresolved ? "UNRESOLVED" : "AGREE") << "** — "
+      << checks.size() - n_unresolved - n_disagree << " agree, " << n_disagree << " disagree, " << n_unresolved
+      << " unresolved, each judged against its tolerance (`subsection compare` in `parameters.prm`) and the "
+         "solvers' own error bars: *agree* when the difference and the combined error are both within the "
+         "tolerance, *disagree* when the difference exceeds it although the combined error does not, "
+         "*unresolved* when the combined error exceeds the tolerance (the resolution is too coarse to tell).\n\n";
+    if (!scene.warnings.empty())
+      {
+        m << "**Warnings:**\n\n";
+        for (const auto &w : scene.warnings)
+          m << "- " << w << "\n";
+        m << "\n";
+      }
+    m << "Same physical load P = " << fmt(B.normal_load, 8) << " (the BEM's load for the scene's b/a, or the "
       << "scene's load). BEM: S = " << fmt(1.0 / bem_spacing) << " (node spacing a/" << fmt(1.0 / bem_spacing) << "), "
       << B.n_unknowns << " unknowns, " << fmt(c.bem_seconds, 3) << " s. FEM: element size " << fmt(fem_spacing, 3)
       << " a, " << F.n_unknowns << " DOFs, " << fmt(c.fem_seconds, 3) << " s.\n\n"
-      << "| quantity | BEM | FEM | difference | tolerance | verdict | note |\n|---|---|---|---|---|---|---|\n";
+      << "Error bars: BEM — " << (B.error_estimate_method.empty() ? "none" : B.error_estimate_method) << ". FEM — "
+      << (F.error_estimate_method.empty() ? "none" : F.error_estimate_method) << ".\n\n"
+      << "| quantity | BEM | FEM | difference | combined error | tolerance | verdict | note |\n"
+      << "|---|---|---|---|---|---|---|---|\n";
     for (const auto &ch : checks)
       {
-        const bool scalar = ch.name.rfind("p:", 0) != 0 && ch.name.rfind("q:", 0) != 0;
-        m << "| " << ch.name << " | " << (scalar ? fmt(ch.bem) : "") << " | " << (scalar ? fmt(ch.fem) : "") << " | "
-          << fmt(ch.difference, 3) << (ch.unit == "relative" ? " (rel.)" : "") << " | " << fmt(ch.tolerance, 3)
-          << " | " << (!ch.resolved ? "not resolved" : ch.pass ? "pass" : "**FAIL**") << " | " << ch.note << " |\n";
+        const bool relu = ch.unit == "relative";
+        m << "| " << ch.name << " | " << (ch.scalar ? pm(ch.bem, ch.bem_error, relu) : "± " + (ch.bem_error >= 0 ? fmt(ch.bem_error, 2) : std::string("?")))
+          << " | " << (ch.scalar ? pm(ch.fem, ch.fem_error, relu) : "± " + (ch.fem_error >= 0 ? fmt(ch.fem_error, 2) : std::string("?")))
+          << " | " << fmt(ch.difference, 3) << (relu ? " (rel.)" : "") << " | "
+          << (ch.combined() >= 0 ? fmt(ch.combined(), 2) : std::string("?")) << " | " << fmt(ch.tolerance, 3) << " | "
+          << (ch.verdict == "agree" ? "agree" : ch.verdict == "disagree" ? "**DISAGREE**" : "*unresolved*") << " | "
+          << ch.note << " |\n";
       }
     m << "\nTraction differences are in p_H on a common grid (801 points over both contacts, in the BEM's x/a); each "
-         "profile is interpolated as a monotone cubic of p/sqrt(1-(x/a)^2) in its own x/a. The interpolation's own "
+         "profile is interpolated as a monotone cubic of p/sqrt(1-(x/a)^2) in its own x/a and placed on its best "
+         "estimate of the contact half-width (the edge position is judged by a/a_H). The interpolation's own "
          "error, estimated by interpolating from every other node, is "
       << fmt(dp.interpolation_error, 2) << " (p) and " << fmt(dq.interpolation_error, 2) << " (q).\n\n"
       << "![p overlay](overlay_p.png)\n\n![q overlay](overlay_q.png)\n\n"
-      << "Time: BEM " << fmt(c.bem_seconds, 3) << " s, FEM " << fmt(c.fem_seconds, 3) << " s (assembly and solves).\n";
+      << "Time: BEM " << fmt(c.bem_seconds, 3) << " s (error bars " << fmt(extra(B, "error_estimate_seconds"), 3)
+      << " s of it), FEM " << fmt(c.fem_seconds, 3) << " s (error bars " << fmt(extra(F, "error_estimate_seconds"), 3)
+      << " s of it).\n";
     r.markdown = m.str();
 
     // Overlay plots in x/a_H (the common physical coordinate of one load).

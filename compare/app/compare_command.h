@@ -23,10 +23,20 @@ namespace stripcheck::app
 
   struct ComparisonReport
   {
-    bool all_pass = false;
+    /// agree: every quantity agrees (exit 0); disagree: some quantity differs by more than
+    /// its tolerance while the error bars are within it (exit 1); unresolved: none
+    /// disagrees, but some combined error bar exceeds its tolerance (exit 4).
+    enum class Outcome
+    {
+      agree,
+      disagree,
+      unresolved
+    } outcome = Outcome::agree;
+    bool all_pass = false; // outcome == agree
     std::string json, markdown, plot_p, plot_q; // plot_*: gnuplot scripts
   };
 
-  /// The discrepancies against the scene's tolerances (subsection compare).
+  /// The discrepancies against the scene's tolerances (subsection compare) and both
+  /// solvers' error bars.
   ComparisonReport report(const Scene &scene, const Comparison &comparison);
 } // namespace stripcheck::app

@@ -1,6 +1,6 @@
 // stripcheck: the command-line front end. Exit codes (listed in full in the usage text):
 // 0 success, 1 a comparison outside its tolerance, 2 bad input or a refused output folder,
-// 3 no convergence, 4 unresolved (reserved), 5 file-system error, 6 out of memory, 7 internal.
+// 3 no convergence, 4 compare unresolved, 5 file-system error, 6 out of memory, 7 internal.
 #include "bem/bem.h"
 #include "compare/app/compare_command.h"
 #include "compare/app/converge_command.h"
@@ -17,7 +17,9 @@
 #include <new>
 #include <algorithm>
 #include <cstdlib>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -39,8 +41,10 @@ namespace
       The scene through the BEM and the FEM at the same physical load (the BEM's load for
       the scene's b/a, or the scene's load). Writes DIR/comparison.json, comparison.md,
       overlay_p.png, overlay_q.png, both solvers' summaries and tractions, fem-fields.vtu
-      and parameters.prm. DIR defaults to ./out/<scene name>-compare/. Exit 0 when every
-      discrepancy is within its tolerance (subsection compare), 1 when one is not.
+      and parameters.prm. DIR defaults to ./out/<scene name>-compare/. Each quantity is
+      judged against its tolerance (subsection compare) and both solvers' error bars:
+      exit 0 when all agree, 1 when one disagrees, 4 when none disagrees but one is
+      unresolved (its combined error bar exceeds the tolerance).
 )"},
       {"converge", R"(  stripcheck converge SCENE.prm --solver bem|fem|both [--study resolution|increments|domain|penalty]
                      [--out DIR] [--set "path/entry=value"]...
@@ -81,12 +85,12 @@ an existing file, and any existing folder it did not make.
 
 Exit codes:
   0  success (compare: every quantity agrees)
-  1  compare: a discrepancy outside its tolerance
+  1  compare: some quantity disagrees (difference > tolerance, error bars within it)
   2  bad input: a scene entry, option or value (the message names the entry, its value and
      the rule), or an output folder stripcheck may not use
   3  a solver did not converge (iterations, residual and set sizes are reported)
-  4  compare: nothing disagrees, but some quantity is unresolved (reserved for the error-bar
-     verdicts)
+  4  compare: nothing disagrees, but some quantity is unresolved (its combined error bar
+     exceeds its tolerance: the resolution is too coarse to tell)
   5  file-system error while writing the outputs (the message names the path and reason)
   6  out of memory
   7  internal error (a defect of stripcheck: please report the message)
@@ -186,6 +190,36 @@ In every failing case nothing is written: no output folder appears or changes.
     return out;
   }
 
+  /// The scene's warnings that concern `solver` ("bem" drops the FEM's), plus what the
+  /// result shows: a stick zone narrower than three node spacings of the solver.
+  std::vector<std::string> run_warnings(const app::Scene &scene, const compare::TractionProfile &p)
+  {
+    std::vector<std::string> w;
+    for (const auto &s : scene.warnings)
+      if (p.solver == "fem" || s.rfind("FEM: ", 0) != 0)
+        w.push_back(s);
+    double node = 0; // node spacing in x/a
+    for (const auto &[k, v] : p.extra_numbers)
+      {
+        if (p.solver == "bem" && k == "elements_per_half_width" && v > 0)
+          node = 1.0 / v;
+        if (p.solver == "fem" && k == "element_size_over_aH" && p.a_over_aH > 0)
+          node = v / p.a_over_aH / std::max(1u, scene.fem_element_order);
+      }
+    for (const auto &[x1, x2] : p.stick_zones)
+      if (node > 0 && x2 - x1 < 3 * node)
+        w.push_back(std::string(p.solver == "bem" ? "BEM" : "FEM") + ": a stick zone [" + compare::json_number(x1) +
+                    ", " + compare::json_number(x2) + "] is narrower than three node spacings (" +
+                    compare::json_number(node) + " a each): its boundaries are not resolved; refine");
+    return w;
+  }
+
+  void print_warnings(const std::vector<std::string> &w)
+  {
+    for (const auto &s : w)
+      std::cerr << "stripcheck: warning: " << s << "\n";
+  }
+
   int solve(const Args &args)
   {
     if (args.scene.empty())
@@ -204,6 +238,7 @@ In every failing case nothing is written: no output folder appears or changes.
     else
       profile = app::run_bem(scene);
     compare::check_finite(profile);
+    profile.warnings = run_warnings(scene, profile);
 
     if (quiet_rank)
       {
@@ -221,6 +256,7 @@ In every failing case nothing is written: no output folder appears or changes.
     const bool plotted = compare::run_gnuplot(folder, "tractions.gp",
                                               compare::traction_plot_script(profile, "tractions.png"));
     folder.commit();
+    print_warnings(profile.warnings);
 
     std::cout << "stripcheck solve " << args.scene << " (" << profile.solver << ", " << profile.regime << ")\n"
               << "  b/a          = " << profile.b_over_a << "\n"
@@ -266,11 +302,19 @@ In every failing case nothing is written: no output folder appears or changes.
   {
     if (args.scene.empty())
       throw app::InputError("compare: needs a scene file (stripcheck compare SCENE.prm)");
-    const app::Scene  scene = app::read_scene(args.scene, args.overrides);
+    app::Scene        scene = app::read_scene(args.scene, args.overrides);
     const std::string out   = output_folder(args, "out/" + scene.name + "-compare");
     app::Comparison   c     = app::compare_scene(scene);
     compare::check_finite(c.bem);
     compare::check_finite(c.fem);
+    c.bem.warnings = run_warnings(scene, c.bem);
+    c.fem.warnings = run_warnings(scene, c.fem);
+    for (const auto &w : c.bem.warnings) // the comparison lists each warning once
+      if (std::find(scene.warnings.begin(), scene.warnings.end(), w) == scene.warnings.end())
+        scene.warnings.push_back(w);
+    for (const auto &w : c.fem.warnings)
+      if (std::find(scene.warnings.begin(), scene.warnings.end(), w) == scene.warnings.end())
+        scene.warnings.push_back(w);
     const app::ComparisonReport r = app::report(scene, c);
 
     const auto            t0 = std::chrono::steady_clock::now();
@@ -292,16 +336,30 @@ In every failing case nothing is written: no output folder appears or changes.
     folder.commit();
     const double t_out = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
+    print_warnings(scene.warnings);
+    using Outcome = app::ComparisonReport::Outcome;
+    auto with_error = [](const compare::Estimate &e, double raw) {
+      std::ostringstream s;
+      s << (e.estimated() ? e.value : raw);
+      if (e.estimated())
+        s << " ± " << std::setprecision(2) << e.error;
+      else
+        s << " (no error bar)";
+      return s.str();
+    };
     std::cout << "stripcheck compare " << args.scene << " (" << scene.regime << "): "
-              << (r.all_pass ? "PASS" : "FAIL") << "\n"
-              << "  a/a_H      BEM " << c.bem.a_over_aH << "  FEM " << c.fem.a_over_aH << "\n"
-              << "  p_max/p_H  BEM " << c.bem.pmax_over_pH() << "  FEM " << c.fem.pmax_over_pH() << "\n"
+              << (r.outcome == Outcome::agree ? "AGREE" : r.outcome == Outcome::disagree ? "DISAGREE" : "UNRESOLVED")
+              << "\n"
+              << "  a/a_H      BEM " << with_error(c.bem.a_over_aH_estimate, c.bem.a_over_aH) << "  FEM "
+              << with_error(c.fem.a_over_aH_estimate, c.fem.a_over_aH) << "\n"
+              << "  p_max/p_H  BEM " << with_error(c.bem.pmax_over_pH_estimate, c.bem.pmax_over_pH()) << "  FEM "
+              << with_error(c.fem.pmax_over_pH_estimate, c.fem.pmax_over_pH()) << "\n"
               << "  time: BEM " << c.bem_seconds << " s, FEM " << c.fem_seconds << " s (assembly "
               << extra_number(c.fem, "assembly_seconds") << " s, factorization "
               << extra_number(c.fem, "factorization_seconds") << " s, solves "
               << extra_number(c.fem, "solve_seconds") << " s), output " << t_out << " s\n"
               << "  report in " << out << "/comparison.md" << (plotted ? "" : " (gnuplot failed: no PNG)") << "\n";
-    return r.all_pass ? 0 : 1;
+    return r.outcome == Outcome::agree ? 0 : r.outcome == Outcome::disagree ? 1 : 4;
   }
 
   int converge_command(const Args &args)

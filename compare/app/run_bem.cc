@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace stripcheck::app
@@ -76,7 +77,13 @@ namespace stripcheck::app
     t.q_over_pH = s.q_over_pH;
     for (auto st : s.state)
       t.state.push_back(bem::to_string(st));
-    t.stick_zones = s.stick_zones;
+    // Stick zones between nodes (compare.h), the same rule as the FEM's; full stick
+    // (adhesive) has no slip side.
+    const double f = s.regime == bem::Regime::adhesive ? std::numeric_limits<double>::infinity()
+                                                       : scene.friction_coefficient;
+    t.stick_zones = s.stick_zones.empty()
+                      ? s.stick_zones
+                      : compare::stick_zones_between_nodes(t.x_over_a, t.p_over_pH, t.q_over_pH, t.state, f);
     t.b_over_a    = s.b_over_a;
     t.a_over_aH   = s.a_over_aH;
     t.e_over_a    = s.e_over_a;
@@ -118,6 +125,84 @@ namespace stripcheck::app
           << ", outside [0.01, 1e6], the range over which the strip kernels are verified";
         throw InputError(m.str());
       }
-    return bem_profile(scene, s, dt);
+    compare::TractionProfile t = bem_profile(scene, s, dt);
+    if (!scene.bem_error_estimate)
+      return t;
+
+    // Error bars: the same physical load (b/a_H of this run) at S/2 and S/4, first order in
+    // 1/S (the triangle scheme's bias, note 5.2). Levels below S = 4 are not asymptotic and
+    // are not used.
+    const unsigned S = p.elements_per_half_width;
+    std::vector<unsigned> levels;
+    for (unsigned d : {4u, 2u})
+      if (S / d >= 4)
+        levels.push_back(S / d);
+    if (levels.empty())
+      return t;
+    std::vector<std::pair<double, double>> A, Pm, E;
+    std::vector<bem::Solution>             coarse;
+    double                                 last_seconds = 0;
+    for (unsigned Sl : levels)
+      {
+        bem::Problem pl            = p;
+        pl.elements_per_half_width = Sl;
+        pl.size = {bem::ContactSize::Kind::b_over_hertz_half_width, s.b_over_a * s.a_over_aH};
+        const auto tl = std::chrono::steady_clock::now();
+        coarse.push_back(bem::solve(pl));
+        last_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count();
+      }
+    {
+      Scene sl                    = scene;
+      sl.elements_per_half_width  = levels.back();
+      t.coarser.push_back(bem_profile(sl, coarse.back(), last_seconds));
+      t.coarser.back().extra_files.clear();
+      t.coarser_h_ratio = static_cast<double>(S) / levels.back();
+    }
+    coarse.push_back(s);
+    levels.push_back(S);
+    for (std::size_t i = 0; i < coarse.size(); ++i)
+      {
+        const double h = 1.0 / levels[i];
+        A.emplace_back(h, coarse[i].a_over_aH);
+        Pm.emplace_back(h, coarse[i].pmax_over_pH());
+        E.emplace_back(h, coarse[i].e_over_a);
+      }
+    // Orders: a/a_H and e/a first (the triangle scheme's O(1/S) bias, note 5.2); p_max at a
+    // fixed load second (measured ratios 4.03-4.18 per halving of 1/S, b/a 0.05-1).
+    t.a_over_aH_estimate    = compare::richardson(A, 1.0);
+    t.pmax_over_pH_estimate = compare::richardson(Pm, 2.0);
+    t.e_over_a_estimate     = compare::richardson(E, 1.0);
+    // Levels whose node spacing a/S_c exceeds the strip's semi-thickness b do not resolve
+    // the strip's own length scale: they are not in the asymptotic range (at b/a = 0.05, S =
+    // 20 the 3-level remainder was 5x below the true error). There the extrapolation is not
+    // trusted beyond its correction: the error bar is the raw value's error.
+    const bool pre_asymptotic = levels.front() * std::min(s.b_over_a, coarse.front().b_over_a) < 1.0;
+    // The 3-level remainder can cross zero between the coarse levels (adhesive, b/a = 0.343,
+    // S = 20: the extrapolations from S = 5, 10 and 10, 20 agree to 3e-6, the true error is
+    // 2.3e-5, 0.5 % of the correction): the error bar is at least 1 % of the correction.
+    for (compare::Estimate *e : {&t.a_over_aH_estimate, &t.pmax_over_pH_estimate, &t.e_over_a_estimate})
+      e->error = std::max(e->error, 0.01 * std::abs(e->value - e->raw));
+    if (pre_asymptotic)
+      for (compare::Estimate *e : {&t.a_over_aH_estimate, &t.pmax_over_pH_estimate, &t.e_over_a_estimate})
+        e->error = std::max(e->error, std::abs(e->value - e->raw));
+    if (!t.stick_zones.empty())
+      t.stick_zones_error = compare::stick_zone_errors(t.stick_zones, t.coarser.front().stick_zones, 1.0 / S,
+                                                       1.0 / levels[levels.size() - 2], 0.5 / S);
+    std::ostringstream m;
+    m << "BEM at S =";
+    for (unsigned Sl : levels)
+      m << " " << Sl;
+    m << " at the same load (b/a_H = " << s.b_over_a * s.a_over_aH
+      << "); Richardson in 1/S of the two finest (first order for a/a_H and e/a, second for p_max/p_H), error 3x "
+         "the asymptotic remainder implied by the coarsest and at least 1 % of the correction"
+      << (pre_asymptotic ? " and, the coarsest level's node spacing exceeding b (not yet asymptotic), at least the "
+                           "whole correction"
+                         : "")
+      << "; stick boundaries: max(half a node spacing, first-order change from S/2)";
+    t.error_estimate_method = m.str();
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    t.extra_numbers.emplace_back("error_estimate_seconds", total - dt);
+    t.wall_seconds = total;
+    return t;
   }
 } // namespace stripcheck::app

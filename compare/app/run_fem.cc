@@ -3,7 +3,9 @@
 #include "compare/app/run_bem.h"
 #include "meshes/meshes.h"
 
+#include <chrono>
 #include <cmath>
+#include <limits>
 #include <iomanip>
 #include <sstream>
 
@@ -170,7 +172,9 @@ namespace stripcheck::app
     t.n_unknowns         = r.n_dofs;
     t.wall_seconds       = r.wall_seconds;
     if (history)
-      t.stick_zones = compare::stick_zones_from_states(t.x_over_a, t.state);
+      t.stick_zones = compare::stick_zones_between_nodes(
+        t.x_over_a, t.p_over_pH, t.q_over_pH, t.state,
+        r.regime == fem::Regime::adhesive ? std::numeric_limits<double>::infinity() : scene.friction_coefficient);
     t.extra_numbers      = {{"n_dofs", r.n_dofs},
                        {"n_cells", r.n_cells},
                        {"nonlinear_iterations", r.nonlinear_iterations},
@@ -223,9 +227,156 @@ namespace stripcheck::app
 
   FemRun run_fem(const Scene &scene) { return run_fem_at(scene, scene_normal_load(scene)); }
 
+  namespace
+  {
+    double right_edge_over_aH(const fem::Result &r)
+    {
+      return (r.full_model ? r.contact_half_width_right : r.contact_half_width) / r.hertz_half_width;
+    }
+    double left_edge_over_aH(const fem::Result &r)
+    {
+      return (r.full_model ? r.contact_half_width_left : r.contact_half_width) / r.hertz_half_width;
+    }
+
+    // Two coarser meshes on which one contact edge sits at the same fraction of an element
+    // as on the run's own mesh (see estimate_errors).
+    struct MatchedLevels
+    {
+      double                   N[2] = {0, 0};
+      fem::Result              run[2];
+      double                   seconds[2] = {0, 0};
+      unsigned int             n_solves   = 0;
+      compare::Estimate        edge; // the matched edge over a_H
+    };
+
+    MatchedLevels matched_levels(const Scene &scene, double P, const fem::Result &r0,
+                                 double (*edge_of)(const fem::Result &), double k1, double k2)
+    {
+      const double  N0 = scene.fem_elements_per_hertz_half_width;
+      double        A  = edge_of(r0);
+      MatchedLevels m;
+      for (int pass = 0; pass < 4; ++pass)
+        {
+          bool moved = false;
+          for (int i = 0; i < 2; ++i)
+            {
+              const double k  = i == 0 ? k1 : k2;
+              const double Ni = N0 - k / A; // x_i = A N_i = A N0 - k: the same fraction xi
+              if (m.N[i] > 0 && std::abs(Ni - m.N[i]) * A < 0.005)
+                continue;
+              Scene sl                             = scene;
+              sl.fem_elements_per_hertz_half_width = Ni;
+              const auto            tl = std::chrono::steady_clock::now();
+              fem::StripRollerModel model(fem_problem(sl, P));
+              m.run[i]     = model.run();
+              m.seconds[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count();
+              m.N[i]       = Ni;
+              moved        = true;
+              ++m.n_solves;
+            }
+          m.edge = compare::richardson_first_order(
+            {{1.0 / m.N[1], edge_of(m.run[1])}, {1.0 / m.N[0], edge_of(m.run[0])}, {1.0 / N0, edge_of(r0)}});
+          if (!moved)
+            break;
+          A = m.edge.value;
+        }
+      return m;
+    }
+
+    // Beyond the 3-level remainder: the levels' meshes differ away from the contact in
+    // whole cells (the uniform zone has ceil(1.25 N) of them, then the grading), so beta is
+    // matched only approximately and the extrapolation leaves a few per cent of the
+    // correction it made (measured up to 3 % for a/a_H on the default scene, N = 8 .. 32).
+    // The error bar is never below 5 % of that correction.
+    compare::Estimate with_floor(compare::Estimate e)
+    {
+      e.error = std::max(e.error, 0.05 * std::abs(e.value - e.raw));
+      return e;
+    }
+
+    // The FEM's error bars from two coarser meshes (fem.h, Result::contact_half_width): the
+    // raw edge is off by beta(xi) h, beta depending on the fraction xi of an element at which
+    // the true edge falls. On meshes with N_i = N - k_i/A (A = a/a_H, k_i whole numbers of
+    // elements) the true edge sits at the same xi, so the error is first order with one
+    // constant and Richardson in h = a_H/N removes it. A is not known in advance: the levels
+    // are placed with the raw A, then again with the extrapolated A until the mismatch is
+    // below 0.005 of an element (usually two passes). The full model's two edges fall at
+    // different fractions: each edge gets its own pair of levels, and a and e are formed
+    // from the two extrapolated edges.
+    void estimate_errors(const Scene &scene, double P, const fem::Result &r0, compare::TractionProfile &t)
+    {
+      const double N0 = scene.fem_elements_per_hertz_half_width;
+      const double x0 = std::min(right_edge_over_aH(r0), left_edge_over_aH(r0)) * N0; // elements
+      const double k1 = std::round(x0 / 3.0), k2 = std::round(x0 / 2.0);
+      if (!(k1 >= 1 && k2 > k1 && x0 - k2 >= 2.0))
+        {
+          t.error_estimate_method = "not estimated: the contact spans " + compare::json_number(x0) +
+                                    " elements (at least 4 are needed for two coarser levels)";
+          return;
+        }
+      const MatchedLevels R = matched_levels(scene, P, r0, right_edge_over_aH, k1, k2);
+      const MatchedLevels L = r0.full_model ? matched_levels(scene, P, r0, left_edge_over_aH, k1, k2) : R;
+
+      auto from_levels = [&](const MatchedLevels &m, auto value_of, double order) {
+        return compare::richardson({{1.0 / m.N[1], value_of(m.run[1])},
+                                    {1.0 / m.N[0], value_of(m.run[0])},
+                                    {1.0 / N0, value_of(r0)}},
+                                   order);
+      };
+      const compare::Estimate er = with_floor(R.edge), el = with_floor(L.edge);
+      compare::Estimate       a;
+      a.raw   = r0.contact_half_width / r0.hertz_half_width;
+      a.value = 0.5 * (er.value + el.value);
+      a.error = r0.full_model ? 0.5 * (er.error + el.error) : er.error;
+      t.a_over_aH_estimate = a;
+      // p_max at a fixed load converges at second order (as in the BEM): with first order the
+      // extrapolation overshot by about the raw error (b/a 3 and 20, measured 2026-12).
+      t.pmax_over_pH_estimate =
+        with_floor(from_levels(R, [](const fem::Result &r) { return r.pmax / r.hertz_peak_pressure; }, 2.0));
+      compare::Estimate e;
+      e.raw = r0.eccentricity / r0.contact_half_width;
+      if (r0.full_model)
+        {
+          // e = -(a_right - a_left)/2 (fem.h), over a.
+          e.value = -0.5 * (er.value - el.value) / a.value;
+          e.error = 0.5 * (er.error + el.error) / a.value + std::abs(e.value) * a.error / a.value;
+        }
+      else
+        e.error = 1e-12; // the half model is symmetric: e = 0 to round-off
+      t.e_over_a_estimate = e;
+
+      compare::TractionProfile c = fem_profile(scene, R.run[0]);
+      c.wall_seconds             = R.seconds[0];
+      c.extra_files.clear();
+      if (!t.stick_zones.empty())
+        {
+          // Boundaries are in x/a; half the node spacing h/(k a) bounds the sub-node location
+          // (it lies between the last stick and the first slip node).
+          const double node = 1.0 / (N0 * scene.fem_element_order * a.value);
+          t.stick_zones_error =
+            compare::stick_zone_errors(t.stick_zones, c.stick_zones, 1.0 / N0, 1.0 / R.N[0], 0.5 * node);
+        }
+      t.coarser.push_back(std::move(c));
+      t.coarser_h_ratio = N0 / R.N[0];
+
+      std::ostringstream m;
+      m << "FEM at N = " << R.N[1] << ", " << R.N[0];
+      if (r0.full_model)
+        m << " (right edge), " << L.N[1] << ", " << L.N[0] << " (left edge)";
+      m << " and " << N0 << " elements per a_H (each edge at the same fraction of an element on its levels; "
+        << R.n_solves + (r0.full_model ? L.n_solves : 0)
+        << " coarse solves); Richardson in h of the two finest (first order for the edges, a and e, second for "
+           "p_max), error 3x the asymptotic remainder implied by the coarsest and at least 5 % of the correction; stick boundaries: max(half a node "
+           "spacing, first-order change from the next level)";
+      t.error_estimate_method = m.str();
+      t.extra_numbers.emplace_back("error_estimate_solves", R.n_solves + (r0.full_model ? L.n_solves : 0));
+    }
+  } // namespace
+
   FemRun run_fem_at(const Scene &scene, double P)
   {
     FemRun run;
+    const auto t0 = std::chrono::steady_clock::now();
     try
       {
         run.model = std::make_unique<fem::StripRollerModel>(fem_problem(scene, P));
@@ -236,6 +387,22 @@ namespace stripcheck::app
       }
     const fem::Result &r = run.model->run();
     run.profile          = fem_profile(scene, r);
+    if (scene.fem_error_estimate)
+      {
+        const auto t1 = std::chrono::steady_clock::now();
+        try
+          {
+            estimate_errors(scene, P, r, run.profile);
+          }
+        catch (const fem::NoConvergence &e)
+          {
+            run.profile.error_estimate_method = std::string("not estimated: a coarser level did not converge (") +
+                                                e.what() + ")";
+          }
+        run.profile.extra_numbers.emplace_back(
+          "error_estimate_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
+        run.profile.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      }
     return run;
   }
 

@@ -15,6 +15,7 @@ namespace stripcheck::app
   namespace
   {
     using dealii::ParameterHandler;
+    using dealii::Patterns::Bool;
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
     using dealii::Patterns::Selection;
@@ -55,6 +56,11 @@ namespace stripcheck::app
       prm.declare_entry("elements per half-width", "20", Integer(),
                         "S: the BEM uses 2S-1 nodal tractions over -a < x < a, 2 <= S <= 2000 "
                         "(<= 320 in the history regimes adhesive, frictional, mindlin).");
+      prm.declare_entry("error estimate", "true", Bool(),
+                        "Estimate the error of a/a_H, p_max/p_H, e/a and the stick-zone boundaries "
+                        "from the same problem at S/2 and S/4 (first-order Richardson; adds about "
+                        "15 % to the cost in the history regimes). false: no error bars (compare "
+                        "then reports every quantity as unresolved).");
       prm.declare_entry("initial b over a", "20", Double(),
                         "History regimes: the b/a at which the incremental march starts "
                         "(there the contact is Hertzian and u_rel is linear in x). A target b/a at or above it "
@@ -88,12 +94,20 @@ namespace stripcheck::app
                         "to a_H, 0 < tol < 1.");
       prm.declare_entry("max iterations", "50", Integer(),
                         "Most contact (active-set) iterations before giving up (exit 3), 1..10000.");
+      prm.declare_entry("error estimate", "true", Bool(),
+                        "Estimate the error of a/a_H, p_max/p_H, e/a and the stick-zone boundaries "
+                        "from two coarser meshes (about 2/3 and 1/2 of N) on which the contact edge "
+                        "sits at the same fraction of an element, by first-order Richardson "
+                        "extrapolation; the headline numbers are the extrapolated ones. false: "
+                        "the raw values only, no error bars.");
       prm.declare_entry("linear solver", "direct", Selection("direct|amg cg"),
                         "direct: Trilinos Amesos KLU sparse LU. amg cg: conjugate gradients with "
                         "Trilinos ML algebraic multigrid (for large meshes).");
-      prm.declare_entry("load increments", "40", Integer(),
+      prm.declare_entry("load increments", "0", Integer(),
                         "adhesive, frictional, mindlin: normal-load steps P_k = P (k/n)^2 (a grows by "
-                        "about a/n per step); the slip is measured from the last converged step. 1..100000.");
+                        "about a/n per step); the slip is measured from the last converged step. 0 (default): "
+                        "max(40, 4N), so that the edge advances at most a quarter element per step (fewer "
+                        "split one stick zone into several at N = 32); else 1..100000.");
       prm.declare_entry("tangential increments", "20", Integer(),
                         "mindlin: equal steps of Q up to Q = (tangential load ratio) f P. 1..100000.");
       prm.declare_entry("max cutbacks", "8", Integer(),
@@ -115,6 +129,8 @@ namespace stripcheck::app
                         "compare: largest accepted max difference of p/p_H (largest at the edges), > 0.");
       prm.declare_entry("shear L2 tolerance", "0.01", Double(),
                         "compare: largest accepted RMS difference of q/p_H over the contact, > 0.");
+      prm.declare_entry("shear Linf tolerance", "0.05", Double(),
+                        "compare: largest accepted difference of q/p_H anywhere in the contact, > 0.");
       prm.declare_entry("stick boundary tolerance", "0.05", Double(),
                         "compare: largest accepted difference of each stick-zone boundary, in x/a, > 0.");
       prm.leave_subsection();
@@ -240,6 +256,7 @@ namespace stripcheck::app
     prm.enter_subsection("bem");
     const long S          = prm.get_integer("elements per half-width");
     s.initial_b_over_a    = prm.get_double("initial b over a");
+    s.bem_error_estimate  = prm.get_bool("error estimate");
     s.b_over_a_step       = prm.get_double("b over a step");
     prm.leave_subsection();
     prm.enter_subsection("fem");
@@ -253,6 +270,7 @@ namespace stripcheck::app
     s.fem_tolerance                       = prm.get_double("tolerance");
     const long fem_max_iterations         = prm.get_integer("max iterations");
     s.fem_linear_solver                   = prm.get("linear solver");
+    s.fem_error_estimate                  = prm.get_bool("error estimate");
     const long fem_load_increments        = prm.get_integer("load increments");
     const long fem_tangential_increments  = prm.get_integer("tangential increments");
     const long fem_max_cutbacks           = prm.get_integer("max cutbacks");
@@ -265,6 +283,7 @@ namespace stripcheck::app
     s.tolerance_pressure_l2       = prm.get_double("pressure L2 tolerance");
     s.tolerance_pressure_linf     = prm.get_double("pressure Linf tolerance");
     s.tolerance_shear_l2          = prm.get_double("shear L2 tolerance");
+    s.tolerance_shear_linf        = prm.get_double("shear Linf tolerance");
     s.tolerance_stick_boundary    = prm.get_double("stick boundary tolerance");
     prm.leave_subsection();
 
@@ -304,7 +323,8 @@ namespace stripcheck::app
             "bem/initial b over a", fmt(s.initial_b_over_a), "must satisfy 0 < value <= 1e6");
     // A target at or above the march's start is not refused: the BEM starts the march at
     // 1.5 x the target by itself and reports where it started (march_start_b_over_a).
-    const bool history = s.regime == "adhesive" || s.regime == "frictional" || s.regime == "mindlin";
+    const bool history        = s.regime == "adhesive" || s.regime == "frictional" || s.regime == "mindlin";
+    const bool history_regime = history;
     require(s.b_over_a_step >= 1e-3, "bem/b over a step", fmt(s.b_over_a_step),
             "must be >= 0.001 (smaller steps change nothing measurable and make the march take hours)");
     if (history)
@@ -333,9 +353,11 @@ namespace stripcheck::app
     require(fem_max_iterations >= 1 && fem_max_iterations <= 10000, "fem/max iterations",
             std::to_string(fem_max_iterations), "must satisfy 1 <= n <= 10000");
     s.fem_max_iterations = static_cast<unsigned int>(fem_max_iterations);
-    require(fem_load_increments >= 1 && fem_load_increments <= 100000, "fem/load increments",
-            std::to_string(fem_load_increments), "must satisfy 1 <= n <= 100000");
-    s.fem_load_increments = static_cast<unsigned int>(fem_load_increments);
+    require(fem_load_increments >= 0 && fem_load_increments <= 100000, "fem/load increments",
+            std::to_string(fem_load_increments), "must satisfy 0 (automatic) <= n <= 100000");
+    s.fem_load_increments = fem_load_increments > 0
+                              ? static_cast<unsigned int>(fem_load_increments)
+                              : static_cast<unsigned int>(std::max(40.0, std::ceil(4.0 * s.fem_elements_per_hertz_half_width)));
     require(fem_tangential_increments >= 1 && fem_tangential_increments <= 100000, "fem/tangential increments",
             std::to_string(fem_tangential_increments), "must satisfy 1 <= n <= 100000");
     s.fem_tangential_increments = static_cast<unsigned int>(fem_tangential_increments);
@@ -350,8 +372,33 @@ namespace stripcheck::app
                                    {"compare/pressure L2 tolerance", s.tolerance_pressure_l2},
                                    {"compare/pressure Linf tolerance", s.tolerance_pressure_linf},
                                    {"compare/shear L2 tolerance", s.tolerance_shear_l2},
+                                   {"compare/shear Linf tolerance", s.tolerance_shear_linf},
                                    {"compare/stick boundary tolerance", s.tolerance_stick_boundary}})
       require(finite(v) && v > 0.0, entry, fmt(v), "must be > 0");
+
+    // Warnings: where the scene leaves the model's assumptions or its resolution.
+    {
+      // The contact half-width: from b/a (a_H lies in [a, sqrt(2) a]) or from the load.
+      const double aH = s.normal_load > 0.0
+                          ? std::sqrt(4.0 * (1.0 - s.poisson_ratio) * s.normal_load * s.roller_radius /
+                                      (M_PI * s.shear_modulus))
+                          : s.strip_semi_thickness / s.b_over_a;
+      if (aH > 0.01 * s.roller_radius)
+        s.warnings.push_back("the contact half-width (about " + fmt(aH) + ") is not small against the roller radius " +
+                             fmt(s.roller_radius) + " (a/R about " + fmt(aH / s.roller_radius) +
+                             " > 0.01): both solvers treat the roller as a half-plane, which assumes a << R");
+      const double b_over_aH = s.strip_semi_thickness / aH;
+      const double n_thick   = b_over_aH * s.fem_elements_per_hertz_half_width;
+      if (n_thick < 4.0)
+        s.warnings.push_back("FEM: the strip is " + fmt(n_thick) +
+                             " elements thick (fewer than 4: its bending is not resolved); raise fem/elements per "
+                             "hertz half-width to at least " + fmt(std::ceil(4.0 / b_over_aH)));
+      if (history_regime && s.fem_load_increments < 4.0 * s.fem_elements_per_hertz_half_width)
+        s.warnings.push_back("FEM: " + std::to_string(s.fem_load_increments) +
+                             " load increments for N = " + fmt(s.fem_elements_per_hertz_half_width) +
+                             " (fewer than 4N): the contact edge advances more than a quarter element per step, "
+                             "which can split a stick zone; set fem/load increments = 0 (automatic)");
+    }
 
     std::ostringstream out;
     prm.print_parameters(out, ParameterHandler::PRM);

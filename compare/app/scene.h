@@ -35,6 +35,8 @@ namespace stripcheck::app
     double tangential_load_ratio = 0.0;
 
     unsigned int elements_per_half_width = 20;
+    bool         bem_error_estimate      = true; // levels S/2, S/4 for the error bars
+    bool         fem_error_estimate      = true; // two coarser meshes for the error bars
     double initial_b_over_a = 20.0;   // history regimes: where the march starts
     double b_over_a_step = 0.01;      // history regimes: relative growth of a per step
 
@@ -49,7 +51,7 @@ namespace stripcheck::app
     double fem_tolerance = 1e-10;                      // max penetration / a_H
     unsigned int fem_max_iterations = 50;              // contact active-set iterations
     std::string fem_linear_solver = "direct";          // direct | amg cg
-    unsigned int fem_load_increments = 40;             // P steps (history regimes)
+    unsigned int fem_load_increments = 40;             // P steps (history regimes); the entry's 0 = max(40, 4N)
     unsigned int fem_tangential_increments = 20;       // Q steps (mindlin)
     unsigned int fem_max_cutbacks = 8;                 // halvings of a failed step
     double fem_tangential_penalty_factor = 1e3;        // k_t = factor E/h (penalty)
@@ -62,9 +64,14 @@ namespace stripcheck::app
     double tolerance_pressure_l2 = 0.01;
     double tolerance_pressure_linf = 0.05;
     double tolerance_shear_l2 = 0.01;
+    double tolerance_shear_linf = 0.05;
     double tolerance_stick_boundary = 0.05;
 
     std::string resolved_prm; // the fully resolved parameters, as a .prm file
+    /// Where the scene leaves the model's assumptions or its resolution (stderr, and the
+    /// `warnings` of summary.json / comparison.json). Entries that concern only the FEM
+    /// start with "FEM: ".
+    std::vector<std::string> warnings;
   };
 
   /// Parse SCENE.prm, then apply overrides ("path/entry=value"), then check every rule.

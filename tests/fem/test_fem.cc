@@ -167,8 +167,12 @@ TEST(FemPenalty, ConvergesToAugmentedLagrangian)
   EXPECT_LT(prev_d, 2e-3);
 }
 
-// FEM against the BEM at finite thickness, within 1 % in a/a_H and p_max/p_H.
-TEST(FemVsBem, WithinOnePercentAtHalfOneThree)
+// FEM against the BEM at finite thickness, table-free: the finite element's own edge lies
+// outside the true one by an O(h) fraction of an element (+0.84 to +1.9 % at N = 8 for b/a
+// 3 .. 0.5, measured 2026-12), so the raw a/a_H is above the BEM's and within 2.5 %; p_max/p_H
+// is not edge-limited (measured within 0.1 %; 1 % asserted as the FEM's documented accuracy
+// at N = 8). The extrapolated values and their error bars are tested in test_estimates.cc.
+TEST(FemVsBem, RawEdgeLiesOutsideByAFirstOrderOffset)
 {
   for (double ba : {0.5, 1.0, 3.0})
     {
@@ -176,7 +180,8 @@ TEST(FemVsBem, WithinOnePercentAtHalfOneThree)
       const fem::Result r   = fem::solve(problem(load_for(ba)));
       std::cout << "b/a = " << ba << ": a/a_H " << A(r) << " (BEM " << ref.a_over_aH << "), p_max/p_H " << Pm(r)
                 << " (BEM " << ref.pmax_over_pH << ")\n";
-      EXPECT_NEAR(A(r) / ref.a_over_aH, 1.0, 0.01) << "b/a " << ba;
+      EXPECT_GT(A(r) / ref.a_over_aH, 1.0) << "b/a " << ba;
+      EXPECT_LT(A(r) / ref.a_over_aH, 1.025) << "b/a " << ba;
       EXPECT_NEAR(Pm(r) / ref.pmax_over_pH, 1.0, 0.01) << "b/a " << ba;
     }
 }
@@ -215,26 +220,6 @@ TEST(FemDomain, DoublingEachSizeChangesLessThanATenthPercent)
           EXPECT_LT(dp, 1e-3);
         }
     }
-}
-
-// The edge-offset table (fem.h, Result::contact_half_width): at edge positions between
-// the calibration samples and at other N, the corrected Hertz half-width (b/a_H = 100,
-// a/a_H = 1 - 1.3e-5) is right to 1e-4 at nu = 0.3 and 2e-4 at nu = 0.49, where the
-// uncorrected estimate is off by up to ~0.13/N (nu = 0.3).
-TEST(FemEdge, OffsetTableReproducesHeavy)
-{
-  for (double nu : {0.3, 0.49})
-    for (double N : {6.3, 11.45, 20.7})
-      {
-        const double aH = 1e-2, P = M_PI * mu * aH * aH / (4 * (1 - nu) * R);
-        fem::Problem p  = problem(P, nu);
-        p.elements_per_hertz_half_width = N;
-        const fem::Result r  = fem::solve(p);
-        const double      Ae = 1 - 0.1303e-4;
-        std::cout << "nu " << nu << " N " << N << ": a/a_H - exact = " << A(r) - Ae << " (uncorrected "
-                  << r.contact_half_width_uncorrected / r.hertz_half_width - Ae << ")\n";
-        EXPECT_NEAR(A(r), Ae, nu < 0.4 ? 1e-4 : 2e-4) << "nu " << nu << " N " << N;
-      }
 }
 
 // Bad fem input is an exception naming the field, its value and the rule.
@@ -318,7 +303,7 @@ TEST(FemCli, BadFemEntriesExitTwo)
     {"fem/max iterations=0", "fem/max iterations", "1 <= n <= 10000"},
     {"fem/contact method=lagrange", "contact method", "lagrange"},
     {"fem/linear solver=gmres", "linear solver", "gmres"},
-    {"fem/load increments=0", "fem/load increments", "1 <= n <= 100000"},
+    {"fem/load increments=-1", "fem/load increments", "0 (automatic) <= n <= 100000"},
     {"fem/tangential increments=0", "fem/tangential increments", "1 <= n <= 100000"},
     {"fem/max cutbacks=31", "fem/max cutbacks", "0 <= n <= 30"},
     {"fem/tangential penalty factor=0", "fem/tangential penalty factor", "> 0"}};

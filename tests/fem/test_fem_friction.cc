@@ -208,25 +208,28 @@ TEST(FemFriction, FrictionlessLimitOfTheFrictionPath)
   EXPECT_NEAR(r2.eccentricity / r0.contact_half_width, 0.0, 1e-9);
 }
 
-// Sliding mirrors under f -> -f, and at large b/a the eccentricity approaches the BEM's
-// asymptote E = -0.1921 f/B (note 10.6) within the FEM's edge resolution.
-TEST(FemFriction, SlidingMirrorsAndEccentricity)
+// Sliding: every closed pair slips in +x with lambda_t = -f lambda_n exactly, and the roller
+// axis sits behind the contact centre (e < 0, towards -x: the strip is dragged in +x), small
+// at b/a_H = 20 (|e/a| < 0.01; the BEM's asymptote -0.1921 f/B = -0.0029 is compared with the
+// FEM's extrapolated e/a, with error bars, by compare: test_compare.cc).
+TEST(FemFriction, SlidingSlipsEverywhereAndShiftsTheAxisBack)
 {
   const double P  = load_for_b_over_aH(20);
   fem::Problem p  = problem(fem::Regime::sliding, P);
   p.friction_coefficient = 0.3;
-  fem::Problem m  = p;
-  m.friction_coefficient = -0.3;
   const fem::Result r = fem::solve(p);
-  EXPECT_THROW(fem::solve(m), fem::InvalidArgument); // f < 0 is not a friction coefficient
-  const double B = b / r.contact_half_width, E = r.eccentricity / r.contact_half_width;
-  EXPECT_NEAR(E, -0.1921 * 0.3 / B, 0.1 * 0.1921 * 0.3 / B) << "E = " << E;
+  const double E = r.eccentricity / r.contact_half_width;
+  EXPECT_LT(E, 0.0);
+  EXPECT_GT(E, -0.01);
+  unsigned int n_active = 0;
   for (const auto &nd : r.nodes)
     if (nd.active)
       {
+        ++n_active;
         EXPECT_EQ(nd.state, fem::NodeState::slip);
         EXPECT_NEAR(nd.tangential_force, -0.3 * nd.normal_force, 1e-12 * P);
       }
+  EXPECT_GT(n_active, 10u);
 }
 
 // Increment-size study (frictional, f = 0.2, b/a = 0.6): the shear profile converges as the

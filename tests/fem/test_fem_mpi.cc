@@ -59,7 +59,12 @@ TEST(FemMpi, TwoRanksGiveTheSerialSummary)
             continue; // serial frictionless runs the full-system active set, np = 2 the condensed one:
                       // their iteration counts and round-off residuals (8e-12 against 7e-16) differ
           ASSERT_TRUE(b.count(k)) << scene << ": " << k;
-          EXPECT_LE(std::abs(b.at(k) - x), 1e-8 * std::max(std::abs(x), std::abs(b.at(k))) + 1e-12)
+          // An error bar is a difference of extrapolations: it amplifies the two direct
+          // solvers' round-off (1e-12 relative) by up to 1e5 (measured 5.7e-7 relative on
+          // the default scene's pmax_over_pH_error); its own precision matters to 1e-5.
+          const bool   error_bar = k.size() > 6 && k.compare(k.size() - 6, 6, "_error") == 0;
+          const double rel       = error_bar ? 1e-5 : 1e-8;
+          EXPECT_LE(std::abs(b.at(k) - x), rel * std::max(std::abs(x), std::abs(b.at(k))) + 1e-12)
             << scene << ": " << k << " serial " << x << ", np = 2 " << b.at(k);
         }
       EXPECT_TRUE(fs::exists(s2 / "fields.vtu")) << scene;

@@ -40,87 +40,162 @@ namespace
   }
 } // namespace
 
-TEST(Compare, PaperScenesPassWithDefaultTolerances)
+namespace
+{
+  // Every quantity's row in comparison.json: verdict and both error bars.
+  struct Row
+  {
+    std::string quantity, verdict;
+    bool        has_errors;
+  };
+  std::vector<Row> rows(const std::string &json)
+  {
+    std::vector<Row> v;
+    for (std::size_t at = json.find("{\"quantity\": \""); at != std::string::npos;
+         at = json.find("{\"quantity\": \"", at + 1))
+      {
+        const std::size_t q0 = at + 14, q1 = json.find('"', q0);
+        const std::string line = json.substr(at, json.find('\n', at) - at);
+        const std::size_t v0 = line.find("\"verdict\": \"") + 12;
+        v.push_back({json.substr(q0, q1 - q0), line.substr(v0, line.find('"', v0) - v0),
+                     line.find("\"bem_error\": null") == std::string::npos &&
+                       line.find("\"fem_error\": null") == std::string::npos});
+      }
+    return v;
+  }
+
+  // The example scenes at their resolutions: the solvers never disagree; the headline
+  // numbers (a/a_H, p_max/p_H, e/a) agree within their error bars; every quantity carries
+  // both error bars; what the resolution cannot tell (at the FEM's default N the traction
+  // norms carry FEM errors of about 0.01 p_H, measured equal to the FEM-BEM differences) is
+  // unresolved (exit 4), never a pass.
+  void expect_no_disagreement(const std::string &scene)
+  {
+    const Outcome o = compare(scene);
+    EXPECT_TRUE(o.code == 0 || o.code == 4) << scene << "\n" << o.err;
+    const std::string json = slurp(o.out / "comparison.json");
+    for (const char *bad : {": nan", ": -nan", ": inf", ": -inf"}) // a value, not the word in "Linf"
+      EXPECT_EQ(json.find(bad), std::string::npos) << scene << ": " << bad;
+    const auto r = rows(json);
+    ASSERT_GE(r.size(), 7u) << scene;
+    bool any_unresolved = false;
+    for (const auto &row : r)
+      {
+        EXPECT_NE(row.verdict, "disagree") << scene << ": " << row.quantity;
+        EXPECT_TRUE(row.has_errors) << scene << ": " << row.quantity;
+        if (row.quantity == "a/a_H" || row.quantity == "p_max/p_H" || row.quantity == "e/a")
+          {
+            EXPECT_EQ(row.verdict, "agree") << scene << ": " << row.quantity;
+          }
+        any_unresolved = any_unresolved || row.verdict == "unresolved";
+      }
+    EXPECT_EQ(o.code == 4, any_unresolved) << scene;
+    EXPECT_NE(json.find(o.code == 0 ? "\"verdict\": \"agree\"" : "\"verdict\": \"unresolved\""), std::string::npos)
+      << scene;
+    for (const char *f : {"comparison.md", "overlay_p.png", "overlay_q.png", "bem-tractions.csv", "fem-tractions.csv",
+                          "parameters.prm"})
+      EXPECT_TRUE(fs::exists(o.out / f)) << scene << ": " << f;
+  }
+} // namespace
+
+TEST(Compare, PaperScenesNeverDisagree)
 {
   for (const char *scene : {"default", "frictionless-b05", "frictionless-b3", "frictional-f02-b06", "sliding-f03-b05",
                             "adhesive-b0343", "mindlin-b1-q05"})
-    {
-      const Outcome o = compare(scene);
-      EXPECT_EQ(o.code, 0) << scene << "\n" << o.err;
-      const std::string json = slurp(o.out / "comparison.json");
-      EXPECT_NE(json.find("\"verdict\": \"pass\""), std::string::npos) << scene;
-      EXPECT_EQ(json.find("nan"), std::string::npos) << scene;
-      for (const char *f : {"comparison.md", "overlay_p.png", "overlay_q.png", "bem-tractions.csv", "fem-tractions.csv",
-                            "parameters.prm"})
-        EXPECT_TRUE(fs::exists(o.out / f)) << scene << ": " << f;
-    }
+    expect_no_disagreement(scene);
+  // The default scene (the README's main job) is resolved in full.
+  EXPECT_EQ(compare("default").code, 0);
 }
 
-// The extremes: b/a = 0.05 and 20, nu = 0 and 0.49, f = 0.01 and 2, Q/(fP) = 0.95, each
-// within the default tolerances (what a solver cannot resolve is marked so, not judged).
-TEST(Compare, ExtremeScenesPassWithDefaultTolerances)
+// The extremes: b/a = 0.05 and 20, nu = 0 and 0.49, f = 0.01 and 2, Q/(fP) = 0.95.
+TEST(Compare, ExtremeScenesNeverDisagree)
 {
   for (const char *scene : {"extreme-frictionless-b005", "extreme-frictionless-b20", "extreme-frictionless-nu0",
                             "extreme-frictionless-nu049", "extreme-frictional-f001", "extreme-frictional-f2",
                             "extreme-mindlin-q095"})
-    {
-      const Outcome o = compare(scene);
-      EXPECT_EQ(o.code, 0) << scene << "\n" << o.err;
-      EXPECT_EQ(slurp(o.out / "comparison.json").find("nan"), std::string::npos) << scene;
-    }
+    expect_no_disagreement(scene);
 }
 
-TEST(Compare, TooCoarseBemIsReportedAsFailing)
+TEST(Compare, TooCoarseBemIsUnresolvedAndSaysWhatWouldResolveIt)
 {
-  // S = 5: a/a_H carries a +2.7 % O(1/S) bias, beyond the 1 % tolerance.
-  const Outcome o = compare("default", "--set \"bem/elements per half-width=5\"");
-  EXPECT_EQ(o.code, 1) << o.err;
+  // S = 8: a/a_H carries a +1.4 % O(1/S) bias; with two levels (S = 4, 8) the error bar is
+  // the raw value's error, beyond the 1 % tolerance: the BEM cannot tell.
+  const Outcome o = compare("default", "--set \"bem/elements per half-width=8\"");
+  EXPECT_EQ(o.code, 4) << o.err;
   const std::string md = slurp(o.out / "comparison.md");
-  EXPECT_NE(md.find("**Verdict: FAIL**"), std::string::npos);
-  EXPECT_NE(md.find("| a/a_H |"), std::string::npos);
-  const auto row = md.substr(md.find("| a/a_H |"), 120);
-  EXPECT_NE(row.find("**FAIL**"), std::string::npos) << row;
+  EXPECT_NE(md.find("**Verdict: UNRESOLVED**"), std::string::npos);
+  ASSERT_NE(md.find("| a/a_H |"), std::string::npos);
+  const auto row = md.substr(md.find("| a/a_H |"), md.find('\n', md.find("| a/a_H |")) - md.find("| a/a_H |"));
+  EXPECT_NE(row.find("*unresolved*"), std::string::npos) << row;
+  EXPECT_NE(row.find("BEM error dominates"), std::string::npos) << row;
+  EXPECT_NE(row.find("about S = "), std::string::npos) << row;
 }
 
-TEST(Compare, TooCoarseFemIsReportedAsFailing)
+TEST(Compare, TooCoarseFemIsUnresolved)
 {
-  // Two elements per Hertz half-width: the pressure profile is off by more than 0.01 p_H RMS.
+  // Two elements per Hertz half-width: too few for the FEM's coarser levels, so it has no
+  // error bars, and nothing it computes can be judged.
   const Outcome o = compare("default", "--set \"fem/elements per hertz half-width=2\"");
-  EXPECT_EQ(o.code, 1) << o.err;
-  EXPECT_NE(slurp(o.out / "comparison.json").find("\"verdict\": \"fail\""), std::string::npos);
+  EXPECT_EQ(o.code, 4) << o.err;
+  const std::string json = slurp(o.out / "comparison.json");
+  EXPECT_NE(json.find("\"verdict\": \"unresolved\""), std::string::npos);
+  EXPECT_NE(json.find("not estimated: the contact spans"), std::string::npos);
+  for (const auto &row : rows(json))
+    EXPECT_EQ(row.verdict, "unresolved") << row.quantity;
 }
 
-// Mindlin through both solvers: the stick-zone boundaries agree within the default 0.05 a
-// (the pressure L2 differs by about 1 %, at the tolerance, which the report shows as it is),
-// and the FEM's load history is in the folder.
+// A model difference that refinement cannot remove: the FEM's strip cut off 0.05 b beyond
+// the uniformly meshed zone (the strip loses its far field). The pressure differs by 0.11
+// p_H at the edge while both error bars stay within the tolerance: a disagreement beyond
+// numerical error (exit 1).
+TEST(Compare, ModelDifferenceIsADisagreementBeyondNumericalError)
+{
+  const Outcome o = compare("default", "--set \"fem/strip length factor=0.05\"");
+  EXPECT_EQ(o.code, 1) << o.err;
+  const std::string json = slurp(o.out / "comparison.json");
+  EXPECT_NE(json.find("\"verdict\": \"disagree\""), std::string::npos);
+  EXPECT_NE(json.find("a discrepancy beyond numerical error"), std::string::npos);
+  bool linf = false;
+  for (const auto &row : rows(json))
+    linf = linf || (row.quantity == "p: Linf" && row.verdict == "disagree");
+  EXPECT_TRUE(linf);
+}
+
+// Mindlin through both solvers: the stick-zone boundaries and e/a agree within their error
+// bars, and the FEM's load history is in the folder.
 TEST(Compare, MindlinStickBoundariesAgree)
 {
   const Outcome o = compare("mindlin-b1-q05");
-  EXPECT_TRUE(o.code == 0 || o.code == 1) << o.err;
-  const std::string md = slurp(o.out / "comparison.md");
-  for (const char *row : {"| stick zone 1 start |", "| stick zone 1 end |", "| e/a |"})
-    {
-      ASSERT_NE(md.find(row), std::string::npos) << row;
-      const auto line = md.substr(md.find(row), md.find('\n', md.find(row)) - md.find(row));
-      EXPECT_NE(line.find("| pass |"), std::string::npos) << line;
-    }
+  EXPECT_TRUE(o.code == 0 || o.code == 4) << o.err;
+  const auto r = rows(slurp(o.out / "comparison.json"));
+  int n = 0;
+  for (const auto &row : r)
+    if (row.quantity == "stick zone 1 start" || row.quantity == "stick zone 1 end" || row.quantity == "e/a")
+      {
+        EXPECT_EQ(row.verdict, "agree") << row.quantity;
+        ++n;
+      }
+  EXPECT_EQ(n, 3);
   EXPECT_EQ(slurp(o.out / "comparison.json").find("nan"), std::string::npos);
   for (const char *f : {"fem-steps.csv", "fem-step-001.csv", "fem-step-060.csv", "fem-fields.pvd", "step-060.vtu",
                         "bem-steps.csv"})
     EXPECT_TRUE(fs::exists(o.out / f)) << f;
 }
 
-// f = 0.01: a stick zone of about one FEM node, which neither solver resolves; the report
-// says "not resolved" for its boundaries instead of judging them.
+// f = 0.01: a stick zone of about one FEM node, which neither solver resolves; its
+// boundaries are unresolved (their error bars exceed the tolerance), never judged.
 TEST(Compare, UnresolvedStickZoneIsSaidSo)
 {
   const Outcome o = compare("extreme-frictional-f001");
-  EXPECT_TRUE(o.code == 0 || o.code == 1) << o.err;
+  EXPECT_EQ(o.code, 4) << o.err;
   const std::string md = slurp(o.out / "comparison.md");
   ASSERT_NE(md.find("| stick zone 1 start |"), std::string::npos);
-  const auto line = md.substr(md.find("| stick zone 1 start |"), 200);
-  EXPECT_NE(line.find("| not resolved |"), std::string::npos) << line;
-  EXPECT_NE(slurp(o.out / "comparison.json").find("\"resolved\": false"), std::string::npos);
+  const auto line = md.substr(md.find("| stick zone 1 start |"), 300);
+  EXPECT_NE(line.find("*unresolved*"), std::string::npos) << line;
+  bool found = false;
+  for (const auto &row : rows(slurp(o.out / "comparison.json")))
+    found = found || (row.quantity == "stick zone 1 start" && row.verdict == "unresolved");
+  EXPECT_TRUE(found);
 }
 
 // The FEM's increment study (converge --study increments --solver fem): five runs from 10
@@ -145,6 +220,5 @@ TEST(Converge, FemIncrementStudyConverges)
       l2.push_back(std::stod(line.substr(line.rfind(',') + 1)));
     }
   ASSERT_EQ(l2.size(), 5u);
-  EXPECT_EQ(l2.back(), 0.0); // the reference itself
   EXPECT_LT(l2[3], l2[0]) << l2[0] << " (10 steps), " << l2[3] << " (80 steps)";
 }

@@ -1,0 +1,123 @@
+// The error bars on a battery of scenes (every regime, b/a 0.05-20, nu 0-0.49): each
+// solver at its default resolution (BEM S = 20, FEM N = 8) against an independent, much
+// finer value (the BEM extrapolated from S = 640, or 160 in the history regimes, at the
+// same load). The true error must lie within the solver's error bar (plus the reference's
+// own) every time. How pessimistic the bars are is printed (README, "Error bars": measured
+// 1.2-9x for most, up to 60-200x where the true error is below 1e-4).
+#include "stripcheck_cli.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <regex>
+#include <string>
+#include <vector>
+
+namespace
+{
+  using namespace stripcheck::testing;
+
+  double number(const std::string &json, const std::string &key)
+  {
+    const std::regex re("\"" + key + "\": (-?[0-9.eE+-]+)");
+    std::smatch      m;
+    if (!std::regex_search(json, m, re))
+      return std::nan("");
+    return std::stod(m[1]);
+  }
+
+  std::vector<double> stick_numbers(const std::string &json, const std::string &key)
+  {
+    std::vector<double> v;
+    const auto at = json.find("\"" + key + "\": [");
+    if (at == std::string::npos)
+      return v;
+    const auto end = json.find("]],", at);
+    const std::string body = json.substr(at + key.size() + 4, end == std::string::npos ? 0 : end - at - key.size() - 4);
+    const std::regex  num("-?[0-9.]+(e[-+]?[0-9]+)?");
+    for (auto it = std::sregex_iterator(body.begin(), body.end(), num); it != std::sregex_iterator(); ++it)
+      v.push_back(std::stod(it->str()));
+    return v;
+  }
+
+  struct Case
+  {
+    std::string name, regime;
+    double      b_over_aH, nu;
+    std::string extra;
+  };
+
+  std::string solve(const Case &c, const std::string &solver, const std::string &more)
+  {
+    const double aH = 1.0 / c.b_over_aH; // b = 1, R = 1000, mu = 1
+    const double P  = M_PI * aH * aH / (4 * (1 - c.nu) * 1000.0);
+    std::ostringstream cmd;
+    cmd.precision(17);
+    const fs::path out = scratch("estimates-" + c.name + "-" + solver + (more.empty() ? "" : "-ref"));
+    fs::remove_all(out);
+    cmd << "solve " << scene_path("default") << " --solver " << solver << " --out " << out.string()
+        << " --set regime=" << c.regime << " --set \"load/b over a=0\" --set \"load/normal load=" << P
+        << "\" --set \"material/poisson ratio=" << c.nu << "\""
+        // the solvers' own defaults, not the default scene's raised resolutions
+        << " --set \"bem/elements per half-width=20\" --set \"fem/elements per hertz half-width=8\" " << c.extra
+        << " " << more;
+    const RunResult r = run(cmd.str());
+    EXPECT_EQ(r.exit_code, 0) << cmd.str() << "\n" << r.err;
+    return slurp(out / "summary.json");
+  }
+} // namespace
+
+TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
+{
+  const std::vector<Case> cases = {
+    {"fl-b005", "frictionless", 0.05 / 0.72, 0.3, ""},
+    {"fl-b05-nu0", "frictionless", 0.5 * 0.855, 0.0, ""},
+    {"fl-b1-nu049", "frictionless", 0.923, 0.49, ""},
+    {"fl-b3", "frictionless", 3 * 0.987, 0.3, ""},
+    {"fl-b20", "frictionless", 20.0, 0.3, ""},
+    {"sl-b05", "sliding", 0.5 * 0.855, 0.3, "--set \"load/friction coefficient=0.3\""},
+    {"fr-b06", "frictional", 0.6 * 0.86, 0.3, ""},
+    {"ad-b0343", "adhesive", 0.343 * 0.8, 0.3, ""},
+    {"mi-b1", "mindlin", 0.92, 0.3, "--set \"load/tangential load ratio=0.5\""},
+    {"mi-b5-nu0", "mindlin", 5.0, 0.0, "--set \"load/tangential load ratio=0.5\""}};
+  int n_checked = 0;
+  for (const auto &c : cases)
+    {
+      const bool        history = c.regime == "adhesive" || c.regime == "frictional" || c.regime == "mindlin";
+      const std::string ref =
+        solve(c, "bem", std::string("--set \"bem/elements per half-width=") + (history ? "160" : "640") + "\"");
+      for (const std::string solver : {"bem", "fem"})
+        {
+          const std::string got = solve(c, solver, "");
+          for (const std::string key : {"a_over_aH", "pmax_over_pH", "e_over_a"})
+            {
+              const double v = number(got, key), e = number(got, key + "_error");
+              const double t = number(ref, key), te = number(ref, key + "_error");
+              ASSERT_TRUE(std::isfinite(v) && std::isfinite(e) && std::isfinite(t) && std::isfinite(te))
+                << c.name << " " << solver << " " << key;
+              const double truth = std::abs(v - t);
+              std::cout << c.name << " " << solver << " " << key << ": " << v << " ± " << e << ", reference " << t
+                        << " ± " << te << ", true error " << truth << ", bar/true "
+                        << (truth > 1e-9 ? e / truth : 0.0) << "\n";
+              EXPECT_LE(truth, e + te + 1e-9) << c.name << " " << solver << " " << key;
+              ++n_checked;
+            }
+          const auto z = stick_numbers(got, "stick_zones"), ze = stick_numbers(got, "stick_zones_error"),
+                     zr = stick_numbers(ref, "stick_zones"), zre = stick_numbers(ref, "stick_zones_error");
+          if (!history)
+            continue;
+          ASSERT_EQ(z.size(), zr.size()) << c.name << " " << solver;
+          ASSERT_EQ(ze.size(), z.size()) << c.name << " " << solver;
+          for (std::size_t i = 0; i < z.size(); ++i)
+            {
+              const double truth = std::abs(z[i] - zr[i]);
+              std::cout << c.name << " " << solver << " stick boundary " << i << ": " << z[i] << " ± " << ze[i]
+                        << ", reference " << zr[i] << ", bar/true " << (truth > 1e-9 ? ze[i] / truth : 0.0) << "\n";
+              EXPECT_LE(truth, ze[i] + zre[i] + 1e-9) << c.name << " " << solver << " stick boundary " << i;
+              ++n_checked;
+            }
+        }
+    }
+  EXPECT_GE(n_checked, 70);
+}
