@@ -95,6 +95,14 @@ namespace stripcheck::compare
     double max_q_over_p() const; // max |q|/p over nodes with p > 0
   };
 
+  /// Thrown when a solution violates the contact conditions (tensile pressure, |q| > f p):
+  /// the method does not represent the scene (exit 3); nothing is written.
+  class InvalidSolution : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
   /// Thrown when a result holds a non-finite number: nothing is written.
   class NonFiniteResult : public std::runtime_error
   {

@@ -1,5 +1,5 @@
 # Test programs, one per label; every *.cc in a label's folder belongs to it.
-#   ctest -L unit | verification | regression | cli | fem | heavy
+#   ctest -L unit | verification | regression | cli | fem | robustness | heavy
 # Each program links only what it tests: the unit tests (bem kernels, compare metrics and
 # output folders) build without deal.II, so `ctest -L unit` is a fast loop.
 find_package(GTest REQUIRED)
@@ -33,7 +33,7 @@ function(stripcheck_test_program label)
 endfunction()
 
 stripcheck_test_program(unit stripcheck_bem stripcheck_compare)
-foreach(label verification regression cli fem)
+foreach(label verification regression cli fem robustness)
   stripcheck_test_program(${label} stripcheck_app)
 endforeach()
 

@@ -88,7 +88,8 @@ Exit codes:
   1  compare: some quantity disagrees (difference > tolerance, error bars within it)
   2  bad input: a scene entry, option or value (the message names the entry, its value and
      the rule), or an output folder stripcheck may not use
-  3  a solver did not converge (iterations, residual and set sizes are reported)
+  3  a solver did not converge (iterations, residual and set sizes are reported), or its
+     solution violates the contact conditions (tensile pressure, |q| > f p)
   4  compare: nothing disagrees, but some quantity is unresolved (its combined error bar
      exceeds its tolerance: the resolution is too coarse to tell)
   5  file-system error while writing the outputs (the message names the path and reason)
@@ -491,6 +492,11 @@ int main(int argc, char **argv)
       if (!quiet_rank) std::cerr << "stripcheck: no convergence: " << e.what() << " (iterations " << e.n_iterations
                 << ", residual " << e.residual << ", active pairs " << e.n_active << ", open pairs "
                 << e.n_open << "); nothing written\n";
+      return 3;
+    }
+  catch (const compare::InvalidSolution &e)
+    {
+      if (!quiet_rank) std::cerr << "stripcheck: no valid solution: " << e.what() << "; nothing written\n";
       return 3;
     }
   catch (const compare::NonFiniteResult &e)

@@ -112,6 +112,31 @@ namespace stripcheck::app
     return t;
   }
 
+  void check_contact_conditions(const Scene &scene, const compare::TractionProfile &t)
+  {
+    // Tolerances: 1e-6 p_H is far above the solvers' round-off (1e-12) and far below any
+    // physical traction; a violation means the formulation does not represent the scene.
+    const double f    = scene.regime == "adhesive" || scene.regime == "frictionless" ? -1 : scene.friction_coefficient;
+    const double slack = 1e-6;
+    for (std::size_t i = 0; i < t.p_over_pH.size(); ++i)
+      {
+        std::string what;
+        if (t.p_over_pH[i] < -slack)
+          what = "tensile contact pressure p/p_H = " + compare::json_number(t.p_over_pH[i]);
+        else if (f >= 0 && std::abs(t.q_over_pH[i]) > f * std::max(0.0, t.p_over_pH[i]) + slack)
+          what = "|q| > f p (q/p_H = " + compare::json_number(t.q_over_pH[i]) + ", p/p_H = " +
+                 compare::json_number(t.p_over_pH[i]) + ")";
+        if (!what.empty())
+          throw compare::InvalidSolution("the " + t.solver + " solution of this scene violates the contact conditions: " +
+                                         what + " at x/a = " + compare::json_number(t.x_over_a[i]) +
+                                         " (regime " + scene.regime + ", f = " +
+                                         compare::json_number(scene.friction_coefficient) +
+                                         "): the formulation does not represent it (for the BEM's sliding and "
+                                         "mindlin regimes this happens at f of about 50 and above, where the strip's "
+                                         "normal-tangential coupling would open the contact)");
+      }
+  }
+
   compare::TractionProfile run_bem(const Scene &scene)
   {
     const bem::Problem p  = bem_problem(scene);
@@ -126,6 +151,11 @@ namespace stripcheck::app
         throw InputError(m.str());
       }
     compare::TractionProfile t = bem_profile(scene, s, dt);
+    if (!(std::isnormal(t.normal_load) && t.normal_load < 1e300))
+      throw InputError("the scene's normal load P = " + compare::json_number(t.normal_load) +
+                       " is not a normal double: rescale the units (material/shear modulus, geometry/roller "
+                       "radius, geometry/strip semi-thickness)");
+    check_contact_conditions(scene, t);
     if (!scene.bem_error_estimate)
       return t;
 

@@ -19,6 +19,10 @@ namespace stripcheck::app
   /// The per-step log of a history regime as CSV (steps.csv).
   std::string steps_csv(const std::vector<bem::StepRecord> &steps);
 
+  /// Throws compare::InvalidSolution when a profile violates the contact conditions
+  /// (p >= 0, |q| <= f p, to 1e-6 p_H): the formulation does not represent the scene.
+  void check_contact_conditions(const Scene &scene, const compare::TractionProfile &profile);
+
   /// Solve the scene with the BEM (timed).
   compare::TractionProfile run_bem(const Scene &scene);
 } // namespace stripcheck::app

@@ -74,6 +74,15 @@ namespace stripcheck::app
     p.tolerance                     = scene.fem_tolerance;
     p.max_iterations                = scene.fem_max_iterations;
     p.linear_solver                 = parse_solver(scene.fem_linear_solver);
+    if (scene.poisson_ratio > 0.49)
+      throw InputError("entry 'material/poisson ratio' = " + compare::json_number(scene.poisson_ratio) +
+                       ": the FEM needs nu <= 0.49 (its displacement elements lock as nu -> 0.5: at nu = 0.499 "
+                       "p_max/p_H is 0.7 % low and at 0.4999 the pressure turns tensile); the BEM takes nu < 0.5 "
+                       "(use solve --solver bem)");
+    if (!(std::isnormal(P) && P < 1e300))
+      throw InputError("the scene's normal load P = " + compare::json_number(P) +
+                       " is not a normal double: rescale the units (material/shear modulus, geometry/roller "
+                       "radius, geometry/strip semi-thickness)");
     const double aH = fem::hertz_half_width(P, p.roller_radius, p.strip.shear_modulus, p.strip.poisson_ratio);
     const double b_over_aH = p.strip_semi_thickness / aH;
     if (!(b_over_aH >= 0.01 && b_over_aH <= 1000))
@@ -387,6 +396,7 @@ namespace stripcheck::app
       }
     const fem::Result &r = run.model->run();
     run.profile          = fem_profile(scene, r);
+    check_contact_conditions(scene, run.profile);
     if (scene.fem_error_estimate)
       {
         const auto t1 = std::chrono::steady_clock::now();

@@ -176,6 +176,34 @@ namespace stripcheck::app
       return s.str();
     }
 
+    std::string current_section; // read_scene's current subsection, for the messages
+
+    // ParameterHandler's own conversion errors (a denormal or out-of-range number, a huge
+    // integer) become an input error naming the entry and its value.
+    double read_double(ParameterHandler &prm, const std::string &entry)
+    {
+      try
+        {
+          return prm.get_double(entry);
+        }
+      catch (const dealii::ExceptionBase &)
+        {
+          throw InputError("entry '" + current_section + entry + "' = " + prm.get(entry) +
+                           ": not a representable number (a double between 1e-300 and 1e300 in magnitude, or 0)");
+        }
+    }
+    long read_integer(ParameterHandler &prm, const std::string &entry)
+    {
+      try
+        {
+          return prm.get_integer(entry);
+        }
+      catch (const dealii::ExceptionBase &)
+        {
+          throw InputError("entry '" + current_section + entry + "' = " + prm.get(entry) + ": not a representable integer");
+        }
+    }
+
     void require(bool ok, const std::string &entry, const std::string &value, const std::string &rule)
     {
       if (!ok)
@@ -240,61 +268,75 @@ namespace stripcheck::app
     s.name   = std::filesystem::path(file).stem().string();
     s.regime = prm.get("regime");
     prm.enter_subsection("material");
-    s.poisson_ratio = prm.get_double("poisson ratio");
-    s.shear_modulus = prm.get_double("shear modulus");
+    current_section = "material/";
+    s.poisson_ratio = read_double(prm, "poisson ratio");
+    s.shear_modulus = read_double(prm, "shear modulus");
     prm.leave_subsection();
+    current_section.clear();
     prm.enter_subsection("geometry");
-    s.roller_radius        = prm.get_double("roller radius");
-    s.strip_semi_thickness = prm.get_double("strip semi-thickness");
+    current_section = "geometry/";
+    s.roller_radius        = read_double(prm, "roller radius");
+    s.strip_semi_thickness = read_double(prm, "strip semi-thickness");
     prm.leave_subsection();
+    current_section.clear();
     prm.enter_subsection("load");
-    s.b_over_a              = prm.get_double("b over a");
-    s.normal_load           = prm.get_double("normal load");
-    s.friction_coefficient  = prm.get_double("friction coefficient");
-    s.tangential_load_ratio = prm.get_double("tangential load ratio");
+    current_section = "load/";
+    s.b_over_a              = read_double(prm, "b over a");
+    s.normal_load           = read_double(prm, "normal load");
+    s.friction_coefficient  = read_double(prm, "friction coefficient");
+    s.tangential_load_ratio = read_double(prm, "tangential load ratio");
     prm.leave_subsection();
+    current_section.clear();
     prm.enter_subsection("bem");
-    const long S          = prm.get_integer("elements per half-width");
-    s.initial_b_over_a    = prm.get_double("initial b over a");
+    current_section = "bem/";
+    const long S          = read_integer(prm, "elements per half-width");
+    s.initial_b_over_a    = read_double(prm, "initial b over a");
     s.bem_error_estimate  = prm.get_bool("error estimate");
-    s.b_over_a_step       = prm.get_double("b over a step");
+    s.b_over_a_step       = read_double(prm, "b over a step");
     prm.leave_subsection();
+    current_section.clear();
     prm.enter_subsection("fem");
-    const long fem_order                  = prm.get_integer("element order");
-    s.fem_elements_per_hertz_half_width   = prm.get_double("elements per hertz half-width");
-    s.fem_strip_length_factor             = prm.get_double("strip length factor");
-    s.fem_roller_size_factor              = prm.get_double("roller size factor");
-    s.fem_grading_ratio                   = prm.get_double("grading ratio");
+    current_section = "fem/";
+    const long fem_order                  = read_integer(prm, "element order");
+    s.fem_elements_per_hertz_half_width   = read_double(prm, "elements per hertz half-width");
+    s.fem_strip_length_factor             = read_double(prm, "strip length factor");
+    s.fem_roller_size_factor              = read_double(prm, "roller size factor");
+    s.fem_grading_ratio                   = read_double(prm, "grading ratio");
     s.fem_contact_method                  = prm.get("contact method");
-    s.fem_penalty_factor                  = prm.get_double("penalty factor");
-    s.fem_tolerance                       = prm.get_double("tolerance");
-    const long fem_max_iterations         = prm.get_integer("max iterations");
+    s.fem_penalty_factor                  = read_double(prm, "penalty factor");
+    s.fem_tolerance                       = read_double(prm, "tolerance");
+    const long fem_max_iterations         = read_integer(prm, "max iterations");
     s.fem_linear_solver                   = prm.get("linear solver");
     s.fem_error_estimate                  = prm.get_bool("error estimate");
-    const long fem_load_increments        = prm.get_integer("load increments");
-    const long fem_tangential_increments  = prm.get_integer("tangential increments");
-    const long fem_max_cutbacks           = prm.get_integer("max cutbacks");
-    s.fem_tangential_penalty_factor       = prm.get_double("tangential penalty factor");
+    const long fem_load_increments        = read_integer(prm, "load increments");
+    const long fem_tangential_increments  = read_integer(prm, "tangential increments");
+    const long fem_max_cutbacks           = read_integer(prm, "max cutbacks");
+    s.fem_tangential_penalty_factor       = read_double(prm, "tangential penalty factor");
     prm.leave_subsection();
+    current_section.clear();
     prm.enter_subsection("compare");
-    s.tolerance_a_over_aH         = prm.get_double("a over aH tolerance");
-    s.tolerance_peak_pressure     = prm.get_double("peak pressure tolerance");
-    s.tolerance_eccentricity      = prm.get_double("eccentricity tolerance");
-    s.tolerance_pressure_l2       = prm.get_double("pressure L2 tolerance");
-    s.tolerance_pressure_linf     = prm.get_double("pressure Linf tolerance");
-    s.tolerance_shear_l2          = prm.get_double("shear L2 tolerance");
-    s.tolerance_shear_linf        = prm.get_double("shear Linf tolerance");
-    s.tolerance_stick_boundary    = prm.get_double("stick boundary tolerance");
+    current_section = "compare/";
+    s.tolerance_a_over_aH         = read_double(prm, "a over aH tolerance");
+    s.tolerance_peak_pressure     = read_double(prm, "peak pressure tolerance");
+    s.tolerance_eccentricity      = read_double(prm, "eccentricity tolerance");
+    s.tolerance_pressure_l2       = read_double(prm, "pressure L2 tolerance");
+    s.tolerance_pressure_linf     = read_double(prm, "pressure Linf tolerance");
+    s.tolerance_shear_l2          = read_double(prm, "shear L2 tolerance");
+    s.tolerance_shear_linf        = read_double(prm, "shear Linf tolerance");
+    s.tolerance_stick_boundary    = read_double(prm, "stick boundary tolerance");
     prm.leave_subsection();
+    current_section.clear();
 
     auto finite = [](double v) { return std::isfinite(v); };
     require(finite(s.poisson_ratio) && s.poisson_ratio >= 0.0 && s.poisson_ratio < 0.5,
             "material/poisson ratio", fmt(s.poisson_ratio), "must satisfy 0 <= nu < 0.5");
-    require(finite(s.shear_modulus) && s.shear_modulus > 0.0, "material/shear modulus",
-            fmt(s.shear_modulus), "must be > 0");
-    require(finite(s.roller_radius) && s.roller_radius > 0.0, "geometry/roller radius",
-            fmt(s.roller_radius), "must be > 0");
-    require(finite(s.strip_semi_thickness) && s.strip_semi_thickness > 0.0,
+    // Moduli and lengths over 200 decades; beyond that the derived load P = pi mu a_H^2 /
+    // (4 (1 - nu) R) leaves double precision.
+    require(finite(s.shear_modulus) && s.shear_modulus >= 1e-100 && s.shear_modulus <= 1e100,
+            "material/shear modulus", fmt(s.shear_modulus), "must satisfy 1e-100 <= mu <= 1e100 (> 0; rescale the units)");
+    require(finite(s.roller_radius) && s.roller_radius >= 1e-100 && s.roller_radius <= 1e100,
+            "geometry/roller radius", fmt(s.roller_radius), "must be > 0 and satisfy 1e-100 <= R <= 1e100");
+    require(finite(s.strip_semi_thickness) && s.strip_semi_thickness >= 1e-100 && s.strip_semi_thickness <= 1e100,
             "geometry/strip semi-thickness", fmt(s.strip_semi_thickness), "must be > 0");
     require(finite(s.b_over_a) && s.b_over_a >= 0.0, "load/b over a", fmt(s.b_over_a), "must be >= 0");
     require(finite(s.normal_load) && s.normal_load >= 0.0, "load/normal load", fmt(s.normal_load),
@@ -328,10 +370,10 @@ namespace stripcheck::app
     require(s.b_over_a_step >= 1e-3, "bem/b over a step", fmt(s.b_over_a_step),
             "must be >= 0.001 (smaller steps change nothing measurable and make the march take hours)");
     if (history)
-      require(S <= 320, "bem/elements per half-width", std::to_string(S),
-              "must be <= 320 in the history regimes (adhesive, frictional, mindlin): each of their "
-              "hundreds of load steps solves a dense system of about 4S unknowns, O(S^3), so S = 320 "
-              "takes about half a minute and S = 2000 would take hours");
+      require(S <= 160, "bem/elements per half-width", std::to_string(S),
+              "must be <= 160 in the history regimes (adhesive, frictional, mindlin): each of their "
+              "hundreds of load steps solves a dense system of about 4S unknowns, O(S^3), so S = 160 "
+              "takes about 20 s, S = 320 about 3 min and S = 2000 would take hours");
 
     require(fem_order >= 1 && fem_order <= 4, "fem/element order", std::to_string(fem_order),
             "must satisfy 1 <= order <= 4");
@@ -340,14 +382,29 @@ namespace stripcheck::app
               s.fem_elements_per_hertz_half_width <= 1000,
             "fem/elements per hertz half-width", fmt(s.fem_elements_per_hertz_half_width),
             "must satisfy 1 <= N <= 1000");
-    require(finite(s.fem_strip_length_factor) && s.fem_strip_length_factor > 0.0, "fem/strip length factor",
-            fmt(s.fem_strip_length_factor), "must be > 0");
-    require(finite(s.fem_roller_size_factor) && s.fem_roller_size_factor >= 2.0, "fem/roller size factor",
-            fmt(s.fem_roller_size_factor), "must be >= 2");
+    {
+      // The cost grows like (N k)^3 (direct factorisation of a 2D mesh): frictionless at
+      // N k = 128 (N = 64, k = 2) takes about 50 s and 1 GB here; the friction regimes (a
+      // condensed contact problem per load step) reach that at N k = 64.
+      const double nk  = s.fem_elements_per_hertz_half_width * s.fem_element_order;
+      const double cap = s.regime == "frictionless" ? 128.0 : 64.0;
+      require(nk <= cap, "fem/elements per hertz half-width", fmt(s.fem_elements_per_hertz_half_width),
+              "with element order " + std::to_string(s.fem_element_order) + " must satisfy N k <= " + fmt(cap) +
+                " in regime " + s.regime + " (N k = " + fmt(nk) +
+                " would take minutes and gigabytes on one machine: frictionless N k = 128 takes about 50 s and 1 GB)");
+    }
+    require(finite(s.fem_strip_length_factor) && s.fem_strip_length_factor > 0.0 && s.fem_strip_length_factor <= 1000,
+            "fem/strip length factor", fmt(s.fem_strip_length_factor),
+            "must satisfy 0 < factor <= 1000 (beyond 1000 b the strip's far end changes nothing)");
+    require(finite(s.fem_roller_size_factor) && s.fem_roller_size_factor >= 2.0 && s.fem_roller_size_factor <= 1000,
+            "fem/roller size factor",
+            fmt(s.fem_roller_size_factor), "must satisfy 2 <= factor <= 1000 (must be >= 2)");
     require(finite(s.fem_grading_ratio) && s.fem_grading_ratio > 1.0 && s.fem_grading_ratio <= 2.0,
             "fem/grading ratio", fmt(s.fem_grading_ratio), "must satisfy 1 < q <= 2");
-    require(finite(s.fem_penalty_factor) && s.fem_penalty_factor > 0.0, "fem/penalty factor",
-            fmt(s.fem_penalty_factor), "must be > 0");
+    require(finite(s.fem_penalty_factor) && s.fem_penalty_factor >= 1.0 && s.fem_penalty_factor <= 1e12,
+            "fem/penalty factor", fmt(s.fem_penalty_factor),
+            "must be > 0 and satisfy 1 <= factor <= 1e12 (softer springs than the bodies let them "
+            "interpenetrate by more than the contact size; stiffer ones ruin the conditioning)");
     require(finite(s.fem_tolerance) && s.fem_tolerance > 0.0 && s.fem_tolerance < 1.0, "fem/tolerance",
             fmt(s.fem_tolerance), "must satisfy 0 < tol < 1");
     require(fem_max_iterations >= 1 && fem_max_iterations <= 10000, "fem/max iterations",
@@ -364,8 +421,10 @@ namespace stripcheck::app
     require(fem_max_cutbacks >= 0 && fem_max_cutbacks <= 30, "fem/max cutbacks", std::to_string(fem_max_cutbacks),
             "must satisfy 0 <= n <= 30");
     s.fem_max_cutbacks = static_cast<unsigned int>(fem_max_cutbacks);
-    require(finite(s.fem_tangential_penalty_factor) && s.fem_tangential_penalty_factor > 0.0,
-            "fem/tangential penalty factor", fmt(s.fem_tangential_penalty_factor), "must be > 0");
+    require(finite(s.fem_tangential_penalty_factor) && s.fem_tangential_penalty_factor >= 1.0 &&
+              s.fem_tangential_penalty_factor <= 1e12,
+            "fem/tangential penalty factor", fmt(s.fem_tangential_penalty_factor),
+            "must be > 0 and satisfy 1 <= factor <= 1e12");
     for (const auto &[entry, v] : {std::pair<const char *, double>{"compare/a over aH tolerance", s.tolerance_a_over_aH},
                                    {"compare/peak pressure tolerance", s.tolerance_peak_pressure},
                                    {"compare/eccentricity tolerance", s.tolerance_eccentricity},
