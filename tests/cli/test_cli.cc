@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -134,25 +135,41 @@ TEST(Cli, SolveWritesTheOutputContract)
   EXPECT_NE(slurp(out / "parameters.prm").find("set regime = sliding"), std::string::npos);
 }
 
-TEST(Cli, NuChangesTheLoadButNotTheNormalisedResult)
+// Note 2.3: for similar materials in plane strain the normalised results do not depend on
+// nu. The BEM never sees nu (its kernels are in normalised form), so the property is tested
+// through the FEM, which meshes both bodies with nu: at the same b/a_H, nu = 0 and 0.45 give
+// the same a/a_H and p_max/p_H within their error bars, while the raw values (different
+// discrete problems) do differ.
+TEST(Cli, NuIndependenceThroughTheFem)
 {
-  // Note 2.3: normalised results are nu-independent; P at fixed b/a scales with 1/(1-nu).
-  double P[2] = {0, 0};
-  std::string A[2];
-  int i = 0;
+  double A[2], Ae[2], Araw[2], Pm[2], Pe[2];
+  int    i = 0;
   for (const char *nu : {"0", "0.45"})
     {
-      const fs::path out = scratch(std::string("nu-") + nu);
-      ASSERT_EQ(run("solve " + default_scene + " --out " + out.string() + " --set \"material/poisson ratio=" + nu + "\"")
-                  .exit_code,
-                0);
+      const fs::path out = scratch(std::string("fem-nu-") + nu);
+      fs::remove_all(out);
+      const double one_minus_nu = 1.0 - std::stod(nu);
+      // b/a_H = 0.8 with b = 1, R = 1000, mu = 1: P = pi a_H^2 / (4 (1 - nu) R).
+      const double aH = 1.0 / 0.8, P = M_PI * aH * aH / (4 * one_minus_nu * 1000.0);
+      std::ostringstream cmd;
+      cmd.precision(17);
+      cmd << "solve " << default_scene << " --solver fem --out " << out.string()
+          << " --set \"load/b over a=0\" --set \"load/normal load=" << P << "\" --set \"material/poisson ratio=" << nu
+          << "\" --set \"fem/elements per hertz half-width=8\"";
+      const RunResult r = run(cmd.str());
+      ASSERT_EQ(r.exit_code, 0) << r.err;
       const std::string s = slurp(out / "summary.json");
-      A[i] = s.substr(s.find("\"a_over_aH\""), 30);
-      P[i] = std::stod(s.substr(s.find("\"normal_load\": ") + 15));
+      auto num = [&](const std::string &k) { return std::stod(s.substr(s.find("\"" + k + "\": ") + k.size() + 4)); };
+      A[i]    = num("a_over_aH");
+      Ae[i]   = num("a_over_aH_error");
+      Araw[i] = num("a_over_aH_raw");
+      Pm[i]   = num("pmax_over_pH");
+      Pe[i]   = num("pmax_over_pH_error");
       ++i;
     }
-  EXPECT_EQ(A[0], A[1]);
-  EXPECT_NEAR(P[0] / P[1], (1.0 - 0.45) / 1.0, 1e-9);
+  EXPECT_NE(Araw[0], Araw[1]); // two different discrete problems
+  EXPECT_LE(std::abs(A[0] - A[1]), Ae[0] + Ae[1]) << A[0] << " ± " << Ae[0] << " vs " << A[1] << " ± " << Ae[1];
+  EXPECT_LE(std::abs(Pm[0] - Pm[1]), Pe[0] + Pe[1]) << Pm[0] << " ± " << Pe[0] << " vs " << Pm[1] << " ± " << Pe[1];
 }
 
 TEST(Cli, PaperFigures)

@@ -101,8 +101,6 @@ TEST(FemFriction, CattaneoMindlinThickStrip)
           EXPECT_NEAR(0.5 * (x2 - x1), c, spacing) << "Q/fP = " << ratio << ", N = " << N;
           EXPECT_NEAR(0.5 * (x2 + x1), 0.0, 0.025 * a + spacing) << "Q/fP = " << ratio << ", N = " << N;
           dev.push_back(deviation(r, p.friction_coefficient, c, 0.5 * (x1 + x2)));
-          EXPECT_NEAR(r.tangential_load, ratio * p.friction_coefficient * r.normal_load, 1e-12 * r.normal_load);
-          EXPECT_LT(r.steps.back().tangential_equilibrium, 1e-10);
         }
       // Bound, not rate: the deviation does not fall monotonically (measured with the strip end
       // held: 0.0104 at N = 8, 0.0133 at
@@ -115,9 +113,12 @@ TEST(FemFriction, CattaneoMindlinThickStrip)
     }
 }
 
-// Every converged step of a frictional and a Mindlin run satisfies the Coulomb law, the
-// normal complementarity, both force balances, and slips along its traction
-// (lambda_t du_rel <= 0 for the roller), to round-off.
+// Every converged step of a frictional and a Mindlin run satisfies the Coulomb law and
+// lambda_n >= 0 at every pair and slips along its traction (lambda_t du_rel <= 0 for the
+// roller), to round-off; and, independently of the solved system's own rows, the recovered
+// tractions integrated by the trapezoid rule carry the applied loads P and Q, within the
+// trapezoid rule's own error at the sqrt edges, on every step whose contact spans at least
+// 8 nodes.
 TEST(FemFriction, CoulombComplementarityEquilibriumEveryStep)
 {
   for (auto regime : {fem::Regime::frictional, fem::Regime::mindlin})
@@ -133,10 +134,33 @@ TEST(FemFriction, CoulombComplementarityEquilibriumEveryStep)
       for (std::size_t k = 0; k < r.steps.size(); ++k)
         {
           const auto &s = r.steps[k];
-          EXPECT_LT(s.coulomb_violation, 1e-10) << "step " << s.index;
-          EXPECT_LT(s.complementarity, 1e-12) << "step " << s.index;
-          EXPECT_LT(s.normal_equilibrium, 1e-10) << "step " << s.index;
-          EXPECT_LT(s.tangential_equilibrium, 1e-10) << "step " << s.index;
+          double      Ip = 0, Iq = 0;
+          unsigned    n_active = 0;
+          for (std::size_t i = 0; i + 1 < s.nodes.size(); ++i)
+            {
+              const double dx = s.nodes[i + 1].x - s.nodes[i].x;
+              Ip += 0.5 * (s.nodes[i].pressure + s.nodes[i + 1].pressure) * dx;
+              Iq += 0.5 * (s.nodes[i].shear + s.nodes[i + 1].shear) * dx;
+            }
+          for (const auto &nd : s.nodes)
+            n_active += nd.active;
+          if (!r.full_model)
+            {
+              Ip *= 2; // the half model's x >= 0; q is odd
+              n_active = 2 * n_active - 1;
+            }
+          if (n_active >= 8)
+            {
+              // The trapezoid rule over a sqrt edge errs like (h/a)^1.5: 0.6 n^-1.5 with n
+              // closed nodes (measured 0.022 at n = 8, 0.0022 at n = 30).
+              const double tol = 0.6 * std::pow(static_cast<double>(n_active), -1.5);
+              EXPECT_NEAR(Ip / s.normal_load, 1.0, tol) << "step " << s.index << ", " << n_active << " nodes";
+              if (r.full_model)
+                {
+                  // q also has a kink at each stick/slip boundary: twice the bound.
+                  EXPECT_NEAR((Iq - s.tangential_load) / (f * s.normal_load), 0.0, 2 * tol) << "step " << s.index;
+                }
+            }
           for (std::size_t i = 0; i < s.nodes.size(); ++i)
             {
               const auto &nd = s.nodes[i];

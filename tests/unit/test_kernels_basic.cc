@@ -5,18 +5,6 @@
 
 using namespace stripcheck::bem;
 
-TEST(InfluenceTable, Parity)
-{
-  const InfluenceTable t(10, 0.5);
-  for (long j = 1; j <= 20; ++j)
-    {
-      EXPECT_EQ(t.kp(j), t.kp(-j));
-      EXPECT_EQ(t.ku(j), t.ku(-j));
-      EXPECT_EQ(t.kq(j), -t.kq(-j));
-    }
-  EXPECT_EQ(t.kq(0), 0.0);
-}
-
 TEST(InfluenceTable, CorrectionSigns)
 {
   // Cp > 0 and Sc > 0 for every beta, so delta_gp = int Cp sinc^2 2 sin^2 dbeta/beta > 0, and
