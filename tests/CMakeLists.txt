@@ -21,15 +21,19 @@ function(stripcheck_test_program label)
     add_dependencies(test_${label} stripcheck)
   endif()
   # Tests named *Heavy* (over about 10 s) carry the extra label `heavy`.
+  # PRE_TEST: the tests are listed when ctest runs, so a new regression folder (one test
+  # each) is picked up without a rebuild.
   gtest_discover_tests(test_${label}
     TEST_FILTER "-*Heavy*"
     PROPERTIES LABELS ${label}
-    DISCOVERY_TIMEOUT 60)
+    DISCOVERY_TIMEOUT 60
+    DISCOVERY_MODE PRE_TEST)
   gtest_discover_tests(test_${label}
     TEST_FILTER "*Heavy*"
     TEST_SUFFIX ".heavy"
     PROPERTIES LABELS "${label};heavy"
-    DISCOVERY_TIMEOUT 60)
+    DISCOVERY_TIMEOUT 60
+    DISCOVERY_MODE PRE_TEST)
 endfunction()
 
 stripcheck_test_program(unit stripcheck_bem stripcheck_compare)

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -63,54 +65,119 @@ namespace
     std::sort(v.begin(), v.end());
     return v;
   }
+
+  // gold-tractions.csv (optional): the run's tractions.csv as recorded; compared column by
+  // column (every numeric column) with the tolerance of its `tractions` line in gold.txt.
+  void compare_tractions(const fs::path &gold, const fs::path &got, double abs_tol, double rel_tol)
+  {
+    auto read = [](const fs::path &p) {
+      std::istringstream                  in(slurp(p));
+      std::string                         line;
+      std::vector<std::string>            header;
+      std::vector<std::vector<std::string>> rows;
+      std::getline(in, line);
+      for (std::stringstream h(line); std::getline(h, line, ',');)
+        header.push_back(line);
+      while (std::getline(in, line))
+        {
+          std::vector<std::string> r;
+          for (std::stringstream c(line); std::getline(c, line, ',');)
+            r.push_back(line);
+          rows.push_back(r);
+        }
+      return std::make_pair(header, rows);
+    };
+    const auto [gh, gr] = read(gold);
+    const auto [h, r]   = read(got);
+    ASSERT_EQ(gh, h) << "tractions.csv columns";
+    ASSERT_EQ(gr.size(), r.size()) << "tractions.csv rows";
+    for (std::size_t c = 0; c < gh.size(); ++c)
+      {
+        if (gh[c] == "state")
+          continue; // node states are not compared node by node; the stick zones are
+        for (std::size_t i = 0; i < gr.size(); ++i)
+          {
+            const double g = std::stod(gr[i][c]), v = std::stod(r[i][c]);
+            EXPECT_NEAR(v, g, abs_tol + rel_tol * std::abs(g)) << gh[c] << " row " << i;
+          }
+      }
+  }
 } // namespace
 
-TEST(Regression, GoldFolders)
+class Regression : public ::testing::TestWithParam<fs::path>
+{};
+
+// One ctest per folder under tests/regression/cases/ (picked up by glob at discovery).
+TEST_P(Regression, GoldFolder)
 {
-  const auto all = cases();
-  ASSERT_GE(all.size(), 6u);
-  for (const fs::path &dir : all)
+  const fs::path dir = GetParam();
+  const fs::path out = fs::temp_directory_path() / ("stripcheck-regression-" + std::to_string(::getpid())) /
+                       dir.filename();
+  fs::remove_all(out);
+  std::istringstream gold(slurp(dir / "gold.txt"));
+  std::string        solver = "bem";
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(gold, line);)
     {
-      SCOPED_TRACE(dir.filename().string());
-      const fs::path out = fs::temp_directory_path() / ("stripcheck-regression-" + std::to_string(::getpid())) /
-                           dir.filename();
-      const std::string cmd = std::string(STRIPCHECK_EXE) + " solve " + (dir / "scene.prm").string() + " --out " +
-                              out.string() + " > /dev/null";
-      const int status = std::system(cmd.c_str());
-      ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
-      const std::string json = slurp(out / "summary.json");
-      std::istringstream gold(slurp(dir / "gold.txt"));
-      int n_checks = 0;
-      for (std::string line; std::getline(gold, line);)
-        {
-          line = line.substr(0, line.find('#'));
-          std::istringstream l(line);
-          std::string key;
-          if (!(l >> key))
-            continue;
-          if (key == "stick_zone")
-            {
-              std::size_t i;
-              double x1, x2, tol;
-              ASSERT_TRUE(l >> i >> x1 >> x2 >> tol) << line;
-              const auto z = stick_zones(json);
-              ASSERT_LT(i, z.size());
-              EXPECT_NEAR(z[i].first, x1, tol) << "stick zone " << i << " start";
-              EXPECT_NEAR(z[i].second, x2, tol) << "stick zone " << i << " end";
-            }
-          else
-            {
-              double value, abs_tol, rel_tol;
-              ASSERT_TRUE(l >> value >> abs_tol >> rel_tol) << line;
-              const bool take_abs = key.rfind("abs:", 0) == 0;
-              const std::string name = take_abs ? key.substr(4) : key;
-              double got = json_number(json, name);
-              if (take_abs)
-                got = std::abs(got);
-              EXPECT_NEAR(got, value, abs_tol + rel_tol * std::abs(value)) << name;
-            }
-          ++n_checks;
-        }
-      EXPECT_GE(n_checks, 3);
+      line = line.substr(0, line.find('#'));
+      std::istringstream l(line);
+      std::string        key;
+      if (!(l >> key))
+        continue;
+      if (key == "solver")
+        l >> solver;
+      else
+        lines.push_back(line);
     }
+  const std::string cmd = std::string(STRIPCHECK_EXE) + " solve " + (dir / "scene.prm").string() + " --solver " +
+                          solver + " --out " + out.string() + " > /dev/null";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+  const std::string json = slurp(out / "summary.json");
+  int n_checks = 0;
+  for (const std::string &line : lines)
+    {
+      std::istringstream l(line);
+      std::string key;
+      l >> key;
+      if (key == "stick_zone")
+        {
+          std::size_t i;
+          double x1, x2, tol;
+          ASSERT_TRUE(l >> i >> x1 >> x2 >> tol) << line;
+          const auto z = stick_zones(json);
+          ASSERT_LT(i, z.size());
+          EXPECT_NEAR(z[i].first, x1, tol) << "stick zone " << i << " start";
+          EXPECT_NEAR(z[i].second, x2, tol) << "stick zone " << i << " end";
+        }
+      else if (key == "tractions")
+        {
+          double abs_tol, rel_tol;
+          ASSERT_TRUE(l >> abs_tol >> rel_tol) << line;
+          ASSERT_TRUE(fs::exists(dir / "gold-tractions.csv")) << dir;
+          compare_tractions(dir / "gold-tractions.csv", out / "tractions.csv", abs_tol, rel_tol);
+        }
+      else
+        {
+          double value, abs_tol, rel_tol;
+          ASSERT_TRUE(l >> value >> abs_tol >> rel_tol) << line;
+          const bool take_abs = key.rfind("abs:", 0) == 0;
+          const std::string name = take_abs ? key.substr(4) : key;
+          double got = json_number(json, name);
+          if (take_abs)
+            got = std::abs(got);
+          EXPECT_NEAR(got, value, abs_tol + rel_tol * std::abs(value)) << name;
+        }
+      ++n_checks;
+    }
+  EXPECT_GE(n_checks, 3);
 }
+
+INSTANTIATE_TEST_SUITE_P(Cases, Regression, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<fs::path> &info) {
+                           std::string n = info.param.filename().string();
+                           for (char &c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c)))
+                               c = '_';
+                           return n;
+                         });
