@@ -2,6 +2,7 @@
 // 0 success, 1 a comparison outside its tolerance, 2 bad input or a refused output folder,
 // 3 no convergence, 4 compare unresolved, 5 file-system error, 6 out of memory, 7 internal.
 #include "bem/bem.h"
+#include "compare/app/cli.h"
 #include "compare/app/compare_command.h"
 #include "compare/app/converge_command.h"
 #include "compare/app/paper.h"
@@ -109,13 +110,7 @@ In every failing case nothing is written: no output folder appears or changes.
     return s;
   }
 
-  struct Args
-  {
-    std::string              command, scene, solver = "bem", out, study = "resolution";
-    bool                     solver_given = false, help = false, figure_given = false;
-    int                      figure = 0;
-    std::vector<std::string> overrides;
-  };
+  using app::cli::Args;
 
   Args parse_args(int argc, char **argv)
   {
@@ -179,238 +174,8 @@ In every failing case nothing is written: no output folder appears or changes.
         return static_cast<unsigned int>(std::max(1, std::atoi(s)));
     return 1;
   }
-  bool        quiet_rank = false; // a rank other than 0 of a parallel run
-  std::string command_line;       // recorded in every output folder's marker
+  app::cli::Context ctx;
 
-  /// The output folder of a command: refused (exit 2) before any solve when it may not
-  /// be used, so that a long run is not wasted on a folder it could not write.
-  std::string output_folder(const Args &args, const std::string &default_path)
-  {
-    const std::string out = args.out.empty() ? default_path : args.out;
-    compare::check_output_target(out);
-    return out;
-  }
-
-  /// The scene's warnings that concern `solver` ("bem" drops the FEM's), plus what the
-  /// result shows: a stick zone narrower than three node spacings of the solver.
-  std::vector<std::string> run_warnings(const app::Scene &scene, const compare::TractionProfile &p)
-  {
-    std::vector<std::string> w;
-    for (const auto &s : scene.warnings)
-      if (p.solver == "fem" || s.rfind("FEM: ", 0) != 0)
-        w.push_back(s);
-    double node = 0; // node spacing in x/a
-    for (const auto &[k, v] : p.extra_numbers)
-      {
-        if (p.solver == "bem" && k == "elements_per_half_width" && v > 0)
-          node = 1.0 / v;
-        if (p.solver == "fem" && k == "element_size_over_aH" && p.a_over_aH > 0)
-          node = v / p.a_over_aH / std::max(1u, scene.fem_element_order);
-      }
-    for (const auto &[x1, x2] : p.stick_zones)
-      if (node > 0 && x2 - x1 < 3 * node)
-        w.push_back(std::string(p.solver == "bem" ? "BEM" : "FEM") + ": a stick zone [" + compare::json_number(x1) +
-                    ", " + compare::json_number(x2) + "] is narrower than three node spacings (" +
-                    compare::json_number(node) + " a each): its boundaries are not resolved; refine");
-    return w;
-  }
-
-  void print_warnings(const std::vector<std::string> &w)
-  {
-    for (const auto &s : w)
-      std::cerr << "stripcheck: warning: " << s << "\n";
-  }
-
-  int solve(const Args &args)
-  {
-    if (args.scene.empty())
-      throw app::InputError("solve: needs a scene file (stripcheck solve SCENE.prm)");
-    if (args.solver != "bem" && args.solver != "fem")
-      throw app::InputError("option --solver = " + args.solver + ": must be bem or fem");
-    const app::Scene  scene = app::read_scene(args.scene, args.overrides);
-    const std::string out   = quiet_rank ? std::string() : output_folder(args, "out/" + scene.name);
-    app::FemRun              fem_run;
-    compare::TractionProfile profile;
-    if (args.solver == "fem")
-      {
-        fem_run = app::run_fem(scene);
-        profile = fem_run.profile;
-      }
-    else
-      profile = app::run_bem(scene);
-    compare::check_finite(profile);
-    profile.warnings = run_warnings(scene, profile);
-
-    if (quiet_rank)
-      {
-        fem_run.model->output_results("", "fields"); // collective; rank 0 writes
-        return 0;
-      }
-    compare::OutputFolder folder(out, command_line);
-    if (fem_run.model)
-      fem_run.model->output_results(folder.path().string(), "fields");
-    folder.write("summary.json", compare::summary_json(profile));
-    folder.write("tractions.csv", compare::tractions_csv(profile));
-    folder.write("parameters.prm", scene.resolved_prm);
-    for (const auto &[name, content] : profile.extra_files)
-      folder.write(name, content);
-    const bool plotted = compare::run_gnuplot(folder, "tractions.gp",
-                                              compare::traction_plot_script(profile, "tractions.png"));
-    folder.commit();
-    print_warnings(profile.warnings);
-
-    std::cout << "stripcheck solve " << args.scene << " (" << profile.solver << ", " << profile.regime << ")\n"
-              << "  b/a          = " << profile.b_over_a << "\n"
-              << "  a/a_H        = " << profile.a_over_aH << "\n"
-              << "  p_max/p_H    = " << profile.pmax_over_pH() << "\n"
-              << "  e/a          = " << profile.e_over_a << "\n"
-              << "  q_max/p_H    = " << profile.qmax_over_pH() << "\n"
-              << "  max |q|/p    = " << profile.max_q_over_p() << "\n"
-              << "  stick zones  = ";
-    if (profile.stick_zones.empty())
-      std::cout << "none";
-    for (const auto &[x1, x2] : profile.stick_zones)
-      std::cout << "[" << x1 << ", " << x2 << "] ";
-    std::cout << "\n  normal load P = " << profile.normal_load << ", contact half-width a = "
-              << profile.contact_half_width << "\n"
-              << "  unknowns     = " << profile.n_unknowns << ", wall time " << profile.wall_seconds << " s\n"
-              << "  outputs in   " << out << "/" << (plotted ? "" : " (gnuplot failed: tractions.gp kept, no PNG)") << "\n";
-    return 0;
-  }
-
-  int mesh(const Args &args)
-  {
-    if (args.scene.empty())
-      throw app::InputError("mesh: needs a scene file (stripcheck mesh SCENE.prm)");
-    const app::Scene  scene = app::read_scene(args.scene, args.overrides);
-    const std::string out   = output_folder(args, "out/" + scene.name + "-mesh");
-    compare::OutputFolder folder(out, command_line);
-    const std::string     info = app::write_fem_mesh(scene, (folder.path() / "mesh.vtu").string());
-    folder.commit();
-    std::cout << "stripcheck mesh " << args.scene << ": " << info << "\n  written to " << out << "/mesh.vtu\n";
-    return 0;
-  }
-
-  double extra_number(const compare::TractionProfile &p, const std::string &key)
-  {
-    for (const auto &[k, v] : p.extra_numbers)
-      if (k == key)
-        return v;
-    return 0.0;
-  }
-
-  int compare_command(const Args &args)
-  {
-    if (args.scene.empty())
-      throw app::InputError("compare: needs a scene file (stripcheck compare SCENE.prm)");
-    app::Scene        scene = app::read_scene(args.scene, args.overrides);
-    const std::string out   = output_folder(args, "out/" + scene.name + "-compare");
-    app::Comparison   c     = app::compare_scene(scene);
-    compare::check_finite(c.bem);
-    compare::check_finite(c.fem);
-    c.bem.warnings = run_warnings(scene, c.bem);
-    c.fem.warnings = run_warnings(scene, c.fem);
-    for (const auto &w : c.bem.warnings) // the comparison lists each warning once
-      if (std::find(scene.warnings.begin(), scene.warnings.end(), w) == scene.warnings.end())
-        scene.warnings.push_back(w);
-    for (const auto &w : c.fem.warnings)
-      if (std::find(scene.warnings.begin(), scene.warnings.end(), w) == scene.warnings.end())
-        scene.warnings.push_back(w);
-    const app::ComparisonReport r = app::report(scene, c);
-
-    const auto            t0 = std::chrono::steady_clock::now();
-    compare::OutputFolder folder(out, command_line);
-    folder.write("comparison.json", r.json);
-    folder.write("comparison.md", r.markdown);
-    folder.write("parameters.prm", scene.resolved_prm);
-    folder.write("bem-summary.json", compare::summary_json(c.bem));
-    folder.write("fem-summary.json", compare::summary_json(c.fem));
-    folder.write("bem-tractions.csv", compare::tractions_csv(c.bem));
-    folder.write("fem-tractions.csv", compare::tractions_csv(c.fem));
-    for (const auto &[name, content] : c.bem.extra_files)
-      folder.write("bem-" + name, content);
-    for (const auto &[name, content] : c.fem.extra_files)
-      folder.write("fem-" + name, content);
-    c.fem_model->output_results(folder.path().string(), "fem-fields");
-    const bool plotted = compare::run_gnuplot(folder, "overlay_p.gp", r.plot_p) &&
-                         compare::run_gnuplot(folder, "overlay_q.gp", r.plot_q);
-    folder.commit();
-    const double t_out = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-    print_warnings(scene.warnings);
-    using Outcome = app::ComparisonReport::Outcome;
-    auto with_error = [](const compare::Estimate &e, double raw) {
-      std::ostringstream s;
-      s << (e.estimated() ? e.value : raw);
-      if (e.estimated())
-        s << " ± " << std::setprecision(2) << e.error;
-      else
-        s << " (no error bar)";
-      return s.str();
-    };
-    std::cout << "stripcheck compare " << args.scene << " (" << scene.regime << "): "
-              << (r.outcome == Outcome::agree ? "AGREE" : r.outcome == Outcome::disagree ? "DISAGREE" : "UNRESOLVED")
-              << "\n"
-              << "  a/a_H      BEM " << with_error(c.bem.a_over_aH_estimate, c.bem.a_over_aH) << "  FEM "
-              << with_error(c.fem.a_over_aH_estimate, c.fem.a_over_aH) << "\n"
-              << "  p_max/p_H  BEM " << with_error(c.bem.pmax_over_pH_estimate, c.bem.pmax_over_pH()) << "  FEM "
-              << with_error(c.fem.pmax_over_pH_estimate, c.fem.pmax_over_pH()) << "\n"
-              << "  time: BEM " << c.bem_seconds << " s, FEM " << c.fem_seconds << " s (assembly "
-              << extra_number(c.fem, "assembly_seconds") << " s, factorization "
-              << extra_number(c.fem, "factorization_seconds") << " s, solves "
-              << extra_number(c.fem, "solve_seconds") << " s), output " << t_out << " s\n"
-              << "  report in " << out << "/comparison.md" << (plotted ? "" : " (gnuplot failed: no PNG)") << "\n";
-    return r.outcome == Outcome::agree ? 0 : r.outcome == Outcome::disagree ? 1 : 4;
-  }
-
-  int converge_command(const Args &args)
-  {
-    if (args.scene.empty())
-      throw app::InputError("converge: needs a scene file (stripcheck converge SCENE.prm --solver bem|fem|both)");
-    if (!args.solver_given)
-      throw app::InputError("converge: needs --solver bem|fem|both");
-    const app::Scene            scene = app::read_scene(args.scene, args.overrides);
-    const std::string           out   = output_folder(args, "out/" + scene.name + "-converge");
-    const app::ConvergenceStudy cs    = app::converge(args.scene, args.overrides, args.solver, args.study);
-    compare::OutputFolder       folder(out, command_line);
-    folder.write("converge.csv", cs.csv);
-    folder.write("converge.md", cs.markdown);
-    folder.write("parameters.prm", scene.resolved_prm);
-    const bool plotted = compare::run_gnuplot(folder, "converge.gp", cs.plot);
-    folder.commit();
-    std::cout << "stripcheck converge " << args.scene << " (" << args.solver << ", " << args.study << ")\n";
-    for (const auto &line : cs.summary)
-      std::cout << "  " << line << "\n";
-    std::cout << "  table in " << out << "/converge.md" << (plotted ? "" : " (gnuplot failed: no PNG)") << "\n";
-    return 0;
-  }
-
-  int paper(const Args &args)
-  {
-    if (!args.scene.empty())
-      throw app::InputError("paper: takes no scene file");
-    if (args.figure_given)
-      {
-        bool known = false;
-        for (int f : app::paper_figures())
-          known = known || f == args.figure;
-        if (!known)
-          {
-            std::string list;
-            for (int f : app::paper_figures())
-              list += (list.empty() ? "" : "|") + std::to_string(f);
-            throw app::InputError("option --figure = " + std::to_string(args.figure) + ": must be one of " + list);
-          }
-        const std::string out = output_folder(args, "out/paper/fig-" + std::to_string(args.figure));
-        std::cout << "Fig. " << args.figure << ": " << app::write_paper_figure(args.figure, out, command_line) << "\n"
-                  << "  written to " << out << "/\n";
-        return 0;
-      }
-    const std::string out = output_folder(args, "out/paper");
-    app::write_all_paper_figures(out, command_line);
-    std::cout << "all figures written to " << out << "/ (index.md)\n";
-    return 0;
-  }
 } // namespace
 
 int main(int argc, char **argv)
@@ -418,7 +183,7 @@ int main(int argc, char **argv)
   try
     {
       for (int i = 0; i < argc; ++i)
-        command_line += (i ? " " : "") + std::string(i == 0 ? "stripcheck" : argv[i]);
+        ctx.command_line += (i ? " " : "") + std::string(i == 0 ? "stripcheck" : argv[i]);
       if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 ||
                         std::strcmp(argv[1], "help") == 0))
         {
@@ -440,21 +205,21 @@ int main(int argc, char **argv)
         }
       if (launched_ranks() > 1)
         {
-          quiet_rank = fem::mpi_rank() != 0;
+          ctx.quiet_rank = fem::mpi_rank() != 0;
           if (args.command != "solve" || args.solver != "fem")
             throw app::InputError("command '" + args.command + "' under mpirun -np " + std::to_string(fem::mpi_size()) +
                                   ": only 'solve --solver fem' runs in parallel");
         }
       if (args.command == "solve")
-        return solve(args);
+        return app::cli::solve(args, ctx);
       if (args.command == "paper")
-        return paper(args);
+        return app::cli::paper(args, ctx);
       if (args.command == "compare")
-        return compare_command(args);
+        return app::cli::compare(args, ctx);
       if (args.command == "converge")
-        return converge_command(args);
+        return app::cli::converge(args, ctx);
       if (args.command == "mesh")
-        return mesh(args);
+        return app::cli::mesh(args, ctx);
       if (!args.scene.empty() || !args.overrides.empty() || !args.out.empty())
         throw app::InputError("defaults: takes no scene, --set or --out");
       std::cout << app::default_scene_text();
@@ -462,72 +227,72 @@ int main(int argc, char **argv)
     }
   catch (const app::InputError &e)
     {
-      if (!quiet_rank) std::cerr << "stripcheck: error: " << e.what() << "\n";
+      if (!ctx.quiet_rank) std::cerr << "stripcheck: error: " << e.what() << "\n";
       return 2;
     }
   catch (const compare::OutputRefused &e)
     {
-      if (!quiet_rank) std::cerr << "stripcheck: error: " << e.what() << "\n";
+      if (!ctx.quiet_rank) std::cerr << "stripcheck: error: " << e.what() << "\n";
       return 2;
     }
   catch (const bem::InvalidArgument &e)
     {
-      if (!quiet_rank) std::cerr << "stripcheck: error: " << e.what() << "\n";
+      if (!ctx.quiet_rank) std::cerr << "stripcheck: error: " << e.what() << "\n";
       return 2;
     }
   catch (const bem::NoConvergence &e)
     {
-      if (!quiet_rank) std::cerr << "stripcheck: no convergence: " << e.what() << " (iterations " << e.n_iterations
+      if (!ctx.quiet_rank) std::cerr << "stripcheck: no convergence: " << e.what() << " (iterations " << e.n_iterations
                 << ", residual " << e.residual << ", stick nodes " << e.n_stick_nodes << ", slip nodes "
                 << e.n_slip_nodes << "); nothing written\n";
       return 3;
     }
   catch (const fem::InvalidArgument &e)
     {
-      if (!quiet_rank) std::cerr << "stripcheck: error: " << e.what() << "\n";
+      if (!ctx.quiet_rank) std::cerr << "stripcheck: error: " << e.what() << "\n";
       return 2;
     }
   catch (const fem::NoConvergence &e)
     {
-      if (!quiet_rank) std::cerr << "stripcheck: no convergence: " << e.what() << " (iterations " << e.n_iterations
+      if (!ctx.quiet_rank) std::cerr << "stripcheck: no convergence: " << e.what() << " (iterations " << e.n_iterations
                 << ", residual " << e.residual << ", active pairs " << e.n_active << ", open pairs "
                 << e.n_open << "); nothing written\n";
       return 3;
     }
   catch (const compare::InvalidSolution &e)
     {
-      if (!quiet_rank) std::cerr << "stripcheck: no valid solution: " << e.what() << "; nothing written\n";
+      if (!ctx.quiet_rank) std::cerr << "stripcheck: no valid solution: " << e.what() << "; nothing written\n";
       return 3;
     }
   catch (const compare::NonFiniteResult &e)
     {
-      if (!quiet_rank) std::cerr << "stripcheck: no convergence: " << e.what() << "\n";
+      if (!ctx.quiet_rank) std::cerr << "stripcheck: no convergence: " << e.what() << "\n";
       return 3;
     }
   catch (const compare::OutputFailed &e)
     {
-      if (!quiet_rank) std::cerr << "stripcheck: file-system error: " << e.what() << "; nothing written\n";
+      if (!ctx.quiet_rank) std::cerr << "stripcheck: file-system error: " << e.what() << "; nothing written\n";
       return 5;
     }
   catch (const std::filesystem::filesystem_error &e)
     {
-      if (!quiet_rank) std::cerr << "stripcheck: file-system error: " << e.what() << "; nothing written\n";
+      if (!ctx.quiet_rank) std::cerr << "stripcheck: file-system error: " << e.what() << "; nothing written\n";
       return 5;
     }
   catch (const std::bad_alloc &)
     {
-      if (!quiet_rank) std::cerr << "stripcheck: out of memory: the run needs more memory than this machine gave it "
+      if (!ctx.quiet_rank) std::cerr << "stripcheck: out of memory: the run needs more memory than this machine gave it "
                                     "(lower the resolution); nothing written\n";
       return 6;
     }
   catch (const std::exception &e)
     {
-      if (!quiet_rank) std::cerr << "stripcheck: internal error (please report): " << e.what() << "; nothing written\n";
+      if (!ctx.quiet_rank) std::cerr << "stripcheck: internal error (please report): " << e.what() << "; nothing written\n";
       return 7;
     }
   catch (...)
     {
-      if (!quiet_rank) std::cerr << "stripcheck: internal error (please report): an unknown exception; nothing written\n";
+      if (!ctx.quiet_rank) std::cerr << "stripcheck: internal error (please report): an unknown exception; nothing written\n";
       return 7;
     }
 }

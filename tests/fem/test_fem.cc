@@ -95,16 +95,16 @@ TEST(FemPatch, UniformPressureTransmittedExactly)
       }
 }
 
-// Hertz: at b/a = 20 (1 - a/a_H = 3e-4 from the strip) a/a_H and p_max/p_H within 1 % at the
-// default resolution; errors against the BEM fall with refinement at second order.
-TEST(FemHertz, DefaultResolutionWithinOnePercent)
+// Hertz: at b/a = 20 (1 - a/a_H = 3e-4 from the strip) the raw a/a_H at the default N = 8 is
+// within 1 % (measured +0.89 %: the first-order edge offset, no correction) and p_max/p_H
+// within 1e-3 (measured 3.9e-4; 2.5x margin for the BEM reference's own 1e-6 and round-off).
+TEST(FemHertz, DefaultResolution)
 {
   const Reference   ref = bem_reference(20);
   const fem::Result r   = fem::solve(problem(load_for(20)));
-  EXPECT_NEAR(A(r), 1.0, 0.01);
-  EXPECT_NEAR(Pm(r), 1.0, 0.01);
   EXPECT_NEAR(A(r) / ref.a_over_aH, 1.0, 0.01);
-  EXPECT_NEAR(Pm(r) / ref.pmax_over_pH, 1.0, 0.01);
+  EXPECT_GT(A(r), ref.a_over_aH); // the discrete edge lies outside the true one
+  EXPECT_NEAR(Pm(r) / ref.pmax_over_pH, 1.0, 1e-3);
 }
 
 TEST(FemHertz, ConvergesWithRefinement)
@@ -118,18 +118,24 @@ TEST(FemHertz, ConvergesWithRefinement)
       const fem::Result r  = fem::solve(p);
       const double      ea = std::abs(A(r) / ref.a_over_aH - 1), ep = std::abs(Pm(r) / ref.pmax_over_pH - 1);
       std::cout << "N = " << N << ": |err a/a_H| = " << ea << ", |err p_max/p_H| = " << ep << "\n";
+      // Measured: a/a_H errors 0.0184, 0.0089, 0.0044 (ratios 2.06, 2.04: first order, the raw
+      // edge); p_max/p_H 1.2e-3, 3.9e-4, 1.0e-4 (ratios 3.1, 3.7: about second order).
       if (prev_a > 0)
         {
-          EXPECT_LT(ea, prev_a / 2.0) << "a/a_H: at least first order, N = " << N;
-          EXPECT_LT(ep, prev_p / 2.5) << "p_max/p_H: better than first order, N = " << N;
+          EXPECT_GT(prev_a / ea, 1.7) << "a/a_H: first order, N = " << N;
+          EXPECT_LT(prev_a / ea, 2.4) << "a/a_H: first order, no faster (nothing corrects the edge), N = " << N;
+          EXPECT_GT(prev_p / ep, 2.5) << "p_max/p_H: better than first order, N = " << N;
         }
       prev_a = ea;
       prev_p = ep;
     }
 }
 
-// The roller floats (force control): the contact forces must sum to the applied P.
-TEST(FemEquilibrium, ContactForcesSumToLoad)
+// Equilibrium, independently of the solved system's rows (whose force balance holds by
+// construction): the recovered nodal pressures integrated by the trapezoid rule carry the
+// applied P, within the rule's own error at the sqrt edges (0.6 n^-1.5 for n closed nodes,
+// as in FemFriction.CoulombComplementarityEquilibriumEveryStep).
+TEST(FemEquilibrium, RecoveredPressureCarriesTheLoad)
 {
   for (double ba : {0.5, 3.0})
     for (auto method : {fem::ContactMethod::augmented_lagrangian, fem::ContactMethod::penalty})
@@ -137,7 +143,14 @@ TEST(FemEquilibrium, ContactForcesSumToLoad)
         fem::Problem p = problem(load_for(ba));
         p.method        = method;
         const fem::Result r = fem::solve(p);
-        EXPECT_NEAR(r.contact_force / p.normal_load, 1.0, 1e-8) << "b/a " << ba;
+        double   I = 0;
+        unsigned n = 0;
+        for (std::size_t i = 0; i + 1 < r.nodes.size(); ++i)
+          I += (r.nodes[i].pressure + r.nodes[i + 1].pressure) * (r.nodes[i + 1].x - r.nodes[i].x); // 2 x half
+        for (const auto &nd : r.nodes)
+          n += nd.active;
+        n = 2 * n - 1;
+        EXPECT_NEAR(I / p.normal_load, 1.0, 0.6 * std::pow(static_cast<double>(n), -1.5)) << "b/a " << ba;
       }
 }
 
@@ -164,7 +177,7 @@ TEST(FemPenalty, ConvergesToAugmentedLagrangian)
       prev_d = d;
       prev_pen = pen;
     }
-  EXPECT_LT(prev_d, 2e-3);
+  EXPECT_LT(prev_d, 2e-4); // measured 8.1e-5 at factor 1000 (the difference falls like 1/factor)
 }
 
 // FEM against the BEM at finite thickness, table-free: the finite element's own edge lies
@@ -182,21 +195,22 @@ TEST(FemVsBem, RawEdgeLiesOutsideByAFirstOrderOffset)
                 << " (BEM " << ref.pmax_over_pH << ")\n";
       EXPECT_GT(A(r) / ref.a_over_aH, 1.0) << "b/a " << ba;
       EXPECT_LT(A(r) / ref.a_over_aH, 1.025) << "b/a " << ba;
-      EXPECT_NEAR(Pm(r) / ref.pmax_over_pH, 1.0, 0.01) << "b/a " << ba;
+      EXPECT_NEAR(Pm(r) / ref.pmax_over_pH, 1.0, 2e-3) << "b/a " << ba; // measured 3.3e-4 .. 8.4e-4
     }
 }
 
-// Nearly incompressible: quadratic elements do not lock here; normalised results unchanged.
+// Nearly incompressible (nu = 0.49, the FEM's limit): quadratic elements do not lock yet.
 TEST(FemVsBem, NearlyIncompressible)
 {
   const Reference   ref = bem_reference(1);
   const fem::Result r   = fem::solve(problem(load_for(1, 0.49), 0.49));
+  // Measured (b/a_H = 0.923, N = 8): raw a/a_H +0.65 % (the edge offset), p_max/p_H +0.19 %.
   EXPECT_NEAR(A(r) / ref.a_over_aH, 1.0, 0.01);
-  EXPECT_NEAR(Pm(r) / ref.pmax_over_pH, 1.0, 0.01);
+  EXPECT_NEAR(Pm(r) / ref.pmax_over_pH, 1.0, 5e-3);
 }
 
 // Domain-size study: doubling the strip length factor or the roller size factor, or refining
-// the grading, changes a/a_H and p_max/p_H by less than 0.1 %.
+// the grading, changes a/a_H and p_max/p_H by less than 1e-5.
 TEST(FemDomain, DoublingEachSizeChangesLessThanATenthPercent)
 {
   for (double ba : {0.5, 3.0})
@@ -216,8 +230,8 @@ TEST(FemDomain, DoublingEachSizeChangesLessThanATenthPercent)
           const double da = std::abs(A(r) / A(base) - 1), dp = std::abs(Pm(r) / Pm(base) - 1);
           std::cout << "b/a " << ba << (which == 0 ? " strip x2" : which == 1 ? " roller x2" : " grading /2")
                     << ": d(a/a_H) = " << da << ", d(p_max/p_H) = " << dp << "\n";
-          EXPECT_LT(da, 1e-3);
-          EXPECT_LT(dp, 1e-3);
+          EXPECT_LT(da, 1e-5); // measured <= 2.3e-6 (roller x2), 1.5e-6 (grading /2), 3e-13 (strip x2)
+          EXPECT_LT(dp, 1e-5); // measured <= 2.6e-6
         }
     }
 }

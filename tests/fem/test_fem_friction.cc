@@ -65,7 +65,7 @@ namespace
 // inside it and q = f p outside. Expected error: the stick boundary is a node-to-node
 // transition, so about one node spacing h/k (0.0625 a at N = 8, k = 2); the strip's own
 // coupling shifts the zone by about +0.025 a at b/a = 20 (seen in the BEM at S = 20..80), less here.
-TEST(FemFriction, CattaneoMindlinThickStrip)
+TEST(FemFriction, CattaneoMindlinThickStripHeavy)
 {
   // q shape: mean absolute deviation from Cattaneo over the contact, in f p_H.
   auto deviation = [](const fem::Result &r, double f, double c, double centre) {

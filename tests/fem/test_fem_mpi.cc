@@ -37,7 +37,7 @@ namespace
   }
 } // namespace
 
-TEST(FemMpi, TwoRanksGiveTheSerialSummary)
+TEST(FemMpi, TwoRanksGiveTheSerialSummaryHeavy)
 {
   for (const std::string scene : {"mindlin-b1-q05", "frictional-f02-b06", "default"})
     {

@@ -98,7 +98,7 @@ namespace
   }
 } // namespace
 
-TEST(Compare, PaperScenesNeverDisagree)
+TEST(Compare, PaperScenesNeverDisagreeHeavy)
 {
   for (const char *scene : {"default", "frictionless-b05", "frictionless-b3", "frictional-f02-b06", "sliding-f03-b05",
                             "adhesive-b0343", "mindlin-b1-q05"})
@@ -108,7 +108,7 @@ TEST(Compare, PaperScenesNeverDisagree)
 }
 
 // The extremes: b/a = 0.05 and 20, nu = 0 and 0.49, f = 0.01 and 2, Q/(fP) = 0.95.
-TEST(Compare, ExtremeScenesNeverDisagree)
+TEST(Compare, ExtremeScenesNeverDisagreeHeavy)
 {
   for (const char *scene : {"extreme-frictionless-b005", "extreme-frictionless-b20", "extreme-frictionless-nu0",
                             "extreme-frictionless-nu049", "extreme-frictional-f001", "extreme-frictional-f2",
@@ -163,7 +163,7 @@ TEST(Compare, ModelDifferenceIsADisagreementBeyondNumericalError)
 
 // Mindlin through both solvers: the stick-zone boundaries and e/a agree within their error
 // bars, and the FEM's load history is in the folder.
-TEST(Compare, MindlinStickBoundariesAgree)
+TEST(Compare, MindlinStickBoundariesAgreeHeavy)
 {
   const Outcome o = compare("mindlin-b1-q05");
   EXPECT_TRUE(o.code == 0 || o.code == 4) << o.err;

@@ -1,0 +1,67 @@
+// Shared by the commands: output folders and warnings.
+#include "compare/app/cli.h"
+
+#include "bem/bem.h"
+#include "compare/app/compare_command.h"
+#include "compare/app/converge_command.h"
+#include "compare/app/paper.h"
+#include "compare/app/run_bem.h"
+#include "compare/app/run_fem.h"
+#include "fem/fem.h"
+
+#include <algorithm>
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace stripcheck::app::cli
+{
+  /// The output folder of a command: refused (exit 2) before any solve when it may not
+  /// be used, so that a long run is not wasted on a folder it could not write.
+  std::string output_folder(const Args &args, const std::string &default_path)
+  {
+    const std::string out = args.out.empty() ? default_path : args.out;
+    compare::check_output_target(out);
+    return out;
+  }
+
+  /// The scene's warnings that concern `solver` ("bem" drops the FEM's), plus what the
+  /// result shows: a stick zone narrower than three node spacings of the solver.
+  std::vector<std::string> run_warnings(const Scene &scene, const compare::TractionProfile &p)
+  {
+    std::vector<std::string> w;
+    for (const auto &s : scene.warnings)
+      if (p.solver == "fem" || s.rfind("FEM: ", 0) != 0)
+        w.push_back(s);
+    double node = 0; // node spacing in x/a
+    for (const auto &[k, v] : p.extra_numbers)
+      {
+        if (p.solver == "bem" && k == "elements_per_half_width" && v > 0)
+          node = 1.0 / v;
+        if (p.solver == "fem" && k == "element_size_over_aH" && p.a_over_aH > 0)
+          node = v / p.a_over_aH / std::max(1u, scene.fem_element_order);
+      }
+    for (const auto &[x1, x2] : p.stick_zones)
+      if (node > 0 && x2 - x1 < 3 * node)
+        w.push_back(std::string(p.solver == "bem" ? "BEM" : "FEM") + ": a stick zone [" + compare::json_number(x1) +
+                    ", " + compare::json_number(x2) + "] is narrower than three node spacings (" +
+                    compare::json_number(node) + " a each): its boundaries are not resolved; refine");
+    return w;
+  }
+
+  void print_warnings(const std::vector<std::string> &w)
+  {
+    for (const auto &s : w)
+      std::cerr << "stripcheck: warning: " << s << "\n";
+  }
+
+  double extra_number(const compare::TractionProfile &p, const std::string &key)
+  {
+    for (const auto &[k, v] : p.extra_numbers)
+      if (k == key)
+        return v;
+    return 0.0;
+  }
+
+} // namespace stripcheck::app::cli

@@ -1,0 +1,46 @@
+// `stripcheck paper`: the source paper's figures.
+#include "compare/app/cli.h"
+
+#include "bem/bem.h"
+#include "compare/app/compare_command.h"
+#include "compare/app/converge_command.h"
+#include "compare/app/paper.h"
+#include "compare/app/run_bem.h"
+#include "compare/app/run_fem.h"
+#include "fem/fem.h"
+
+#include <algorithm>
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace stripcheck::app::cli
+{
+  int paper(const Args &args, const Context &ctx)
+  {
+    if (!args.scene.empty())
+      throw InputError("paper: takes no scene file");
+    if (args.figure_given)
+      {
+        bool known = false;
+        for (int f : paper_figures())
+          known = known || f == args.figure;
+        if (!known)
+          {
+            std::string list;
+            for (int f : paper_figures())
+              list += (list.empty() ? "" : "|") + std::to_string(f);
+            throw InputError("option --figure = " + std::to_string(args.figure) + ": must be one of " + list);
+          }
+        const std::string out = output_folder(args, "out/paper/fig-" + std::to_string(args.figure));
+        std::cout << "Fig. " << args.figure << ": " << write_paper_figure(args.figure, out, ctx.command_line) << "\n"
+                  << "  written to " << out << "/\n";
+        return 0;
+      }
+    const std::string out = output_folder(args, "out/paper");
+    write_all_paper_figures(out, ctx.command_line);
+    std::cout << "all figures written to " << out << "/ (index.md)\n";
+    return 0;
+  }
+} // namespace stripcheck::app::cli
