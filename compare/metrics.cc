@@ -6,21 +6,36 @@
 
 namespace stripcheck::compare
 {
+  namespace
+  {
+    // The maximal runs [i, j] of "stick" nodes, in order.
+    std::vector<std::pair<std::size_t, std::size_t>> stick_runs(const std::vector<std::string> &state)
+    {
+      std::vector<std::pair<std::size_t, std::size_t>> runs;
+      for (std::size_t i = 0; i < state.size();)
+        {
+          if (state[i] != "stick")
+            {
+              ++i;
+              continue;
+            }
+          std::size_t j = i;
+          while (j + 1 < state.size() && state[j + 1] == "stick")
+            ++j;
+          runs.emplace_back(i, j);
+          i = j + 1;
+        }
+      return runs;
+    }
+  } // namespace
+
   std::vector<std::pair<double, double>> stick_zones_from_states(const std::vector<double> &x,
                                                                  const std::vector<std::string> &state)
   {
     std::vector<std::pair<double, double>> zones;
     const std::size_t n = x.size();
-    for (std::size_t i = 0; i < n;)
+    for (const auto &[i, j] : stick_runs(state))
       {
-        if (state[i] != "stick")
-          {
-            ++i;
-            continue;
-          }
-        std::size_t j = i;
-        while (j + 1 < n && state[j + 1] == "stick")
-          ++j;
         // A neighbour that is open and outside the contact (|x/a| >= 1): the stick zone ends
         // at the contact edge itself (full stick reaches the edge; no node sits there).
         auto boundary = [&](std::size_t in, std::size_t out) {
@@ -31,7 +46,6 @@ namespace stripcheck::compare
         const double x1 = i == 0 ? x[0] : boundary(i, i - 1);
         const double x2 = j + 1 == n ? x[n - 1] : boundary(j, j + 1);
         zones.emplace_back(x1, x2);
-        i = j + 1;
       }
     return zones;
   }
@@ -82,17 +96,10 @@ namespace stripcheck::compare
       const double lo = std::min(x[in], x[out]), hi = std::max(x[in], x[out]);
       return std::min(hi, std::max(lo, c));
     };
-    std::size_t z = 0;
-    for (std::size_t i = 0; i < n && z < zones.size();)
+    const auto runs = stick_runs(state);
+    for (std::size_t z = 0; z < runs.size() && z < zones.size(); ++z)
       {
-        if (state[i] != "stick")
-          {
-            ++i;
-            continue;
-          }
-        std::size_t j = i;
-        while (j + 1 < n && state[j + 1] == "stick")
-          ++j;
+        const auto [i, j] = runs[z];
         if (j > i) // at least two stick nodes: the margin's slope can be known
           {
             if (i > 0)
@@ -100,8 +107,6 @@ namespace stripcheck::compare
             if (j + 1 < n)
               zones[z].second = sub_node(i, j, j + 1, true, zones[z].second);
           }
-        ++z;
-        i = j + 1;
       }
     return zones;
   }
