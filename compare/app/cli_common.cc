@@ -42,6 +42,14 @@ namespace stripcheck::app::cli
         if (p.solver == "fem" && k == "element_size_over_aH" && p.a_over_aH > 0)
           node = v / p.a_over_aH / std::max(1u, scene.fem_element_order);
       }
+    // Indentation (adhesive, frictional) and Mindlin have one stick zone; several mean the
+    // load steps were too coarse for the mesh (at N = 32, 40 steps split b/a = 1.5 into 5).
+    if (p.stick_zones.size() > 1 &&
+        (scene.regime == "adhesive" || scene.regime == "frictional" || scene.regime == "mindlin"))
+      w.push_back(std::string(p.solver == "bem" ? "BEM" : "FEM") + ": " + std::to_string(p.stick_zones.size()) +
+                  " stick zones where the regime has one: the load increments are too coarse for the mesh" +
+                  (p.solver == "fem" ? " (raise fem/load increments, or set it to 0 for max(40, 4N))"
+                                     : " (lower bem/b over a step)"));
     for (const auto &[x1, x2] : p.stick_zones)
       if (node > 0 && x2 - x1 < 3 * node)
         w.push_back(std::string(p.solver == "bem" ? "BEM" : "FEM") + ": a stick zone [" + compare::json_number(x1) +

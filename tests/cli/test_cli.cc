@@ -185,3 +185,24 @@ TEST(Cli, PaperFigures)
     EXPECT_NE(index.find("## Fig. " + std::to_string(k) + " "), std::string::npos) << k;
   EXPECT_EQ(index.find("nan"), std::string::npos);
 }
+
+// Too few load increments for the mesh split the one stick zone of frictional indentation:
+// the run says so (stderr and summary.json warnings), as does the increment warning.
+TEST(Cli, TooCoarseIncrementsAreWarned)
+{
+  const fs::path out = scratch("coarse-increments");
+  fs::remove_all(out);
+  const RunResult r = run("solve " + default_scene + " --solver fem --out " + out.string() +
+                          " --set regime=frictional --set \"load/b over a=1.5\" --set \"fem/load increments=5\""
+                          " --set \"fem/elements per hertz half-width=16\" --set \"fem/error estimate=false\""
+                          " --set \"bem/elements per half-width=20\"");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("load increments for N = 16 (fewer than 4N)"), std::string::npos) << r.err;
+  const std::string summary = slurp(out / "summary.json");
+  EXPECT_NE(summary.find("fewer than 4N"), std::string::npos);
+  const auto zones = std::count(summary.begin() + summary.find("\"stick_zones\""),
+                                summary.begin() + summary.find("\n", summary.find("\"stick_zones\"")), '[') - 1;
+  EXPECT_GT(zones, 1) << summary; // measured: 3 zones (one split off at each edge) with 5 steps at N = 16
+  EXPECT_NE(r.err.find("stick zones where the regime has one"), std::string::npos) << r.err;
+  EXPECT_NE(summary.find("stick zones where the regime has one"), std::string::npos);
+}
