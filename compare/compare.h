@@ -91,6 +91,8 @@ namespace stripcheck::compare
     double coarser_h_ratio = 0;
 
     double pmax_over_pH() const;
+    /// The solver-specific scalar `key` of extra_numbers, or `fallback` when absent.
+    double extra(const std::string &key, double fallback = 0.0) const;
     double qmax_over_pH() const; // max |q|/p_H
     double max_q_over_p() const; // max |q|/p over nodes with p > 0
   };

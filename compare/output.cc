@@ -18,6 +18,14 @@ namespace stripcheck::compare
     return p_over_pH.empty() ? 0.0 : *std::max_element(p_over_pH.begin(), p_over_pH.end());
   }
 
+  double TractionProfile::extra(const std::string &key, double fallback) const
+  {
+    for (const auto &[k, v] : extra_numbers)
+      if (k == key)
+        return v;
+    return fallback;
+  }
+
   double TractionProfile::qmax_over_pH() const
   {
     double m = 0.0;

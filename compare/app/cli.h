@@ -32,7 +32,6 @@ namespace stripcheck::app::cli
   /// The scene's warnings that concern the profile's solver, plus what the result shows.
   std::vector<std::string> run_warnings(const Scene &scene, const compare::TractionProfile &profile);
   void                     print_warnings(const std::vector<std::string> &warnings);
-  double                   extra_number(const compare::TractionProfile &profile, const std::string &key);
 
   int solve(const Args &args, const Context &ctx);
   int mesh(const Args &args, const Context &ctx);

@@ -35,13 +35,10 @@ namespace stripcheck::app::cli
       if (p.solver == "fem" || s.rfind("FEM: ", 0) != 0)
         w.push_back(s);
     double node = 0; // node spacing in x/a
-    for (const auto &[k, v] : p.extra_numbers)
-      {
-        if (p.solver == "bem" && k == "elements_per_half_width" && v > 0)
-          node = 1.0 / v;
-        if (p.solver == "fem" && k == "element_size_over_aH" && p.a_over_aH > 0)
-          node = v / p.a_over_aH / std::max(1u, scene.fem_element_order);
-      }
+    if (p.solver == "bem" && p.extra("elements_per_half_width") > 0)
+      node = 1.0 / p.extra("elements_per_half_width");
+    if (p.solver == "fem" && p.a_over_aH > 0)
+      node = p.extra("element_size_over_aH") / p.a_over_aH / std::max(1u, scene.fem_element_order);
     // Indentation (adhesive, frictional) and Mindlin have one stick zone; several mean the
     // load steps were too coarse for the mesh (at N = 32, 40 steps split b/a = 1.5 into 5).
     if (p.stick_zones.size() > 1 &&
@@ -64,12 +61,5 @@ namespace stripcheck::app::cli
       std::cerr << "stripcheck: warning: " << s << "\n";
   }
 
-  double extra_number(const compare::TractionProfile &p, const std::string &key)
-  {
-    for (const auto &[k, v] : p.extra_numbers)
-      if (k == key)
-        return v;
-    return 0.0;
-  }
 
 } // namespace stripcheck::app::cli

@@ -74,9 +74,9 @@ namespace stripcheck::app::cli
               << "  p_max/p_H  BEM " << with_error(c.bem.pmax_over_pH_estimate, c.bem.pmax_over_pH()) << "  FEM "
               << with_error(c.fem.pmax_over_pH_estimate, c.fem.pmax_over_pH()) << "\n"
               << "  time: BEM " << c.bem_seconds << " s, FEM " << c.fem_seconds << " s (assembly "
-              << extra_number(c.fem, "assembly_seconds") << " s, factorization "
-              << extra_number(c.fem, "factorization_seconds") << " s, solves "
-              << extra_number(c.fem, "solve_seconds") << " s), output " << t_out << " s\n"
+              << c.fem.extra("assembly_seconds") << " s, factorization "
+              << c.fem.extra("factorization_seconds") << " s, solves "
+              << c.fem.extra("solve_seconds") << " s), output " << t_out << " s\n"
               << "  report in " << out << "/comparison.md" << (plotted ? "" : " (gnuplot failed: no PNG)") << "\n";
     return r.outcome == Outcome::agree ? 0 : r.outcome == Outcome::disagree ? 1 : 4;
   }

@@ -22,14 +22,6 @@ namespace stripcheck::app
       return std::chrono::duration<double>(Clock::now() - t0).count();
     }
 
-    double extra(const compare::TractionProfile &p, const std::string &key, double fallback = 0.0)
-    {
-      for (const auto &[k, v] : p.extra_numbers)
-        if (k == key)
-          return v;
-      return fallback;
-    }
-
     // One compared quantity. Errors are in the check's unit (relative: over |BEM value|);
     // < 0: the solver did not estimate it.
     struct Check
@@ -88,8 +80,8 @@ namespace stripcheck::app
   ComparisonReport report(const Scene &scene, const Comparison &c)
   {
     const compare::TractionProfile &B = c.bem, &F = c.fem;
-    const double bem_spacing = 1.0 / extra(B, "elements_per_half_width", 1.0);
-    const double fem_spacing = extra(F, "element_size_over_aH") / F.a_over_aH; // h/a_fem
+    const double bem_spacing = 1.0 / B.extra("elements_per_half_width", 1.0);
+    const double fem_spacing = F.extra("element_size_over_aH") / F.a_over_aH; // h/a_fem
     std::vector<Check> checks;
     auto rel = [](double a, double b) { return (b - a) / a; };
     auto err_rel = [](const compare::Estimate &e, double ref) {
@@ -212,13 +204,13 @@ namespace stripcheck::app
         return s + "; the other solver's error and the interpolation alone exceed the tolerance";
       const double order  = ch.scalar ? 2.0 : 1.0; // extrapolated headline numbers: the remainder is second order
       const double factor = std::pow(e / target, 1.0 / order);
-      const double res    = bem_dom ? 1.0 / bem_spacing : extra(F, "element_size_over_aH") > 0
-                                                                ? 1.0 / extra(F, "element_size_over_aH")
+      const double res    = bem_dom ? 1.0 / bem_spacing : F.extra("element_size_over_aH") > 0
+                                                                ? 1.0 / F.extra("element_size_over_aH")
                                                                 : 0.0;
       s += std::string("; about ") + (bem_dom ? "S = " : "N = ") + fmt(std::ceil(res * factor), 4);
       if (!P.coarser.empty() && P.coarser.front().wall_seconds > 0 && P.coarser_h_ratio > 1.0)
         {
-          const double own = P.wall_seconds - extra(P, "error_estimate_seconds");
+          const double own = P.wall_seconds - P.extra("error_estimate_seconds");
           const double q   = std::log(std::max(1e-9, own) / P.coarser.front().wall_seconds) / std::log(P.coarser_h_ratio);
           const double q_c = std::min(4.0, std::max(1.0, q));
           s += ", taking about " + fmt(std::max(1e-3, own) * std::pow(factor, q_c), 2) +
@@ -298,8 +290,8 @@ namespace stripcheck::app
     j << "],\n"
       << "  \"timing\": {\"bem_seconds\": " << json_number(c.bem_seconds) << ", \"fem_seconds\": "
       << json_number(c.fem_seconds) << ", \"bem_error_estimate_seconds\": "
-      << json_number(extra(B, "error_estimate_seconds")) << ", \"fem_error_estimate_seconds\": "
-      << json_number(extra(F, "error_estimate_seconds")) << "},\n"
+      << json_number(B.extra("error_estimate_seconds")) << ", \"fem_error_estimate_seconds\": "
+      << json_number(F.extra("error_estimate_seconds")) << "},\n"
       << "  \"size\": {\"bem_unknowns\": " << B.n_unknowns << ", \"fem_dofs\": " << F.n_unknowns << "}\n}\n";
     r.json = j.str();
 
@@ -348,8 +340,8 @@ namespace stripcheck::app
          "error, estimated by interpolating from every other node, is "
       << fmt(dp.interpolation_error, 2) << " (p) and " << fmt(dq.interpolation_error, 2) << " (q).\n\n"
       << "![p overlay](overlay_p.png)\n\n![q overlay](overlay_q.png)\n\n"
-      << "Time: BEM " << fmt(c.bem_seconds, 3) << " s (error bars " << fmt(extra(B, "error_estimate_seconds"), 3)
-      << " s of it), FEM " << fmt(c.fem_seconds, 3) << " s (error bars " << fmt(extra(F, "error_estimate_seconds"), 3)
+      << "Time: BEM " << fmt(c.bem_seconds, 3) << " s (error bars " << fmt(B.extra("error_estimate_seconds"), 3)
+      << " s of it), FEM " << fmt(c.fem_seconds, 3) << " s (error bars " << fmt(F.extra("error_estimate_seconds"), 3)
       << " s of it).\n";
     r.markdown = m.str();
 
