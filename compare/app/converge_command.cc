@@ -10,6 +10,7 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <tuple>
 
 namespace stripcheck::app
 {
@@ -32,9 +33,13 @@ namespace stripcheck::app
 
     bool history(const Scene &s) { return s.regime == "adhesive" || s.regime == "frictional" || s.regime == "mindlin"; }
 
+    /// One timed run. estimate = false: the raw solve at this resolution (its own "error
+    /// estimate" off, so the time is the one solve); true: with the solver's error bars, the
+    /// time still the primary solve's (wall time less error_estimate_seconds).
     Run run_one(const std::string &solver, const std::string &scene_file, std::vector<std::string> overrides,
-                const std::string &parameter, double value, double load)
+                const std::string &parameter, double value, double load, bool estimate = false)
     {
+      overrides.push_back(solver + "/error estimate=" + std::string(estimate ? "true" : "false"));
       const Scene scene = read_scene(scene_file, overrides);
       Run r{solver, parameter, value, {}, 0};
       const auto t0 = std::chrono::steady_clock::now();
@@ -42,7 +47,8 @@ namespace stripcheck::app
         r.profile = run_bem(scene);
       else
         r.profile = run_fem_at(scene, load).profile;
-      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
+                  r.profile.extra("error_estimate_seconds", 0.0);
       compare::check_finite(r.profile);
       return r;
     }
@@ -50,6 +56,266 @@ namespace stripcheck::app
     double stick_end(const compare::TractionProfile &p)
     {
       return p.stick_zones.empty() ? std::nan("") : p.stick_zones.front().second;
+    }
+  } // namespace
+
+  namespace
+  {
+    /// A reference value with its own error bar and where it came from.
+    struct Reference
+    {
+      double      value = std::nan(""), error = std::nan("");
+      std::string source;
+      bool        usable() const { return std::isfinite(value) && std::isfinite(error); }
+    };
+
+    /// The reference of one quantity from a solver's finest run with its own error estimate.
+    Reference reference_from(const Run &finest, const compare::Estimate &e, const std::string &what)
+    {
+      Reference r;
+      if (!e.estimated())
+        return r;
+      r.value  = e.value;
+      r.error  = e.error;
+      r.source = finest.solver + " " + what + " at " + finest.parameter + " = " + fmt(finest.value) +
+                 " (its own extrapolation)";
+      return r;
+    }
+
+    /// The more accurate of two references (smaller error bar); either may be unusable.
+    const Reference &best_of(const Reference &a, const Reference &b)
+    {
+      if (!a.usable())
+        return b;
+      if (!b.usable())
+        return a;
+      return b.error < a.error ? b : a;
+    }
+
+    /// The observed order between two rows whose resolution differs by `ratio`, printed only
+    /// where the reference is at least 10x more accurate than both errors (else the ratio
+    /// measures the reference, not the method).
+    double observed_order(double e_coarse, double e_fine, double ratio, const Reference &ref)
+    {
+      if (!ref.usable() || !(std::abs(e_fine) > 0) || !(std::abs(e_coarse) > 0))
+        return std::nan("");
+      if (ref.error > 0.1 * std::min(std::abs(e_coarse), std::abs(e_fine)))
+        return std::nan("");
+      return std::log(std::abs(e_coarse / e_fine)) / std::log(ratio);
+    }
+
+    std::string cell(double v, int digits = 4) { return std::isfinite(v) ? fmt(v, digits) : std::string(""); }
+
+    /// The raw (own-resolution) headline values of a run: the estimate's raw where estimated.
+    double raw_a(const Run &r)
+    {
+      return r.profile.a_over_aH_estimate.estimated() ? r.profile.a_over_aH_estimate.raw : r.profile.a_over_aH;
+    }
+    double raw_p(const Run &r)
+    {
+      return r.profile.pmax_over_pH_estimate.estimated() ? r.profile.pmax_over_pH_estimate.raw
+                                                         : r.profile.pmax_over_pH();
+    }
+
+    /// The resolution study (issue 11, item 5): both solvers at doubling resolution, raw
+    /// values timed on the solve alone (one untimed warm-up solve first, so the process's
+    /// start-up - MPI, Trilinos, first allocation - stays out of the first point), each
+    /// solver's finest level run again with its own error estimate to give its extrapolated
+    /// reference; every row judged against its own solver's reference, the other's, and the
+    /// more accurate of the two (which the plot uses).
+    ConvergenceStudy resolution_study(const Scene &base, const std::string &scene_file,
+                                      const std::vector<std::string> &overrides, bool want_bem, bool want_fem,
+                                      double load)
+    {
+      auto with = [&](std::vector<std::string> extra) {
+        std::vector<std::string> o = overrides;
+        o.insert(o.end(), extra.begin(), extra.end());
+        return o;
+      };
+      struct Series
+      {
+        std::string        solver, parameter;
+        std::vector<Run>   runs; // raw, coarse to fine; the last one with its error estimate
+        Reference          a, p, c;
+      };
+      std::vector<Series> all;
+      auto series = [&](const std::string &solver, const std::string &parameter, const std::string &entry,
+                        std::vector<unsigned> levels) {
+        Series sr{solver, parameter, {}, {}, {}, {}};
+        // Every level at the one physical load (the BEM too: at a fixed b/a its load would move
+        // with S, and p_max/p_H with it).
+        auto o = [&](unsigned n) {
+          std::vector<std::string> e{entry + "=" + std::to_string(n)};
+          if (solver == "bem")
+            e.insert(e.end(), {"load/b over a=0", "load/normal load=" + fmt(load, 17)});
+          return with(e);
+        };
+        run_one(solver, scene_file, o(levels.front()), parameter, levels.front(), load); // warm-up, untimed
+        for (std::size_t i = 0; i < levels.size(); ++i)
+          sr.runs.push_back(
+            run_one(solver, scene_file, o(levels[i]), parameter, levels[i], load, i + 1 == levels.size()));
+        const Run &f = sr.runs.back();
+        sr.a         = reference_from(f, f.profile.a_over_aH_estimate, "a/a_H");
+        sr.p         = reference_from(f, f.profile.pmax_over_pH_estimate, "p_max/p_H");
+        if (!f.profile.stick_zones.empty() && !f.profile.stick_zones_error.empty())
+          sr.c = {f.profile.stick_zones.front().second, f.profile.stick_zones_error.front().second,
+                  solver + " stick end at " + parameter + " = " + fmt(f.value) + " (raw, with its own error)"};
+        all.push_back(std::move(sr));
+      };
+      if (want_bem)
+        {
+          std::vector<unsigned> S;
+          for (unsigned s = 5; s <= (history(base) ? 80u : 640u); s *= 2)
+            S.push_back(s);
+          series("bem", "S", "bem/elements per half-width", S);
+        }
+      if (want_fem)
+        series("fem", "N", "fem/elements per hertz half-width", {2, 4, 8, 16, 32});
+
+      const Reference none;
+      auto other = [&](std::size_t i) -> const Series * { return all.size() == 2 ? &all[1 - i] : nullptr; };
+      auto best  = [&](Reference Series::*q) -> const Reference & {
+        return all.size() == 2 ? best_of(all[0].*q, all[1].*q) : all[0].*q;
+      };
+      const Reference &best_a = best(&Series::a), &best_p = best(&Series::p), &best_c = best(&Series::c);
+      // Traction shapes against the finest run of the solver whose a/a_H is the more accurate.
+      const Series &shape_ref =
+        all.size() == 2 && best_a.usable() && &best_a == &all[1].a ? all[1] : all[0];
+      const compare::TractionProfile &profile_ref = shape_ref.runs.back().profile;
+
+      ConvergenceStudy cs;
+      std::ostringstream csv, md;
+      csv << std::setprecision(10);
+      csv << "solver,parameter,value,n_unknowns,wall_seconds,a_over_aH,pmax_over_pH,stick_end,"
+             "error_a_vs_own,error_a_vs_other,error_a,order_a,"
+             "error_pmax_vs_own,error_pmax_vs_other,error_pmax,order_pmax,"
+             "error_stick_end_vs_own,error_stick_end_vs_other,error_stick_end,order_stick_end,"
+             "traction_l2_vs_reference\n";
+      md << "# stripcheck converge: " << base.name << " (" << base.regime << "), study: resolution\n\n"
+         << "Each row is one solve at its own resolution (raw values, no extrapolation), timed on the solve "
+            "alone after an untimed warm-up solve. Errors are absolute, in the quantity's unit (a/a_H, "
+            "p_max/p_H, x/a). Each solver's finest level is run with its own error estimate, which gives "
+            "its reference: the extrapolated value with its error bar.\n\n"
+         << "References (the `error` columns and the plots use the more accurate of the two, here named):\n\n"
+         << "| quantity | BEM reference | FEM reference | used |\n|---|---|---|---|\n";
+      auto ref_cell = [](const Reference *r) {
+        return r && r->usable() ? fmt(r->value, 8) + " ± " + fmt(r->error, 2) : std::string("—");
+      };
+      const Series *bem_s = nullptr, *fem_s = nullptr;
+      for (const auto &sr : all)
+        (sr.solver == "bem" ? bem_s : fem_s) = &sr;
+      for (auto [name, q, b] : {std::tuple{"a/a_H", &Series::a, &best_a}, std::tuple{"p_max/p_H", &Series::p, &best_p},
+                                 std::tuple{"stick end c/a", &Series::c, &best_c}})
+        {
+          if (!b->usable() && name == std::string("stick end c/a"))
+            continue;
+          md << "| " << name << " | " << ref_cell(bem_s ? &(bem_s->*q) : nullptr) << " | "
+             << ref_cell(fem_s ? &(fem_s->*q) : nullptr) << " | " << (b->usable() ? b->source : "none") << " |\n";
+        }
+      md << "\nOrders: log2 of the error ratio between successive rows (the resolution doubles), against the "
+            "reference used, printed only where that reference's error bar is at least 10x smaller than both "
+            "errors. Expected: first order in a/a_H and the stick end for both solvers, second in p_max/p_H at a "
+            "fixed load. The FEM's raw order in a/a_H jumps between rows because the contact edge moves within its element as N doubles (its own estimate uses levels with the edge at the same element fraction instead). `vs own` / `vs other`: against the row's own solver's reference and the other solver's. "
+            "p L2: RMS difference of p/p_H from the finest run of the "
+         << shape_ref.solver << ".\n\n";
+      const bool stick = best_c.usable();
+      md << "| solver | resolution | unknowns | time [s] | a/a_H | error (own / other / used) | order | p_max/p_H | "
+            "error (own / other / used) | order |"
+         << (stick ? " stick end | error (own / other / used) | order |" : "") << " p L2 |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|" << (stick ? "---|---|---|" : "") << "---|\n";
+      for (std::size_t si = 0; si < all.size(); ++si)
+        {
+          const Series &sr = all[si];
+          const Series *ot = other(si);
+          double        prev[3] = {0, 0, 0};
+          for (std::size_t i = 0; i < sr.runs.size(); ++i)
+            {
+              const Run &r     = sr.runs[i];
+              const double v[3] = {raw_a(r), raw_p(r), stick_end(r.profile)};
+              const Reference *own[3] = {&sr.a, &sr.p, &sr.c};
+              const Reference *oth[3] = {ot ? &ot->a : &none, ot ? &ot->p : &none, ot ? &ot->c : &none};
+              const Reference *use[3] = {&best_a, &best_p, &best_c};
+              const double     l2     = compare::traction_discrepancy(profile_ref, r.profile, false).l2;
+              csv << r.solver << "," << r.parameter << "," << r.value << "," << r.profile.n_unknowns << "," << r.seconds
+                  << "," << v[0] << "," << v[1] << "," << cell(v[2], 10);
+              md << "| " << r.solver << " | " << r.parameter << " = " << fmt(r.value) << " | " << r.profile.n_unknowns
+                 << " | " << fmt(r.seconds, 3) << " |";
+              for (int q = 0; q < 3; ++q)
+                {
+                  const double e_own = v[q] - own[q]->value, e_oth = v[q] - oth[q]->value, e = v[q] - use[q]->value;
+                  const double order = i > 0 ? observed_order(prev[q], e, 2.0, *use[q]) : std::nan("");
+                  prev[q]            = e;
+                  csv << "," << cell(e_own, 10) << "," << cell(e_oth, 10) << "," << cell(e, 10) << ","
+                      << cell(order);
+                  if (q == 2 && !stick)
+                    continue;
+                  md << " " << fmt(v[q], q == 2 ? 5 : 7) << " | " << cell(e_own, 2) << " / " << cell(e_oth, 2)
+                     << " / " << cell(e, 2) << " | " << cell(order, 3) << " |";
+                }
+              csv << "," << l2 << "\n";
+              md << " " << fmt(l2, 3) << " |\n";
+              cs.summary.push_back(r.solver + " " + r.parameter + " = " + fmt(r.value) + ": " + fmt(r.seconds, 3) +
+                                   " s, error in a/a_H " + cell(v[0] - best_a.value, 3) + ", in p_max/p_H " +
+                                   cell(v[1] - best_p.value, 3));
+            }
+        }
+      md << "\nErrors below the reference's error bar (the dashed lines in the plot) are not resolved: there the "
+            "reference, not the method, is being measured.\n\n"
+         << "![error against resolution and against wall time](converge.png)\n";
+      cs.csv      = csv.str();
+      cs.markdown = md.str();
+
+      // The plot: |error| against resolution (with the expected slopes) and against wall time,
+      // a/a_H above, p_max/p_H below; the reference's error bar as a dashed line.
+      std::ostringstream gp;
+      gp << std::setprecision(8);
+      gp << "set terminal pngcairo size 1200,900 font 'Sans,10'\nset output 'converge.png'\n"
+         << "set datafile separator ','\nset datafile missing ''\nset logscale xy\nset grid\nset key top right\n"
+         << "set format y '10^{%L}'\nset samples 400\n"
+         << "set multiplot layout 2,2 title '" << base.name << " (" << base.regime
+         << "): raw error against the more accurate reference'\n";
+      const char *pts[2] = {"pt 7 lc rgb '#1f77b4'", "pt 5 lc rgb '#d62728'"};
+      struct Panel
+      {
+        int         err_column;
+        std::string label;
+        const Reference *ref;
+        double      slope;
+      };
+      for (const Panel &pn : {Panel{11, "a/a_H", &best_a, 1.0}, Panel{15, "p_{max}/p_H", &best_p, 2.0}})
+        for (int xaxis = 0; xaxis < 2; ++xaxis)
+          {
+            gp << "set xlabel '" << (xaxis == 0 ? "elements per contact half-width (BEM: S per a; FEM: N per a_H)"
+                                                : "wall time of the solve [s]")
+               << "'\nset ylabel '|error in " << pn.label << "|'\n";
+            std::ostringstream plot;
+            for (std::size_t si = 0; si < all.size(); ++si)
+              {
+                const int c = all[si].solver == "bem" ? 0 : 1;
+                plot << (plot.tellp() > 0 ? ", " : "") << "'converge.csv' skip 1 using "
+                     << (xaxis == 0 ? "3" : "5") << ":(strcol(1) eq '" << all[si].solver << "' && column("
+                     << pn.err_column << ") != 0 ? abs(column(" << pn.err_column << ")) : 1/0) with linespoints "
+                     << pts[c] << " title '" << (c == 0 ? "BEM" : "FEM") << "'";
+                if (xaxis == 0)
+                  {
+                    // The expected slope through the series' second point.
+                    const Run &r1 = all[si].runs.size() > 1 ? all[si].runs[1] : all[si].runs[0];
+                    const double e1 = std::abs((pn.slope == 1.0 ? raw_a(r1) : raw_p(r1)) - pn.ref->value);
+                    if (std::isfinite(e1) && e1 > 0)
+                      plot << ", (x >= " << all[si].runs.front().value << " && x <= " << all[si].runs.back().value
+                           << " ? " << e1 << "*(x/" << r1.value << ")**(-" << pn.slope
+                           << ") : 1/0) with lines dt 3 lc rgb '"
+                           << (c == 0 ? "#1f77b4" : "#d62728") << "' title '" << (c == 0 ? "BEM" : "FEM")
+                           << " slope -" << pn.slope << "'";
+                  }
+              }
+            if (pn.ref->usable() && pn.ref->error > 0)
+              plot << ", " << pn.ref->error << " with lines dt 2 lc rgb 'black' title 'reference error bar'";
+            gp << "plot " << plot.str() << "\n";
+          }
+      gp << "unset multiplot\n";
+      cs.plot = gp.str();
+      return cs;
     }
   } // namespace
 
@@ -63,6 +329,8 @@ namespace stripcheck::app
       throw InputError("option --solver = " + solvers + ": must be bem, fem or both");
     // One physical load for every run: the scene's, or the BEM's for its b/a.
     const double load = scene_normal_load(base);
+    if (study == "resolution")
+      return resolution_study(base, scene_file, overrides, want_bem, want_fem, load);
     auto with = [&](std::vector<std::string> extra) {
       std::vector<std::string> o = overrides;
       o.insert(o.end(), extra.begin(), extra.end());
@@ -71,21 +339,7 @@ namespace stripcheck::app
     ConvergenceStudy cs;
     std::vector<Run> runs;
     std::string reference_rule;
-    if (study == "resolution")
-      {
-        if (want_bem)
-          for (unsigned S = 5; S <= (history(base) ? 80u : 640u); S *= 2)
-            runs.push_back(run_one("bem", scene_file, with({"bem/elements per half-width=" + std::to_string(S)}), "S",
-                                   S, load));
-        if (want_fem)
-          for (unsigned N = 2; N <= 32; N *= 2)
-            runs.push_back(run_one("fem", scene_file, with({"fem/elements per hertz half-width=" + std::to_string(N)}),
-                                   "elements per a_H", N, load));
-        reference_rule = want_bem ? "Richardson extrapolation of the two finest BEM runs, 2 X(2S) - X(S) (the BEM "
-                                    "error is O(1/S)); tractions against the finest BEM run"
-                                  : "the finest FEM run";
-      }
-    else if (study == "increments")
+    if (study == "increments")
       {
         if (!history(base) || want_bem == want_fem)
           throw InputError("option --study = increments: needs --solver bem or --solver fem and a history regime "
@@ -134,26 +388,13 @@ namespace stripcheck::app
     // The reference.
     double A_ref, p_ref, c_ref;
     const compare::TractionProfile *profile_ref;
-    if (study == "resolution" && want_bem)
-      {
-        std::vector<const Run *> bem;
-        for (const auto &r : runs)
-          if (r.solver == "bem")
-            bem.push_back(&r);
-        const auto &f = bem.back()->profile, &g = bem[bem.size() - 2]->profile;
-        A_ref = 2 * f.a_over_aH - g.a_over_aH;
-        p_ref = 2 * f.pmax_over_pH() - g.pmax_over_pH();
-        c_ref = 2 * stick_end(f) - stick_end(g);
-        profile_ref = &f;
-      }
-    else
-      {
-        const auto &f = runs.back().profile;
-        A_ref = f.a_over_aH;
-        p_ref = f.pmax_over_pH();
-        c_ref = stick_end(f);
-        profile_ref = &f;
-      }
+    {
+      const auto &f = runs.back().profile;
+      A_ref = f.a_over_aH;
+      p_ref = f.pmax_over_pH();
+      c_ref = stick_end(f);
+      profile_ref = &f;
+    }
 
     std::ostringstream csv, md;
     csv << "solver,parameter,value,n_unknowns,wall_seconds,a_over_aH,error_a_over_aH,order_a,pmax_over_pH,"
@@ -191,8 +432,7 @@ namespace stripcheck::app
         cs.summary.push_back(r.solver + " " + r.parameter + " = " + fmt(r.value) + ": " + fmt(r.seconds, 3) +
                              " s, error in a/a_H " + fmt(ea, 3));
       }
-    if (!(study == "resolution" && want_bem))
-      md << "\nThe reference is itself the last row (error 0 by construction).\n";
+    md << "\nThe reference is itself the last row (error 0 by construction).\n";
     md << "\n![error against time](converge.png)\n";
     cs.csv = csv.str();
     cs.markdown = md.str();

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -221,4 +223,79 @@ TEST(Converge, FemIncrementStudyConverges)
     }
   ASSERT_EQ(l2.size(), 5u);
   EXPECT_LT(l2[3], l2[0]) << l2[0] << " (10 steps), " << l2[3] << " (80 steps)";
+}
+
+// The resolution study (issue 11, item 5) on the default scene, both solvers: the BEM's raw
+// a/a_H converges at first order and p_max/p_H at second (the triangle scheme, note 5.2)
+// against the more accurate reference, with the orders printed only where that reference
+// is resolved; the FEM's error against the same reference falls from N = 2 to N = 32; the
+// two solvers' own extrapolated references agree within their combined error bars; the
+// plot is written.
+TEST(Converge, ResolutionStudyShowsTheOrdersAndBothReferencesAgree)
+{
+  const fs::path out = fs::temp_directory_path() / ("stripcheck-converge-res-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string cmd = std::string(STRIPCHECK_EXE) + " converge " + STRIPCHECK_SOURCE_DIR +
+                          "/compare/scenes/default.prm --solver both --out " + out.string() + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_TRUE(fs::exists(out / "converge.png"));
+  std::istringstream csv(slurp(out / "converge.csv"));
+  std::string        line;
+  std::getline(csv, line);
+  std::vector<std::string> header;
+  {
+    std::istringstream h(line);
+    for (std::string c; std::getline(h, c, ',');)
+      header.push_back(c);
+  }
+  auto column = [&](const std::string &name) {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name)
+        return i;
+    ADD_FAILURE() << "no column " << name;
+    return std::size_t(0);
+  };
+  struct R
+  {
+    std::string solver;
+    double      value, error_a, error_p;
+    std::string order_a, order_p;
+  };
+  std::vector<R> r;
+  while (std::getline(csv, line))
+    {
+      std::vector<std::string> c;
+      std::istringstream       l(line);
+      for (std::string x; std::getline(l, x, ',');)
+        c.push_back(x);
+      c.resize(header.size());
+      r.push_back({c[0], std::stod(c[column("value")]), std::stod(c[column("error_a")]),
+                   std::stod(c[column("error_pmax")]), c[column("order_a")], c[column("order_pmax")]});
+    }
+  std::vector<R> bem, fem;
+  for (const auto &x : r)
+    (x.solver == "bem" ? bem : fem).push_back(x);
+  ASSERT_EQ(bem.size(), 8u); // S = 5 .. 640
+  ASSERT_EQ(fem.size(), 5u); // N = 2 .. 32
+  // Orders from S = 20 on (measured 1.00-1.02 and 2.00-2.03); +-0.1 allows the next term.
+  for (std::size_t i = 2; i < bem.size(); ++i)
+    {
+      ASSERT_FALSE(bem[i].order_a.empty()) << "S = " << bem[i].value;
+      EXPECT_NEAR(std::stod(bem[i].order_a), 1.0, 0.1) << "S = " << bem[i].value;
+      ASSERT_FALSE(bem[i].order_p.empty()) << "S = " << bem[i].value;
+      EXPECT_NEAR(std::stod(bem[i].order_p), 2.0, 0.1) << "S = " << bem[i].value;
+    }
+  // The FEM's raw a/a_H error (measured 0.036 at N = 2, 0.0036 at N = 32): at least 5x less.
+  EXPECT_LT(std::abs(fem.back().error_a), 0.2 * std::abs(fem.front().error_a));
+  EXPECT_LT(std::abs(fem.back().error_p), 0.2 * std::abs(fem.front().error_p));
+  // Both references, from the table: the FEM's own extrapolation lies within the combined
+  // error bars of the BEM's (measured 0.92299 +- 1.7e-6 and 0.92307 +- 5.4e-4).
+  const std::string md = slurp(out / "converge.md");
+  const std::size_t at = md.find("| a/a_H | ");
+  ASSERT_NE(at, std::string::npos);
+  double bem_v, bem_e, fem_v, fem_e;
+  ASSERT_EQ(std::sscanf(md.c_str() + at, "| a/a_H | %lf ± %lf | %lf ± %lf", &bem_v, &bem_e, &fem_v, &fem_e), 4)
+    << md.substr(at, 120);
+  EXPECT_LE(std::abs(bem_v - fem_v), bem_e + fem_e);
+  fs::remove_all(out);
 }
