@@ -12,6 +12,7 @@ packages=(
   libbenchmark-dev                   # benchmarks
   gnuplot-nox                        # PNG plots
   openmpi-bin                        # mpirun for parallel FEM runs (and the np = 2 test)
+  chromium                           # headless rendering of report.html (its test)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -9,7 +9,7 @@ add_library(stripcheck_scene STATIC app/scene.cc)
 target_include_directories(stripcheck_scene PUBLIC ${PROJECT_SOURCE_DIR})
 stripcheck_setup_deal_ii_target(stripcheck_scene)
 
-add_library(stripcheck_app STATIC app/run_bem.cc app/run_fem.cc app/paper.cc app/paper_history.cc app/compare_command.cc app/converge_command.cc
+add_library(stripcheck_app STATIC app/run_bem.cc app/run_fem.cc app/paper.cc app/paper_history.cc app/compare_command.cc app/report_html.cc app/converge_command.cc
   app/cli_common.cc app/cli_solve.cc app/cli_mesh.cc app/cli_compare.cc app/cli_converge.cc app/cli_paper.cc)
 target_include_directories(stripcheck_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stripcheck_app PUBLIC stripcheck_bem stripcheck_fem stripcheck_compare stripcheck_scene)

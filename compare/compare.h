@@ -234,6 +234,16 @@ namespace stripcheck::compare
   TractionDiscrepancy traction_discrepancy(const TractionProfile &reference, const TractionProfile &other,
                                            bool shear, unsigned int n = 801);
 
+  /// other - reference at the points t (in x/a_ref), each profile interpolated as in
+  /// traction_discrepancy (so the plots show what the norms measure), with that
+  /// interpolation's own error estimate at each point.
+  struct TractionDifference
+  {
+    std::vector<double> difference, interpolation_error;
+  };
+  TractionDifference traction_difference_at(const TractionProfile &reference, const TractionProfile &other,
+                                            bool shear, const std::vector<double> &t_over_reference_a);
+
   /// Positions of a profile's nodes in units of the reference's contact half-width.
   std::vector<double> x_over_reference_a(const TractionProfile &profile, const TractionProfile &reference);
 } // namespace stripcheck::compare

@@ -174,14 +174,12 @@ namespace stripcheck::compare
     return x;
   }
 
-  TractionDiscrepancy traction_discrepancy(const TractionProfile &ref, const TractionProfile &other, bool shear,
-                                           unsigned int n)
+  TractionDifference traction_difference_at(const TractionProfile &ref, const TractionProfile &other, bool shear,
+                                            const std::vector<double> &t_over_ref_a)
   {
-    if (n < 3)
-      throw std::invalid_argument("traction_discrepancy: n = " + std::to_string(n) + ": must be >= 3");
     // Each profile is interpolated in its own x/a (edge factor sqrt(1 - (x/a)^2)) and
     // evaluated at the same physical point, t in x/a_ref -> t a_ref/a_other in x/a_other.
-    const std::vector<double> xr = ref.x_over_a, xo = other.x_over_a;
+    const std::vector<double> &xr = ref.x_over_a, &xo = other.x_over_a;
     const double scale = ref.a_over_aH / other.a_over_aH;
     const std::vector<double> &yr = shear ? ref.q_over_pH : ref.p_over_pH;
     const std::vector<double> &yo = shear ? other.q_over_pH : other.p_over_pH;
@@ -195,33 +193,51 @@ namespace stripcheck::compare
       return w;
     };
     const auto xr2 = thin(xr), yr2 = thin(yr), xo2 = thin(xo), yo2 = thin(yo);
-    TractionDiscrepancy d;
-    double sum = 0, sum_interp = 0;
+    TractionDifference d;
+    d.difference.reserve(t_over_ref_a.size());
+    d.interpolation_error.reserve(t_over_ref_a.size());
+    for (const double t : t_over_ref_a)
+      {
+        const double a = interpolate_traction(xr, yr, t), b = interpolate_traction(xo, yo, t * scale);
+        d.difference.push_back(b - a);
+        // The change from every other node is the error at twice the spacing; at the
+        // interpolant's order (at least 2: the monotone limiter flattens extrema) the error
+        // at the nodes' own spacing is a third of it.
+        d.interpolation_error.push_back((std::abs(interpolate_traction(xr2, yr2, t) - a) +
+                                         std::abs(interpolate_traction(xo2, yo2, t * scale) - b)) / 3.0);
+      }
+    return d;
+  }
+
+  TractionDiscrepancy traction_discrepancy(const TractionProfile &ref, const TractionProfile &other, bool shear,
+                                           unsigned int n)
+  {
+    if (n < 3)
+      throw std::invalid_argument("traction_discrepancy: n = " + std::to_string(n) + ": must be >= 3");
     // Over the union of both contacts (the other may be wider), per unit length of the
     // reference's contact (2 a_ref).
-    const double X = std::max(1.0, 1.0 / scale);
+    const double X  = std::max(1.0, other.a_over_aH / ref.a_over_aH);
     const double dx = 2.0 * X / (n - 1);
+    std::vector<double> t(n);
+    for (unsigned int k = 0; k < n; ++k)
+      t[k] = -X + k * dx;
+    const TractionDifference diff = traction_difference_at(ref, other, shear, t);
+    TractionDiscrepancy d;
+    double sum = 0, sum_interp = 0;
     for (unsigned int k = 0; k < n; ++k)
       {
-        const double t = -X + k * dx;
-        const double a = interpolate_traction(xr, yr, t), b = interpolate_traction(xo, yo, t * scale);
-        const double e = std::abs(a - b);
+        const double e = std::abs(diff.difference[k]), err = diff.interpolation_error[k];
         const double w = (k == 0 || k + 1 == n) ? 0.5 : 1.0;
         sum += w * e * e * dx;
         if (e > d.linf)
           {
-            d.linf = e;
-            d.x_of_linf = t;
+            d.linf      = e;
+            d.x_of_linf = t[k];
           }
-        // The change from every other node is the error at twice the spacing; at the
-        // interpolant's order (at least 2: the monotone limiter flattens extrema) the error
-        // at the nodes' own spacing is a third of it.
-        const double err = (std::abs(interpolate_traction(xr2, yr2, t) - a) +
-                            std::abs(interpolate_traction(xo2, yo2, t * scale) - b)) / 3.0;
         d.interpolation_error = std::max(d.interpolation_error, err);
         sum_interp += w * err * err * dx;
       }
-    d.l2 = std::sqrt(sum / 2.0); // RMS per unit reference contact width
+    d.l2                     = std::sqrt(sum / 2.0); // RMS per unit reference contact width
     d.interpolation_error_l2 = std::sqrt(sum_interp / 2.0);
     return d;
   }

@@ -190,7 +190,15 @@ namespace stripcheck::compare
 
   void OutputFolder::write(const std::string &name, const std::string &content) const
   {
-    write_text(tmp_ / name, content);
+    const fs::path p = tmp_ / name;
+    if (p.has_parent_path() && p.parent_path() != tmp_)
+      {
+        std::error_code ec;
+        fs::create_directories(p.parent_path(), ec); // inside our own partial folder only
+        if (ec)
+          throw OutputFailed("cannot make " + quoted(p.parent_path()) + " (" + ec.message() + ")");
+      }
+    write_text(p, content);
   }
 
   void OutputFolder::commit()

@@ -244,10 +244,28 @@ namespace stripcheck::fem
 
     /// Mesh, assemble, iterate the contact to convergence (throws NoConvergence).
     const Result &run();
-    /// After run(): displacement, stresses, von Mises, contact state (1 open, 2 stick,
-    /// 3 slip), pressure and shear as `directory/stem.vtu` and `directory/stem.pvd`; history
-    /// runs also write every step as `directory/step-NNN.vtu`, and `stem.pvd` is the series.
-    void output_results(const std::string &directory, const std::string &stem = "fields") const;
+    /// After run(): displacement, stresses, von Mises, contact state (0 not a contact-surface
+    /// node, 1 open, 2 stick, 3 slip), pressure, shear and slip as `directory/stem.vtu`
+    /// (compressed binary VTU) and `directory/stem.pvd`. With `steps` a history run also
+    /// writes every earlier step as `directory/steps/step-NNN.vtu`, and `stem.pvd` is the
+    /// series (its last entry stem.vtu), its time the load parameter: P/P_final during the
+    /// normal loading, then 1 + Q/(f P) during the tangential loading.
+    void output_results(const std::string &directory, const std::string &stem = "fields", bool steps = false) const;
+
+    /// One cell of the final state, for pictures: its four vertices counter-clockwise (x,
+    /// y in the scene's length unit, origin at the contact centre on the base, y up, the
+    /// contact surface at y = b) with the stresses at each vertex from the cell's own field
+    /// (scene stress unit; compression negative), and its body (0 strip, 1 roller).
+    struct CellStress
+    {
+      double x[4], y[4];
+      double stress_xx[4], stress_yy[4], stress_xy[4], von_mises[4];
+      unsigned int body;
+    };
+    /// After run(): the cells whose centre lies within |x| <= half_width and |y - b| <=
+    /// half_width, in the final state (on a half model the x < 0 side is not included; the
+    /// caller mirrors it).
+    std::vector<CellStress> cells_near_contact(double half_width) const;
 
   private:
     struct Impl;

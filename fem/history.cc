@@ -897,16 +897,26 @@ namespace stripcheck::fem
     done = true;
   }
 
-  void StripRollerModel::Impl::output_history(const std::string &dir, const std::string &stem) const
+  void StripRollerModel::Impl::output_history(const std::string &dir, const std::string &stem, bool steps) const
   {
     auto *self = const_cast<StripRollerModel::Impl *>(this); // field() reuses the factorisation
     const std::filesystem::path d(dir);
+    if (steps && rank == 0)
+      std::filesystem::create_directories(d / "steps");
+    // The load parameter of a step: P/P_final while the normal load grows, then 1 + Q/(f P).
+    const double P_final = result.steps.back().normal_load;
+    auto         load_parameter = [&](const Step &rec) {
+      const double fP = prm.friction_coefficient * rec.normal_load;
+      return rec.tangential_load != 0.0 && fP > 0 ? 1.0 + std::abs(rec.tangential_load) / fP
+                                                          : rec.normal_load / P_final;
+    };
     std::vector<std::pair<double, std::string>> series;
-    for (std::size_t k = 0; k <= states.size(); ++k)
+    const std::size_t n = states.size();
+    for (std::size_t k = steps ? 0 : n - 1; k < n; ++k)
       {
-        const bool   final = k == states.size();
-        const auto  &st    = final ? states.back() : states[k];
-        const auto  &rec   = final ? result.steps.back() : result.steps[k];
+        const bool   final = k + 1 == n; // the last step is the final state: stem.vtu
+        const auto  &st    = states[k];
+        const auto  &rec   = result.steps[k];
         const Vector<double> u = final ? solution : self->field(st); // collective in parallel
         Vector<double> contact(dof_handler.n_dofs()), shear(dof_handler.n_dofs());
         for (std::size_t c = 0; c < candidates.size(); ++c)
@@ -925,10 +935,9 @@ namespace stripcheck::fem
         if (final)
           name << stem << ".vtu";
         else
-          name << "step-" << std::setw(3) << std::setfill('0') << (k + 1) << ".vtu";
+          name << "steps/step-" << std::setw(3) << std::setfill('0') << (k + 1) << ".vtu";
         write_fields(u, contact, &shear, d / name.str()); // collective; rank 0 writes
-        if (!final)
-          series.emplace_back(static_cast<double>(k + 1), name.str());
+        series.emplace_back(load_parameter(rec), name.str());
       }
     if (rank != 0)
       return;

@@ -802,30 +802,41 @@ namespace stripcheck::fem
     std::ofstream f(file);
     if (!f)
       throw std::runtime_error("cannot write " + file.string());
+    // Compressed binary (zlib, base64) at deal.II's fastest level: the default best
+    // compression spent more time than the solve on the Mindlin scene.
+    DataOutBase::VtkFlags flags;
+    flags.compression_level = DataOutBase::VtkFlags::best_speed;
+    out.set_flags(flags);
     out.write_vtu(f);
   }
 
-  void StripRollerModel::Impl::output_results(const std::string &dir, const std::string &stem) const
+  void StripRollerModel::Impl::output_results(const std::string &dir, const std::string &stem, bool steps) const
   {
     if (history_path)
       {
-        output_history(dir, stem);
+        output_history(dir, stem, steps);
         return;
       }
     // Contact state (1 open, 3 slip: frictionless contact slips everywhere) and pressure as
     // nodal fields on the contact surfaces.
-    Vector<double> contact(dof_handler.n_dofs());
+    // Shear and slip as in the history regimes (frictionless: no shear; the slip is the
+    // relative tangential displacement roller - strip), so every VTU has the same fields.
+    Vector<double> contact(dof_handler.n_dofs()), shear(dof_handler.n_dofs());
     for (std::size_t i = 0; i < pairs.size(); ++i)
       {
         const double code = active[i] ? 3.0 : 1.0;
         const double p    = result.nodes[i].pressure;
         contact(pairs[i].strip_x) = contact(pairs[i].roller_x) = code;
         contact(pairs[i].strip_y) = contact(pairs[i].roller_y) = p;
+        shear(pairs[i].strip_y) = shear(pairs[i].roller_y) =
+          solution(pairs[i].roller_x) - solution(pairs[i].strip_x);
       }
     const std::filesystem::path d(dir);
-    write_fields(solution, contact, nullptr, d / (stem + ".vtu"));
+    write_fields(solution, contact, &shear, d / (stem + ".vtu"));
+    if (rank != 0)
+      return;
     std::ofstream f(d / (stem + ".pvd"));
-    DataOutBase::write_pvd_record(f, std::vector<std::pair<double, std::string>>{{0.0, stem + ".vtu"}});
+    DataOutBase::write_pvd_record(f, std::vector<std::pair<double, std::string>>{{1.0, stem + ".vtu"}});
   }
 
   // ------------------------------------------------------------------ public wrapper
@@ -836,11 +847,54 @@ namespace stripcheck::fem
     impl_->run();
     return impl_->result;
   }
-  void StripRollerModel::output_results(const std::string &dir, const std::string &stem) const
+  void StripRollerModel::output_results(const std::string &dir, const std::string &stem, bool steps) const
   {
     if (!impl_->done)
       throw std::logic_error("StripRollerModel::output_results before run()");
-    impl_->output_results(dir, stem);
+    impl_->output_results(dir, stem, steps);
+  }
+
+  std::vector<StripRollerModel::CellStress> StripRollerModel::cells_near_contact(double half_width) const
+  {
+    if (!impl_->done)
+      throw std::logic_error("StripRollerModel::cells_near_contact before run()");
+    const Impl  &m = *impl_;
+    const double b = m.prm.strip_semi_thickness;
+    // The stresses at the cell's own vertices (unit-square corners, in deal.II's vertex
+    // order 0 1 2 3 = (0,0) (1,0) (0,1) (1,1)), from the cell's field: no averaging across
+    // cells, so the picture shows the discrete field as it is.
+    const std::vector<Point<2>> corners{Point<2>(0, 0), Point<2>(1, 0), Point<2>(1, 1), Point<2>(0, 1)};
+    const Quadrature<2>         quadrature(corners);
+    FEValues<2>                 values(m.fe, quadrature, update_gradients | update_quadrature_points);
+    std::vector<std::vector<Tensor<1, 2>>> grads(4, std::vector<Tensor<1, 2>>(2));
+    std::vector<CellStress> cells;
+    for (const auto &cell : m.dof_handler.active_cell_iterators())
+      {
+        const Point<2> c = cell->center();
+        if (std::abs(c[0]) > half_width || std::abs(c[1] - b) > half_width)
+          continue;
+        values.reinit(cell);
+        values.get_function_gradients(m.solution, grads);
+        const bool      roller = cell->material_id() == meshes::roller_material;
+        const Material &mat    = roller ? m.prm.roller : m.prm.strip;
+        CellStress      cs{};
+        cs.body = roller ? 1 : 0;
+        for (unsigned int q = 0; q < 4; ++q)
+          {
+            Tensor<2, 2> g;
+            for (unsigned int i = 0; i < 2; ++i)
+              g[i] = grads[q][i];
+            const auto s    = internal::plane_strain_stress(g, mat);
+            cs.x[q]         = values.quadrature_point(q)[0];
+            cs.y[q]         = values.quadrature_point(q)[1];
+            cs.stress_xx[q] = s[0];
+            cs.stress_yy[q] = s[1];
+            cs.stress_xy[q] = s[2];
+            cs.von_mises[q] = s[4];
+          }
+        cells.push_back(cs);
+      }
+    return cells;
   }
 
   unsigned int mpi_rank()

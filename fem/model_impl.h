@@ -7,6 +7,7 @@
 
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/grid/tria.h>
@@ -21,6 +22,8 @@
 
 #include <mpi.h>
 
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -39,6 +42,22 @@ namespace stripcheck::fem
     /// m[i][0..2w]); Gaussian elimination without pivoting (the surface mass matrices).
     void        solve_banded(std::vector<std::vector<double>> &m, std::vector<double> &x, int w);
 
+    /// Plane-strain stresses {sigma_xx, sigma_yy, sigma_xy, sigma_zz, von Mises} of a
+    /// displacement gradient in a material.
+    inline std::array<double, 5> plane_strain_stress(const Tensor<2, 2> &g, const Material &m)
+    {
+      const double mu = m.shear_modulus, nu = m.poisson_ratio;
+      const double lambda = 2 * mu * nu / (1 - 2 * nu);
+      const double exx = g[0][0], eyy = g[1][1], exy = 0.5 * (g[0][1] + g[1][0]);
+      const double tr  = exx + eyy;
+      const double sxx = lambda * tr + 2 * mu * exx, syy = lambda * tr + 2 * mu * eyy;
+      const double sxy = 2 * mu * exy, szz = lambda * tr;
+      const double vm  = std::sqrt(0.5 * ((sxx - syy) * (sxx - syy) + (syy - szz) * (syy - szz) +
+                                         (szz - sxx) * (szz - sxx)) +
+                                  3 * sxy * sxy);
+      return {sxx, syy, sxy, szz, vm};
+    }
+
     // Stresses (plane strain, with sigma_zz), von Mises, from the displacement gradient.
     class StressPostprocessor : public DataPostprocessor<2>
     {
@@ -49,23 +68,16 @@ namespace stripcheck::fem
       {
         const auto      cell = in.template get_cell<2>();
         const Material &m    = cell->material_id() == meshes::roller_material ? roller_ : strip_;
-        const double    mu = m.shear_modulus, nu = m.poisson_ratio;
-        const double    lambda = 2 * mu * nu / (1 - 2 * nu);
         for (unsigned int q = 0; q < in.solution_gradients.size(); ++q)
           {
-            const auto  &g   = in.solution_gradients[q];
-            const double exx = g[0][0], eyy = g[1][1], exy = 0.5 * (g[0][1] + g[1][0]);
-            const double tr  = exx + eyy;
-            const double sxx = lambda * tr + 2 * mu * exx, syy = lambda * tr + 2 * mu * eyy;
-            const double sxy = 2 * mu * exy, szz = lambda * tr;
-            const double vm  = std::sqrt(0.5 * ((sxx - syy) * (sxx - syy) + (syy - szz) * (syy - szz) +
-                                               (szz - sxx) * (szz - sxx)) +
-                                        3 * sxy * sxy);
-            out[q](0) = sxx;
-            out[q](1) = syy;
-            out[q](2) = sxy;
-            out[q](3) = szz;
-            out[q](4) = vm;
+            const auto &g = in.solution_gradients[q];
+            Tensor<2, 2> t;
+            for (unsigned int i = 0; i < 2; ++i)
+              for (unsigned int j = 0; j < 2; ++j)
+                t[i][j] = g[i][j];
+            const auto s = plane_strain_stress(t, m);
+            for (unsigned int k = 0; k < 5; ++k)
+              out[q](k) = s[k];
           }
       }
       std::vector<std::string> get_names() const override
@@ -128,7 +140,7 @@ namespace stripcheck::fem
       return prm.loading == Problem::Loading::flamant ? x * x / (2 * prm.roller_radius) : 0.0;
     }
     void run();
-    void output_results(const std::string &dir, const std::string &stem) const;
+    void output_results(const std::string &dir, const std::string &stem, bool steps) const;
     void write_fields(const Vector<double> &u, const Vector<double> &contact, const Vector<double> *shear,
                       const std::filesystem::path &file) const;
 
@@ -170,7 +182,7 @@ namespace stripcheck::fem
 
     // ---------------- history path (history.cc): friction and load history
     void run_history();
-    void output_history(const std::string &dir, const std::string &stem) const;
+    void output_history(const std::string &dir, const std::string &stem, bool steps) const;
     using State = internal::HistoryState;
     Vector<double> field(const State &s);    // the displacement field of a state
     std::vector<std::size_t> candidates;     // pair indices with |x| <= 1.25 a_H

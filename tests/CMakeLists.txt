@@ -16,7 +16,8 @@ function(stripcheck_test_program label)
   target_compile_options(test_${label} PRIVATE -Wall -Wextra)
   target_compile_definitions(test_${label} PRIVATE
     STRIPCHECK_EXE="$<TARGET_FILE:stripcheck>"
-    STRIPCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    STRIPCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    STRIPCHECK_BINARY_DIR="${PROJECT_BINARY_DIR}")
   if(NOT label STREQUAL "unit")
     add_dependencies(test_${label} stripcheck)
   endif()

@@ -15,6 +15,7 @@ namespace stripcheck::app::cli
   {
     std::string              command, scene, solver = "bem", out, study = "resolution";
     bool                     solver_given = false, help = false, figure_given = false;
+    bool                     steps = false; // --steps: per-step FEM fields (steps/step-NNN.vtu)
     int                      figure = 0;
     std::vector<std::string> overrides;
   };

@@ -4,6 +4,7 @@
 #include "bem/bem.h"
 #include "compare/app/compare_command.h"
 #include "compare/app/converge_command.h"
+#include "compare/app/report_html.h"
 #include "compare/app/paper.h"
 #include "compare/app/run_bem.h"
 #include "compare/app/run_fem.h"
@@ -38,22 +39,52 @@ namespace stripcheck::app::cli
 
     const auto            t0 = std::chrono::steady_clock::now();
     compare::OutputFolder folder(out, ctx.command_line);
-    folder.write("comparison.json", r.json);
     folder.write("comparison.md", r.markdown);
     folder.write("parameters.prm", scene.resolved_prm);
     folder.write("bem-summary.json", compare::summary_json(c.bem));
     folder.write("fem-summary.json", compare::summary_json(c.fem));
     folder.write("bem-tractions.csv", compare::tractions_csv(c.bem));
     folder.write("fem-tractions.csv", compare::tractions_csv(c.fem));
+    // Each solver's files with its prefix on the file name (steps/step-001.csv ->
+    // steps/fem-step-001.csv).
+    auto prefixed = [](const std::string &prefix, const std::string &name) {
+      const std::size_t slash = name.rfind('/');
+      return slash == std::string::npos ? prefix + name : name.substr(0, slash + 1) + prefix + name.substr(slash + 1);
+    };
     for (const auto &[name, content] : c.bem.extra_files)
-      folder.write("bem-" + name, content);
+      folder.write(prefixed("bem-", name), content);
     for (const auto &[name, content] : c.fem.extra_files)
-      folder.write("fem-" + name, content);
-    c.fem_model->output_results(folder.path().string(), "fem-fields");
-    const bool plotted = compare::run_gnuplot(folder, "overlay_p.gp", r.plot_p) &&
-                         compare::run_gnuplot(folder, "overlay_q.gp", r.plot_q);
-    folder.commit();
+      folder.write(prefixed("fem-", name), content);
+    c.fem_model->output_results(folder.path().string(), "fem-fields", args.steps);
+    // The report's figures: the overlays, then the rest (report_html.h).
+    std::vector<std::pair<ReportFigure, bool>> figures;
+    figures.push_back({{"overlay_p.png", r.plot_p,
+                        "Pressure p/p_H of both solvers against x/a_H (the common physical coordinate of one "
+                        "load), each at its own resolution; stick nodes marked."},
+                       false});
+    figures.push_back({{"overlay_q.png", r.plot_q,
+                        "Shear q/p_H of both solvers against x/a_H, each at its own resolution; stick nodes "
+                        "marked."},
+                       false});
+    const ReportFiles extra = report_figures(scene, c, r);
+    for (const auto &[name, content] : extra.data)
+      folder.write(name, content);
+    for (const auto &f : extra.figures)
+      figures.push_back({f, false});
+    bool plotted = true;
+    for (auto &[f, made] : figures)
+      {
+        made = compare::run_gnuplot(folder, f.png.substr(0, f.png.size() - 4) + ".gp", f.script);
+        plotted = plotted && made;
+      }
     const double t_out = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // comparison.json last, with the output time of everything above in its timing.
+    std::string json = r.json;
+    const std::string timing_key = "\"timing\": {";
+    json.insert(json.find(timing_key) + timing_key.size(), "\"output_seconds\": " + compare::json_number(t_out) + ", ");
+    folder.write("comparison.json", json);
+    folder.write("report.html", report_html(scene, c, r, figures, {c.bem_seconds, c.fem_seconds, t_out}));
+    folder.commit();
 
     print_warnings(scene.warnings);
     using Outcome = ComparisonReport::Outcome;
@@ -77,7 +108,8 @@ namespace stripcheck::app::cli
               << c.fem.extra("assembly_seconds") << " s, factorization "
               << c.fem.extra("factorization_seconds") << " s, solves "
               << c.fem.extra("solve_seconds") << " s), output " << t_out << " s\n"
-              << "  report in " << out << "/comparison.md" << (plotted ? "" : " (gnuplot failed: no PNG)") << "\n";
+              << "  report in " << out << "/report.html and comparison.md"
+              << (plotted ? "" : " (gnuplot failed: some PNGs missing)") << "\n";
     return r.outcome == Outcome::agree ? 0 : r.outcome == Outcome::disagree ? 1 : 4;
   }
 

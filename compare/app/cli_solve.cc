@@ -39,12 +39,12 @@ namespace stripcheck::app::cli
 
     if (ctx.quiet_rank)
       {
-        fem_run.model->output_results("", "fields"); // collective; rank 0 writes
+        fem_run.model->output_results("", "fields", args.steps); // collective; rank 0 writes
         return 0;
       }
     compare::OutputFolder folder(out, ctx.command_line);
     if (fem_run.model)
-      fem_run.model->output_results(folder.path().string(), "fields");
+      fem_run.model->output_results(folder.path().string(), "fields", args.steps);
     folder.write("summary.json", compare::summary_json(profile));
     folder.write("tractions.csv", compare::tractions_csv(profile));
     folder.write("parameters.prm", scene.resolved_prm);

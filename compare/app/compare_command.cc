@@ -253,6 +253,52 @@ namespace stripcheck::app
                  : n_unresolved ? ComparisonReport::Outcome::unresolved
                                 : ComparisonReport::Outcome::agree;
     r.all_pass = r.outcome == ComparisonReport::Outcome::agree;
+    r.n_agree      = checks.size() - n_unresolved - n_disagree;
+    r.n_disagree   = n_disagree;
+    r.n_unresolved = n_unresolved;
+
+    // FEM - BEM on the traction grid (in x/a of the BEM) with the combined error band: each
+    // solver's change from its coarser level scaled to the first-order error of the finer,
+    // plus the interpolation's own error (the pointwise form of the norms' error bars).
+    {
+      const double X = std::max(1.0, Fp.a_over_aH / Bp.a_over_aH);
+      const unsigned n = 401;
+      std::vector<double> t(n), tf(n);
+      for (unsigned k = 0; k < n; ++k)
+        {
+          t[k]  = -X + 2.0 * X * k / (n - 1);
+          tf[k] = t[k] * Bp.a_over_aH / Fp.a_over_aH;
+        }
+      auto own_band = [&](const compare::TractionProfile &P, const std::vector<double> &tt, bool shear) {
+        std::vector<double> band;
+        if (P.coarser.empty() || !(P.coarser_h_ratio > 1.0))
+          return band;
+        const auto d = compare::traction_difference_at(placed(P, P), placed(P.coarser.front(), P), shear, tt);
+        for (double v : d.difference)
+          band.push_back(std::abs(v) / (P.coarser_h_ratio - 1.0));
+        return band;
+      };
+      std::ostringstream dc;
+      dc << std::setprecision(8) << "x_over_a,p_difference,p_band,q_difference,q_band\n";
+      compare::TractionDifference d[2];
+      std::vector<double>          band[2];
+      for (int sh = 0; sh < 2; ++sh)
+        {
+          d[sh]              = compare::traction_difference_at(Bp, Fp, sh == 1, t);
+          const auto bb = own_band(B, t, sh == 1), fb = own_band(F, tf, sh == 1);
+          if (!bb.empty() && !fb.empty())
+            for (unsigned k = 0; k < n; ++k)
+              band[sh].push_back(bb[k] + fb[k] + d[sh].interpolation_error[k]);
+        }
+      for (unsigned k = 0; k < n; ++k)
+        {
+          dc << t[k];
+          for (int sh = 0; sh < 2; ++sh)
+            dc << "," << d[sh].difference[k] << "," << (band[sh].empty() ? std::string("") : json_number(band[sh][k]));
+          dc << "\n";
+        }
+      r.difference_csv = dc.str();
+    }
     const std::string overall = n_disagree ? "disagree" : n_unresolved ? "unresolved" : "agree";
     auto json_err = [](double e) { return e >= 0 ? json_number(e) : std::string("null"); };
 
@@ -327,12 +373,17 @@ namespace stripcheck::app
     for (const auto &ch : checks)
       {
         const bool relu = ch.unit == "relative";
-        m << "| " << ch.name << " | " << (ch.scalar ? pm(ch.bem, ch.bem_error, relu) : "± " + (ch.bem_error >= 0 ? fmt(ch.bem_error, 2) : std::string("?")))
-          << " | " << (ch.scalar ? pm(ch.fem, ch.fem_error, relu) : "± " + (ch.fem_error >= 0 ? fmt(ch.fem_error, 2) : std::string("?")))
-          << " | " << fmt(ch.difference, 3) << (relu ? " (rel.)" : "") << " | "
-          << (ch.combined() >= 0 ? fmt(ch.combined(), 2) : std::string("?")) << " | " << fmt(ch.tolerance, 3) << " | "
+        r.table.push_back(
+          {ch.name,
+           ch.scalar ? pm(ch.bem, ch.bem_error, relu) : "± " + (ch.bem_error >= 0 ? fmt(ch.bem_error, 2) : std::string("?")),
+           ch.scalar ? pm(ch.fem, ch.fem_error, relu) : "± " + (ch.fem_error >= 0 ? fmt(ch.fem_error, 2) : std::string("?")),
+           fmt(ch.difference, 3) + (relu ? " (rel.)" : ""),
+           ch.combined() >= 0 ? fmt(ch.combined(), 2) : std::string("?"), fmt(ch.tolerance, 3), ch.verdict, ch.note});
+        const auto &row = r.table.back();
+        m << "| " << row[0] << " | " << row[1] << " | " << row[2] << " | " << row[3] << " | " << row[4] << " | "
+          << row[5] << " | "
           << (ch.verdict == "agree" ? "agree" : ch.verdict == "disagree" ? "**DISAGREE**" : "*unresolved*") << " | "
-          << ch.note << " |\n";
+          << row[7] << " |\n";
       }
     m << "\nTraction differences are in p_H on a common grid (801 points over both contacts, in the BEM's x/a); each "
          "profile is interpolated as a monotone cubic of p/sqrt(1-(x/a)^2) in its own x/a and placed on its best "
@@ -352,13 +403,13 @@ namespace stripcheck::app
         << "set datafile separator ','\nset grid\nset key top right\nset xlabel 'x/a_H'\nset ylabel '" << label << "'\n"
         << "set title '" << scene.name << ": BEM (S = " << fmt(1.0 / bem_spacing) << ") and FEM, " << label << "'\n"
         << "plot 'bem-tractions.csv' skip 1 using ($1*" << json_number(B.a_over_aH) << "):" << col
-        << " with linespoints pt 7 ps 0.5 lw 2 title 'BEM', "
+        << " with linespoints pt 7 ps 0.5 lw 2 lc rgb '#1f77b4' title 'BEM', "
         << "'fem-tractions.csv' skip 1 using ($1*" << json_number(F.a_over_aH) << "):" << col
-        << " with linespoints pt 6 ps 0.5 title 'FEM', "
+        << " with linespoints pt 6 ps 0.5 lc rgb '#d62728' title 'FEM', "
         << "'bem-tractions.csv' skip 1 using ($1*" << json_number(B.a_over_aH)
-        << "):(strcol(4) eq 'stick' ? 0 : 1/0) with points pt 13 ps 1.2 lc rgb 'dark-green' title 'BEM stick', "
+        << "):(strcol(4) eq 'stick' ? 0 : 1/0) with points pt 13 ps 1.2 lc rgb '#1f77b4' title 'BEM stick', "
         << "'fem-tractions.csv' skip 1 using ($1*" << json_number(F.a_over_aH)
-        << "):(strcol(4) eq 'stick' ? -0.02 : 1/0) with points pt 12 ps 1.2 lc rgb 'dark-red' title 'FEM stick'\n";
+        << "):(strcol(4) eq 'stick' ? -0.02 : 1/0) with points pt 12 ps 1.2 lc rgb '#d62728' title 'FEM stick'\n";
       return g.str();
     };
     r.plot_p = plot("overlay_p.png", 2, "p/p_H");

@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace stripcheck::app
 {
@@ -34,6 +35,13 @@ namespace stripcheck::app
     } outcome = Outcome::agree;
     bool all_pass = false; // outcome == agree
     std::string json, markdown, plot_p, plot_q; // plot_*: gnuplot scripts
+    /// The verdict table as comparison.md shows it, one row per quantity: quantity, BEM, FEM,
+    /// difference, combined error, tolerance, verdict (agree | disagree | unresolved), note.
+    std::vector<std::vector<std::string>> table;
+    std::size_t n_agree = 0, n_disagree = 0, n_unresolved = 0;
+    /// FEM - BEM on the common traction grid with the combined error band (difference.csv:
+    /// x_over_a, p_difference, p_band, q_difference, q_band; bands empty when not estimated).
+    std::string difference_csv;
   };
 
   /// The discrepancies against the scene's tolerances (subsection compare) and both

@@ -32,17 +32,20 @@ namespace
   const std::vector<std::pair<std::string, std::string>> &command_usage()
   {
     static const std::vector<std::pair<std::string, std::string>> u = {
-      {"solve", R"(  stripcheck solve SCENE.prm [--solver bem|fem] [--out DIR] [--set "path/entry=value"]...
+      {"solve", R"(  stripcheck solve SCENE.prm [--solver bem|fem] [--out DIR] [--steps] [--set "path/entry=value"]...
       Solve one scene. Writes DIR/summary.json, DIR/tractions.csv, DIR/parameters.prm
-      (the fully resolved scene) and DIR/tractions.png, only when the solve succeeds.
+      (the fully resolved scene) and DIR/tractions.png, only when the solve succeeds;
+      --solver fem adds fields.vtu/.pvd and, in the history regimes, steps.csv and
+      steps/step-NNN.csv (with --steps also every step's fields, steps/step-NNN.vtu).
       DIR defaults to ./out/<scene name>/. --set overrides one scene entry, e.g.
       --set "load/b over a=0.343" or --set regime=sliding (repeatable).
 )"},
-      {"compare", R"(  stripcheck compare SCENE.prm [--out DIR] [--set "path/entry=value"]...
+      {"compare", R"(  stripcheck compare SCENE.prm [--out DIR] [--steps] [--set "path/entry=value"]...
       The scene through the BEM and the FEM at the same physical load (the BEM's load for
-      the scene's b/a, or the scene's load). Writes DIR/comparison.json, comparison.md,
-      overlay_p.png, overlay_q.png, both solvers' summaries and tractions, fem-fields.vtu
-      and parameters.prm. DIR defaults to ./out/<scene name>-compare/. Each quantity is
+      the scene's b/a, or the scene's load). Writes DIR/report.html (the page: verdicts,
+      figures, times, scene), comparison.json, comparison.md, the figures' PNGs, both
+      solvers' summaries and tractions, fem-fields.vtu and parameters.prm; per-step files
+      in DIR/steps/ (--steps: also the FEM's per-step fields). DIR defaults to ./out/<scene name>-compare/. Each quantity is
       judged against its tolerance (subsection compare) and both solvers' error bars:
       exit 0 when all agree, 1 when one disagrees, 4 when none disagrees but one is
       unresolved (its combined error bar exceeds the tolerance).
@@ -50,8 +53,8 @@ namespace
       {"converge", R"(  stripcheck converge SCENE.prm --solver bem|fem|both [--study resolution|increments|domain|penalty]
                      [--out DIR] [--set "path/entry=value"]...
       The speed/accuracy trade: every run timed, its error against a stated reference
-      (resolution: the Richardson extrapolation of the two finest BEM runs), observed
-      orders; resolution = BEM S = 5 .. 640 (.. 80 for history regimes) and FEM 2 .. 32
+      (resolution: each solver's finest level with its own error estimate; the errors
+      against both and the more accurate, orders where that reference is resolved); resolution = BEM S = 5 .. 640 (.. 80 for history regimes) and FEM 2 .. 32
       elements per a_H; increments = BEM b/a step 0.04 .. 0.0025; domain = FEM domain
       factors x 0.5 .. 4; penalty = FEM penalty factor 1e1 .. 1e6 against augmented
       Lagrangian. Writes DIR/converge.csv, converge.md, converge.png, parameters.prm;
@@ -153,6 +156,8 @@ In every failing case nothing is written: no output folder appears or changes.
                 throw app::InputError("option --figure = " + v + ": must be a figure number");
               }
           }
+        else if (s == "--steps")
+          a.steps = true;
         else if (s == "--help" || s == "-h")
           a.help = true;
         else if (!s.empty() && s[0] == '-')

@@ -217,7 +217,12 @@ namespace stripcheck::app
           {"contact_moment_over_P_aH", r.contact_moment},
           {"full_model", r.full_model ? 1.0 : 0.0}};
         t.extra_numbers.insert(t.extra_numbers.end(), more.begin(), more.end());
-        t.extra_columns = {{"u_rel", u_rel}};
+        // u_rel in a_H^2/(2R), the BEM's unit and name (the slip of Hertzian stick is of that
+        // order: x^2/(2R) at x = a_H).
+        const double to_bem_unit = 2.0 * scene.roller_radius / (r.hertz_half_width * r.hertz_half_width);
+        for (double &u : u_rel)
+          u *= to_bem_unit;
+        t.extra_columns = {{"u_rel_2R_over_aH2", u_rel}};
         t.extra_files.emplace_back("steps.csv", fem_steps_csv(r, scene.friction_coefficient));
         for (const auto &st : r.steps)
           {
@@ -227,7 +232,7 @@ namespace stripcheck::app
             for (const auto &n : st.nodes)
               o << n.x << ',' << n.pressure << ',' << n.shear << ',' << state_word(n.state) << ',' << n.slip << ','
                 << n.gap << '\n';
-            name << "step-" << std::setw(3) << std::setfill('0') << st.index << ".csv";
+            name << "steps/step-" << std::setw(3) << std::setfill('0') << st.index << ".csv";
             t.extra_files.emplace_back(name.str(), o.str());
           }
       }

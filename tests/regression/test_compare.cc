@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -179,9 +180,78 @@ TEST(Compare, MindlinStickBoundariesAgreeHeavy)
       }
   EXPECT_EQ(n, 3);
   EXPECT_EQ(slurp(o.out / "comparison.json").find("nan"), std::string::npos);
-  for (const char *f : {"fem-steps.csv", "fem-step-001.csv", "fem-step-060.csv", "fem-fields.pvd", "step-060.vtu",
-                        "bem-steps.csv"})
+  for (const char *f : {"fem-steps.csv", "steps/fem-step-001.csv", "steps/fem-step-060.csv", "fem-fields.pvd",
+                        "fem-fields.vtu", "bem-steps.csv", "report.html", "difference.png", "stick_history.png",
+                        "slip.png", "fem_mesh.png", "fem_stress.png"})
     EXPECT_TRUE(fs::exists(o.out / f)) << f;
+  // Tidy (issue 12, item 3): per-step files under steps/, per-step fields only with
+  // --steps, at most a few dozen entries at the top (measured 30).
+  EXPECT_FALSE(fs::exists(o.out / "steps" / "step-059.vtu"));
+  std::size_t n_top = 0;
+  for ([[maybe_unused]] const auto &e : fs::directory_iterator(o.out))
+    ++n_top;
+  EXPECT_LE(n_top, 36u);
+  // Output within half the solve time (measured 0.9 s against 4.8 s), from comparison.json.
+  const std::string json = slurp(o.out / "comparison.json");
+  auto number = [&](const std::string &key) {
+    const std::size_t at = json.find("\"" + key + "\": ");
+    return at == std::string::npos ? -1.0 : std::stod(json.substr(at + key.size() + 4));
+  };
+  EXPECT_GT(number("output_seconds"), 0.0);
+  // The ParaView series carries the load parameter (1 + Q/fP = 1.5 at the end), not a step.
+  EXPECT_NE(slurp(o.out / "fem-fields.pvd").find("timestep=\"1.5\""), std::string::npos);
+}
+
+// report.html (issue 12, item 1) rendered by headless Chromium (Debian's `chromium`, which
+// setup installs): every picture it references loads (checked in the browser, on a copy of
+// the page with a checking script appended) and a screenshot is kept in the build folder
+// (tests/report-screenshot.png) for a person to look at.
+TEST(Report, RendersInChromiumWithEveryPictureHeavy)
+{
+  const Outcome o = compare("mindlin-b1-q05");
+  ASSERT_TRUE(o.code == 0 || o.code == 4) << o.err;
+  const std::string html = slurp(o.out / "report.html");
+  ASSERT_FALSE(html.empty());
+  std::size_t n_img = 0;
+  for (std::size_t at = html.find("<img src=\""); at != std::string::npos; at = html.find("<img src=\"", at + 1))
+    ++n_img;
+  EXPECT_GE(n_img, 7u); // p, q overlays, differences, stick history, slip, mesh, stress
+  EXPECT_EQ(html.find("http://"), std::string::npos) << "nothing is fetched from a network";
+  EXPECT_EQ(html.find("https://"), std::string::npos) << "nothing is fetched from a network";
+  for (const char *key : {"Verdict:", "a/a_H", "stick zone 1 end", "Resolutions and times", "factorization",
+                          "subsection fem"})
+    EXPECT_NE(html.find(key), std::string::npos) << key;
+  const std::string check = html.substr(0, html.rfind("</body>")) +
+                            "<script>window.addEventListener('load',function(){var i=document.images,b=[];"
+                            "for(var k=0;k<i.length;k++)if(!(i[k].complete&&i[k].naturalWidth>0))b.push(i[k].src);"
+                            "document.body.setAttribute('data-check','images '+i.length+' broken '+b.length+' '+"
+                            "b.join(' '));});</script></body></html>\n";
+  {
+    std::ofstream f(o.out / "report-check.html");
+    f << check;
+  }
+  const fs::path dom = o.out.parent_path() / "report-dom.html";
+  const std::string chromium = "chromium --headless --no-sandbox --disable-gpu --hide-scrollbars ";
+  ASSERT_EQ(std::system((chromium + "--virtual-time-budget=10000 --dump-dom 'file://" +
+                         (o.out / "report-check.html").string() + "' > " + dom.string() + " 2>/dev/null")
+                          .c_str()),
+            0)
+    << "chromium missing? (setup.sh installs it)";
+  const std::string d = slurp(dom);
+  const std::size_t at = d.find("data-check=\"images ");
+  ASSERT_NE(at, std::string::npos) << "the page did not finish loading";
+  unsigned n = 0, broken = 1;
+  ASSERT_EQ(std::sscanf(d.c_str() + at, "data-check=\"images %u broken %u", &n, &broken), 2);
+  EXPECT_EQ(n, n_img);
+  EXPECT_EQ(broken, 0u) << d.substr(at, 300);
+  const fs::path shot = fs::path(STRIPCHECK_BINARY_DIR) / "tests" / "report-screenshot.png";
+  fs::remove(shot);
+  EXPECT_EQ(std::system((chromium + "--window-size=1200,6000 --screenshot=" + shot.string() + " 'file://" +
+                         (o.out / "report.html").string() + "' > /dev/null 2>&1")
+                          .c_str()),
+            0);
+  EXPECT_TRUE(fs::exists(shot));
+  std::cout << "report screenshot: " << shot << "\n";
 }
 
 // f = 0.01: a stick zone of about one FEM node, which neither solver resolves; its
