@@ -53,24 +53,33 @@ namespace stripcheck::app
           cols[0].push_back(x);
           cols[1].push_back(std::sqrt(std::max(0.0, 1.0 - x * x)));
         }
-      double A_thin = 2, p_thin = 0;
-      bool monotone = true; // b/a falls along Bs: a/a_H must fall and p_max/p_H rise
+      double A_thin = 2, p_thin = 0, d_prev = 1e300;
+      bool monotone = true;    // b/a falls along Bs: a/a_H must fall and p_max/p_H rise
+      bool approaching = true; // ... and the distance to the thin-strip limit must shrink
+      std::vector<double> A;
       for (double B : Bs)
         {
           const bem::Solution s = solve_at(bem::Regime::frictionless, S, B);
           names.push_back("p_over_pH_b_over_a_" + num(B));
           cols.push_back(s.p_over_pH);
+          A.push_back(s.a_over_aH);
           table << "| " << num(B) << " | " << num(s.a_over_aH, 5) << " | " << num(s.pmax_over_pH(), 5) << " |\n";
           monotone = monotone && s.a_over_aH < A_thin && s.pmax_over_pH() > p_thin;
+          const double d = std::hypot(s.a_over_aH - M_SQRT1_2, s.pmax_over_pH() - M_SQRT2);
+          approaching = approaching && d < d_prev;
+          d_prev = d;
           A_thin = s.a_over_aH;
           p_thin = s.pmax_over_pH();
         }
       folder.write("fig-3.csv", csv(names, cols));
+      // Against x/a_H (x/a times each run's a/a_H), so the smaller contact shows beside Hertz.
       std::ostringstream gp;
-      gp << plot_header("fig-3.png", "Fig. 3: frictionless indentation, S = 20 (p/p_H against x/a)", "p/p_H")
-         << "set xlabel 'x/a'\nplot 'fig-3.csv' skip 1 using 1:2 with lines dt 2 lw 2 title 'Hertz (half-plane, x/a_H)'";
+      gp << plot_header("fig-3.png", "Fig. 3: frictionless indentation, S = 20 (p/p_H against x/a_H)", "p/p_H")
+         << "set xlabel 'x/a_H'\nplot 'fig-3.csv' skip 1 using 1:2 with lines dt 2 lw 2 lc rgb '" << paper::colour("Hertz")
+         << "' title 'Hertz (half-plane)'";
       for (std::size_t i = 0; i < Bs.size(); ++i)
-        gp << ", '' skip 1 using 1:" << i + 3 << " with linespoints pt 7 ps 0.5 title '" << label(Bs[i]) << "'";
+        gp << ", '' skip 1 using ($1*" << A[i] << "):" << i + 3 << " with linespoints pt 7 ps 0.5 lc rgb '"
+           << paper::colour(label(Bs[i])) << "' title '" << label(Bs[i]) << "'";
       gp << "\n";
       compare::run_gnuplot(folder, "fig-3.gp", gp.str());
       FigureReport r;
@@ -82,10 +91,13 @@ namespace stripcheck::app
                      "a/a_H = 1/sqrt(2), p_max/p_H = sqrt(2).";
       r.we_find = std::string(monotone ? "Confirmed: a/a_H falls and p_max/p_H rises monotonically"
                                        : "Not confirmed: a/a_H and p_max/p_H are not monotone") +
-                  " as b/a decreases (table below, S = 20; "
-                  "a/a_H carries an O(1/S) bias of about +0.5 % at S = 20). At b/a = 0.1: a/a_H = " +
-                  num(A_thin, 5) + ", p_max/p_H = " + num(p_thin, 5) +
-                  ", approaching 0.70711 and 1.41421.\n\n| b/a | a/a_H | p_max/p_H |\n|---|---|---|\n" + table.str();
+                  " as b/a decreases (table below, S = 20; a/a_H carries an O(1/S) bias of about +0.5 % at S = 20; "
+                  "the plot is against x/a_H, so the smaller contact shows against the Hertz curve). At b/a = 0.1: "
+                  "a/a_H = " + num(A_thin, 5) + ", p_max/p_H = " + num(p_thin, 5) + ", " +
+                  num(A_thin - M_SQRT1_2, 3) + " and " + num(p_thin - M_SQRT2, 3) +
+                  " from the thin-strip limits 0.70711 and 1.41421; the distance to the limit " +
+                  (approaching ? "shrinks" : "does not shrink") + " at every step down in b/a." +
+                  "\n\n| b/a | a/a_H | p_max/p_H |\n|---|---|---|\n" + table.str();
       return r;
     }
 
@@ -101,9 +113,13 @@ namespace stripcheck::app
         cols[0].push_back(static_cast<double>(m) / S);
       std::ostringstream table;
       double max_asym = 0.0, e_max = 0.0;
+      int n_negative_e = 0;
+      std::vector<double> A;
       for (double B : Bs)
         {
           const bem::Solution s = solve_at(bem::Regime::sliding, S, B, f);
+          A.push_back(s.a_over_aH);
+          n_negative_e += s.e_over_a < 0;
           names.push_back("p_over_pH_b_over_a_" + num(B));
           cols.push_back(s.p_over_pH);
           names.push_back("q_over_pH_b_over_a_" + num(B));
@@ -118,12 +134,18 @@ namespace stripcheck::app
         }
       folder.write("fig-4.csv", csv(names, cols));
       std::ostringstream gp;
-      gp << plot_header("fig-4.png", "Fig. 4: sliding, f = 0.3, S = 10 (solid p/p_H, dashed q/p_H)", "traction / p_H")
-         << "set xlabel 'x/a'\nplot ";
+      gp << plot_header("fig-4.png", "Fig. 4: sliding, f = 0.3, S = 10 (solid p/p_H, dashed q/p_H, against x/a_H)",
+                        "traction / p_H")
+         << "set xlabel 'x/a_H'\nhertz(x) = abs(x) < 1 ? sqrt(1 - x*x) : 0\nset samples 400\n"
+         << "plot [-1.05:1.05] hertz(x) with lines dt 3 lw 2 lc rgb '" << paper::colour("Hertz")
+         << "' title 'Hertz p (half-plane)'";
       for (std::size_t i = 0; i < Bs.size(); ++i)
-        gp << (i ? ", " : "") << "'fig-4.csv' skip 1 using 1:" << 2 * i + 2 << " with linespoints lc " << i + 1
-           << " pt 7 ps 0.5 title 'p, " << label(Bs[i]) << "', '' skip 1 using 1:" << 2 * i + 3 << " with lines lc "
-           << i + 1 << " dt 2 title 'q'";
+        {
+          const std::string lc = " lc rgb '" + paper::colour(label(Bs[i])) + "'";
+          gp << ", 'fig-4.csv' skip 1 using ($1*" << A[i] << "):" << 2 * i + 2 << " with linespoints" << lc
+             << " pt 7 ps 0.5 title 'p, " << label(Bs[i]) << "', '' skip 1 using ($1*" << A[i] << "):" << 2 * i + 3
+             << " with lines" << lc << " dt 2 title 'q'";
+        }
       gp << "\n";
       compare::run_gnuplot(folder, "fig-4.gp", gp.str());
       FigureReport r;
@@ -133,77 +155,124 @@ namespace stripcheck::app
       r.paper_says = "The coupling between shear and direct tractions produces some asymmetry in the results but the "
                      "effect is not large at this value of f; again the contact shrinks and the peak pressure rises.";
       // "Not large": below 15 % of p_max at every b/a shown.
+      const std::string e_sign =
+        n_negative_e == static_cast<int>(Bs.size())
+          ? "e/a < 0 at every b/a: the roller axis trails the contact centre, the contact shifts in the direction "
+            "the roller slides"
+          : n_negative_e == 0 ? "e/a > 0 at every b/a: the roller axis leads the contact centre, the contact shifts "
+                                "against the roller's motion"
+                              : "e/a changes sign over these b/a";
       r.we_find = std::string(max_asym < 0.15 ? "Confirmed" : "Not confirmed") +
-                  ": the largest asymmetry |p(x) - p(-x)|/p_max over these b/a is " + num(max_asym, 3) +
-                  " and |e/a| <= " + num(e_max, 3) +
-                  " (e < 0: the roller axis lies behind the contact centre, the contact shifts in the direction "
-                  "the roller slides).\n\n| b/a | a/a_H | p_max/p_H | e/a | max asymmetry |\n|---|---|---|---|---|\n" +
+                  " (threshold for 'not large': an asymmetry below 15 % of p_max): the largest asymmetry "
+                  "|p(x) - p(-x)|/p_max over these b/a is " + num(max_asym, 3) + " and |e/a| <= " + num(e_max, 3) +
+                  " (" + e_sign + "). Plotted against x/a_H beside the Hertz pressure: the contact shrinks as b/a "
+                  "falls.\n\n| b/a | a/a_H | p_max/p_H | e/a | max asymmetry |\n|---|---|---|---|---|\n" +
                   table.str();
       return r;
     }
 
-    // Fig. 10: contact size and peak pressure against b/a. The paper's curve is for adhesive
-    // indentation at S = 10; this figure gives the frictionless values at the paper's S = 10 and
-    // converged in S (Richardson from S = 40, 80), which the paper says are almost identical.
+    // Fig. 10: the paper's figure "for any known load": a/a_H and p_max/p_H of adhesive
+    // indentation (the paper's curve, S = 10, one incremental run) against b/a_H, which a
+    // known load gives directly; frictionless as a second series (at S = 10 and converged in
+    // S, Richardson from S = 40, 80), also against b/a_H.
     FigureReport figure_10(const compare::OutputFolder &folder, Runs &runs)
     {
-      std::vector<std::vector<double>> cols(5);
+      // Frictionless: a/a_H falls and p_max/p_H rises monotonically as b/a falls?
+      std::vector<std::vector<double>> cols(7);
       double A5 = 0, p5 = 0, bias_min = 1e300, bias_max = -1e300;
+      bool   monotone_a = true, monotone_p = true;
       const int n = 31;
-      for (int i = 0; i < n; ++i)
+      for (int i = n - 1; i >= 0; --i) // b/a from 20 down to 0.05
         {
           const double B = 0.05 * std::pow(20.0 / 0.05, static_cast<double>(i) / (n - 1));
           const bem::Solution s10 = solve_at(bem::Regime::frictionless, 10, B);
           const bem::Solution s40 = solve_at(bem::Regime::frictionless, 40, B);
           const bem::Solution s80 = solve_at(bem::Regime::frictionless, 80, B);
+          const double A = 2 * s80.a_over_aH - s40.a_over_aH, P = 2 * s80.pmax_over_pH() - s40.pmax_over_pH();
+          if (!cols[0].empty())
+            {
+              monotone_a = monotone_a && A < cols[4].back();
+              monotone_p = monotone_p && P > cols[5].back();
+            }
           cols[0].push_back(B);
-          cols[1].push_back(s10.a_over_aH);
-          cols[2].push_back(s10.pmax_over_pH());
-          cols[3].push_back(2 * s80.a_over_aH - s40.a_over_aH);
-          cols[4].push_back(2 * s80.pmax_over_pH() - s40.pmax_over_pH());
-          const double bias = s10.a_over_aH / cols[3].back() - 1.0;
+          cols[1].push_back(B * s10.a_over_aH); // b/a_H of the S = 10 run
+          cols[2].push_back(s10.a_over_aH);
+          cols[3].push_back(s10.pmax_over_pH());
+          cols[4].push_back(A);
+          cols[5].push_back(P);
+          cols[6].push_back(B * A); // b/a_H, converged
+          const double bias = s10.a_over_aH / A - 1.0;
           bias_min = std::min(bias_min, bias);
           bias_max = std::max(bias_max, bias);
         }
-      const bem::Solution s40 = solve_at(bem::Regime::frictionless, 40, 5.0);
-      const bem::Solution s80 = solve_at(bem::Regime::frictionless, 80, 5.0);
-      A5 = 2 * s80.a_over_aH - s40.a_over_aH;
-      p5 = 2 * s80.pmax_over_pH() - s40.pmax_over_pH();
-      folder.write("fig-10.csv", csv({"b_over_a", "a_over_aH_S10", "pmax_over_pH_S10", "a_over_aH_converged",
-                                      "pmax_over_pH_converged"},
-                                     cols));
+      {
+        const bem::Solution s40 = solve_at(bem::Regime::frictionless, 40, 5.0);
+        const bem::Solution s80 = solve_at(bem::Regime::frictionless, 80, 5.0);
+        A5 = 2 * s80.a_over_aH - s40.a_over_aH;
+        p5 = 2 * s80.pmax_over_pH() - s40.pmax_over_pH();
+      }
+      folder.write("fig-10-frictionless.csv",
+                   csv({"b_over_a", "b_over_aH_S10", "a_over_aH_S10", "pmax_over_pH_S10", "a_over_aH_converged",
+                        "pmax_over_pH_converged", "b_over_aH_converged"},
+                       cols));
+      // Adhesive (the paper's curve).
       std::vector<std::vector<double>> adh;
-      const FigureReport adhesive = paper::adhesive_fig10_note(runs, adh);
-      folder.write("fig-10-adhesive.csv", csv({"b_over_a", "a_over_aH_adhesive_S10", "pmax_over_pH_adhesive_S10"}, adh));
+      const paper::AdhesiveCurve ac = paper::adhesive_fig10(runs, adh);
+      folder.write("fig-10.csv", csv({"b_over_a", "b_over_aH", "a_over_aH", "pmax_over_pH"}, adh));
       std::ostringstream gp;
-      gp << plot_header("fig-10.png", "Fig. 10: contact size and peak pressure against b/a (frictionless)", "")
-         << "set xlabel 'b/a'\nset logscale x\nset yrange [0.6:1.5]\n"
-         << "plot 'fig-10.csv' skip 1 using 1:2 with linespoints pt 7 ps 0.5 lc 1 title 'a/a_H, S = 10', "
-         << "'' skip 1 using 1:4 with lines lc 1 lw 2 title 'a/a_H, converged', "
-         << "'' skip 1 using 1:3 with linespoints pt 5 ps 0.5 lc 2 title 'p_{max}/p_H, S = 10', "
-         << "'' skip 1 using 1:5 with lines lc 2 lw 2 title 'p_{max}/p_H, converged', "
-         << "'fig-10-adhesive.csv' skip 1 using 1:2 with lines lc 3 lw 2 dt 4 title 'a/a_H, adhesive S = 10', "
-         << "'' skip 1 using 1:3 with lines lc 4 lw 2 dt 4 title 'p_{max}/p_H, adhesive S = 10', "
-         << "0.70711 dt 2 lc 1 title '1/sqrt(2)', 1.41421 dt 2 lc 2 title 'sqrt(2)', 1 dt 3 lc 0 title 'Hertz'\n";
+      gp << plot_header("fig-10.png",
+                        "Fig. 10: contact size and peak pressure against b/a_H (adhesive, S = 10; frictionless second)",
+                        "a/a_H,  p_{max}/p_H")
+         << "set xlabel 'b/a_H (a_H: the Hertz half-width of the load)'\nset logscale x\nset yrange [0.6:1.5]\n"
+         << "set key outside right\n"
+         << "plot 'fig-10.csv' skip 1 using 2:3 with lines lw 3 lc rgb '" << paper::colour("a/a_H")
+         << "' title 'a/a_H, adhesive S = 10', '' skip 1 using 2:4 with lines lw 3 lc rgb '"
+         << paper::colour("p_max/p_H") << "' title 'p_{max}/p_H, adhesive S = 10', "
+         << "'fig-10-frictionless.csv' skip 1 using 2:3 with points pt 6 ps 0.7 lc rgb '" << paper::colour("a/a_H")
+         << "' title 'a/a_H, frictionless S = 10', '' skip 1 using 7:5 with lines dt 2 lc rgb '"
+         << paper::colour("a/a_H") << "' title 'a/a_H, frictionless converged', "
+         << "'' skip 1 using 2:4 with points pt 4 ps 0.7 lc rgb '" << paper::colour("p_max/p_H")
+         << "' title 'p_{max}/p_H, frictionless S = 10', '' skip 1 using 7:6 with lines dt 2 lc rgb '"
+         << paper::colour("p_max/p_H") << "' title 'p_{max}/p_H, frictionless converged', "
+         << "0.70711 dt 3 lc rgb 'gray40' title '1/sqrt(2), sqrt(2)', 1.41421 dt 3 lc rgb 'gray40' notitle, 1 dt 1 "
+            "lc rgb '"
+         << paper::colour("Hertz") << "' title 'Hertz'\n";
       compare::run_gnuplot(folder, "fig-10.gp", gp.str());
       FigureReport r;
-      r.title      = "Fig. 10 — variation of contact size and peak pressure with b/a";
+      r.title      = "Fig. 10 — variation of contact size and peak pressure with strip thickness";
       r.plots      = {"fig-10.png"};
-      r.data       = {"fig-10.csv", "fig-10-adhesive.csv"};
+      r.data       = {"fig-10.csv", "fig-10-frictionless.csv"};
       r.paper_says = "Effectively Hertzian (differences negligible) for b/a > 5; the largest discrepancies from "
-                     "Hertzian theory occur at b/a ~ 0.4 (Conclusion); the results, given for adhesive indentation "
-                     "at S = 10, are almost identical for the other configurations.";
-      r.we_find = "Frictionless values shown (at the paper's S = 10 and Richardson-converged from S = 40, 80). At "
-                  "b/a = 5 the converged a/a_H = " +
-                  num(A5, 5) + " and p_max/p_H = " + num(p5, 5) + ": " + num(100 * (1 - A5), 2) + " % and " +
-                  num(100 * (p5 - 1), 2) +
-                  " % from Hertz, small but not negligible at the 0.1 % level; the asymptote 1 - a/a_H = "
-                  "0.1303 (a/b)^2 gives 0.52 %. The S = 10 curve lies " + num(100 * bias_min, 2) + " to " +
-                  num(100 * bias_max, 2) + " % above the converged a/a_H over 0.05 <= b/a <= 20 (the O(1/S) bias "
-                  "of the triangle scheme, note 5.2). The discrepancy from Hertz in a/a_H and p_max/p_H grows "
-                  "monotonically as b/a falls (to 1/sqrt(2) and sqrt(2) in the thin limit), so the paper's "
-                  "'largest discrepancies at b/a ~ 0.4' does not hold for contact size and peak pressure; it does for "
-                  "the interfacial shear (Fig. 5: q_max peaks near b/a = 0.35). " + adhesive.we_find;
+                     "Hertzian theory occur at b/a ~ 0.4 (Conclusion); Fig. 10 may be used to calculate both "
+                     "quantities for any known load (a_H is found from it); the results, given for adhesive "
+                     "indentation at S = 10, are almost identical for the other configurations.";
+      // Thresholds: "negligible" = within 0.1 % of Hertz; "almost identical" = within 1 %.
+      const bool negligible = std::abs(1 - A5) < 1e-3 && std::abs(p5 - 1) < 1e-3;
+      std::ostringstream w;
+      w << "Plotted against b/a_H, so a reader with a known load reads a/a_H and p_max/p_H off directly. "
+        << "Adhesive (S = 10): p_max/p_H " << (ac.p_peak > M_SQRT2 ? "overshoots" : "does not exceed") << " sqrt(2): "
+        << "its largest value is " << num(ac.p_peak, 5) << " at b/a = " << num(ac.B_peak, 3) << " (b/a_H = "
+        << num(ac.Bh_peak, 3) << "), then it falls to " << num(ac.p_end, 5) << " at b/a = 0.05; that end is "
+        << "resolved as follows: at the same b/a, p_max/p_H = " << num(ac.p_peak, 5) << " (S = 10), "
+        << num(ac.p_peak_S20, 5) << " (S = 20), " << num(ac.p_peak_S40, 5) << " (S = 40), so the overshoot "
+        << (ac.p_peak_S20 > M_SQRT2 && ac.p_peak_S40 > M_SQRT2 ? "persists under refinement"
+                                                              : "is an artefact of the coarse S")
+        << " and S = 10 is " << num(100 * std::abs(ac.p_peak / ac.p_peak_S40 - 1), 2)
+        << " % from S = 40 there. Frictionless (converged): " << (monotone_a ? "a/a_H falls" : "a/a_H is not monotone")
+        << " and " << (monotone_p ? "p_max/p_H rises" : "p_max/p_H is not monotone")
+        << " monotonically as b/a falls from 20 to 0.05, so for contact size and peak pressure the largest "
+           "discrepancy from Hertz is in the thin limit, not at b/a ~ 0.4 (that holds for the interfacial shear: "
+           "the adhesive q_max/p_H peaks at b/a = "
+        << num(ac.B_qmax, 3) << ", Fig. 5). At b/a = 5 the converged a/a_H = " << num(A5, 5) << " and p_max/p_H = "
+        << num(p5, 5) << ": " << num(100 * (1 - A5), 2) << " % and " << num(100 * (p5 - 1), 2) << " % from Hertz, "
+        << (negligible ? "negligible" : "not negligible") << " at the 0.1 % threshold (the asymptote 1 - a/a_H = "
+           "0.1303 (a/b)^2 gives 0.52 %). 'Almost identical' (threshold 1 %) for adhesive against frictionless at "
+           "the same S = 10 and b/a: a/a_H differs by at most "
+        << num(100 * ac.max_dA, 2) << " % (" << (ac.max_dA < 0.01 ? "holds" : "does not hold") << ") and p_max/p_H by "
+        << num(100 * ac.max_dp, 2) << " % (" << (ac.max_dp < 0.01 ? "holds" : "does not hold")
+        << "), both largest at small b/a. The S = 10 frictionless a/a_H lies " << num(100 * bias_min, 2) << " to "
+        << num(100 * bias_max, 2) << " % above the converged one (the O(1/S) bias of the triangle scheme).";
+      r.we_find = w.str();
       return r;
     }
 

@@ -61,6 +61,11 @@ namespace stripcheck::app::paper
     std::optional<HistoryRun> adhesive_, frictional_, mindlin_;
   };
 
+  /// One colour per series across every figure (issue 12): a b/a or Q/(fP) series by its
+  /// label ("b/a = 0.5", "Q/fP = 0.4") and a quantity by its name ("a/a_H", "p_max/p_H",
+  /// "q_max/p_H", "max |q|/p", "c/a", "Hertz"); the same label is the same colour everywhere.
+  std::string colour(const std::string &series);
+
   std::string num(double v, int digits = 4);
   std::string csv(const std::vector<std::string> &names, const std::vector<std::vector<double>> &cols);
   std::string plot_header(const std::string &png, const std::string &title, const std::string &xlabel,
@@ -71,7 +76,13 @@ namespace stripcheck::app::paper
   FigureReport figure_7(const compare::OutputFolder &folder, Runs &runs);
   FigureReport figure_8(const compare::OutputFolder &folder, Runs &runs);
   FigureReport figure_9(const compare::OutputFolder &folder, Runs &runs);
-  /// The adhesive a/a_H, p_max/p_H against b/a for Fig. 10 (columns b/a, a/a_H, p_max/p_H)
-  /// and what it shows against frictionless.
-  FigureReport adhesive_fig10_note(Runs &runs, std::vector<std::vector<double>> &cols);
+  /// Fig. 10's adhesive curve (columns b/a, b/a_H, a/a_H, p_max/p_H, every step of the S = 10
+  /// run) and what it shows: the p_max peak and its resolution (the same b/a at S = 20, 40),
+  /// the largest differences from frictionless at the same S and b/a, the q_max peak.
+  struct AdhesiveCurve
+  {
+    double p_peak = 0, B_peak = 0, Bh_peak = 0, p_end = 0, p_peak_S20 = 0, p_peak_S40 = 0;
+    double max_dA = 0, max_dp = 0, B_qmax = 0;
+  };
+  AdhesiveCurve adhesive_fig10(Runs &runs, std::vector<std::vector<double>> &cols);
 } // namespace stripcheck::app::paper

@@ -64,6 +64,26 @@ namespace stripcheck::app::paper
     return run;
   }
 
+  std::string colour(const std::string &series)
+  {
+    static const std::map<std::string, std::string> fixed = {
+      {"a/a_H", "#1f77b4"},        {"p_max/p_H", "#d62728"},     {"q_max/p_H", "#2ca02c"},
+      {"max |q|/p", "#9467bd"},    {"c/a", "#ff7f0e"},           {"Hertz", "#000000"},
+      {"b/a = 5", "#1b9e77"},      {"b/a = 2", "#d95f02"},       {"b/a = 1", "#7570b3"},
+      {"b/a = 0.6", "#e7298a"},    {"b/a = 0.5", "#66a61e"},     {"b/a = 0.343", "#e6ab02"},
+      {"b/a = 0.25", "#a6761d"},   {"b/a = 0.2", "#1f78b4"},     {"b/a = 0.1", "#666666"},
+      {"Q/fP = 0", "#000000"},     {"Q/fP = 0.2", "#1b9e77"},    {"Q/fP = 0.4", "#d95f02"},
+      {"Q/fP = 0.6", "#7570b3"},   {"Q/fP = 0.8", "#e7298a"},    {"Q/fP = 0.96", "#66a61e"}};
+    const auto it = fixed.find(series);
+    if (it != fixed.end())
+      return it->second;
+    static const char *rest[] = {"#8c564b", "#17becf", "#bcbd22", "#7f7f7f", "#e377c2"};
+    std::size_t h = 0;
+    for (char c : series)
+      h = h * 31 + static_cast<unsigned char>(c);
+    return rest[h % 5];
+  }
+
   std::string num(double v, int digits)
   {
     std::ostringstream s;
@@ -146,15 +166,16 @@ namespace stripcheck::app::paper
                      "traction / p_H")
       << "plot ";
     c << plot_header("fig-5c.png", "Fig. 5(c): relative tangential displacement in the contact, S = 10", "x/a",
-                     "u_rel 2R / a_H^2")
+                     "u_{rel} 2R / a_H^2")
       << "plot ";
     for (std::size_t i = 0; i < snaps.size(); ++i)
       {
         const int col = 2 + stride * static_cast<int>(i);
-        a << (i ? ", " : "") << "'fig-5a.csv' skip 1 using 1:" << col << " with linespoints pt 7 ps 0.5 lc " << i + 1
+        const std::string lc = " lc rgb '" + colour(snapshot_label(snaps[i], "b/a")) + "'";
+        a << (i ? ", " : "") << "'fig-5a.csv' skip 1 using 1:" << col << " with linespoints pt 7 ps 0.5" << lc
           << " title '" << snapshot_label(snaps[i], "b/a") << "', '' skip 1 using 1:" << col + 1
-          << " with linespoints dt 2 pt 5 ps 0.4 lc " << i + 1 << " notitle";
-        c << (i ? ", " : "") << "'fig-5a.csv' skip 1 using 1:" << col + 2 << " with linespoints pt 7 ps 0.5 lc " << i + 1
+          << " with linespoints dt 2 pt 5 ps 0.4" << lc << " notitle";
+        c << (i ? ", " : "") << "'fig-5a.csv' skip 1 using 1:" << col + 2 << " with linespoints pt 7 ps 0.5" << lc
           << " title '" << snapshot_label(snaps[i], "b/a") << "'";
       }
     a << "\n";
@@ -186,9 +207,11 @@ namespace stripcheck::app::paper
     folder.write("fig-5b.csv", csv({"b_over_a", "a_over_aH", "qmax_over_pH", "max_q_over_p", "x_of_max_q_over_p"}, cols));
     std::ostringstream b;
     b << plot_header("fig-5b.png", "Fig. 5(b): adhesive indentation, contact size and maximum shear (one run, S = 10)",
-                     "b/a", "")
-      << "set logscale x\nplot 'fig-5b.csv' skip 1 using 1:2 with lines lw 2 title 'a/a_H', "
-      << "'' skip 1 using 1:3 with lines lw 2 title 'q_{max}/p_H', '' skip 1 using 1:4 with lines lw 2 title 'max |q|/p'\n";
+                     "b/a", "a/a_H,  q_{max}/p_H,  max |q|/p")
+      << "set logscale x\nplot 'fig-5b.csv' skip 1 using 1:2 with lines lw 2 lc rgb '" << colour("a/a_H")
+      << "' title 'a/a_H', '' skip 1 using 1:3 with lines lw 2 lc rgb '" << colour("q_max/p_H")
+      << "' title 'q_{max}/p_H', '' skip 1 using 1:4 with lines lw 2 lc rgb '" << colour("max |q|/p")
+      << "' title 'max |q|/p'\n";
     compare::run_gnuplot(folder, "fig-5b.gp", b.str());
 
     FigureReport r;
@@ -197,9 +220,13 @@ namespace stripcheck::app::paper
     r.data = {"fig-5a.csv", "fig-5b.csv"};
     r.paper_says = "Shear tractions reach a maximum at b/a ~ 0.35; with full stick the highest q/p at S = 10 is "
                    "0.328 at b/a = 0.343, |x|/a = 0.9; as b/a -> 0 and b/a -> inf the contact becomes Hertzian.";
+    // Thresholds: the peak's b/a within 0.05 of the paper's 0.35; q/p within 0.001 (the
+    // paper's last digit) of 0.328; at the paper's node |x|/a = 0.9.
     const bool agrees = std::abs(B_q_best - 0.35) <= 0.05 && std::abs(qp_at_0343 - 0.328) <= 0.001 &&
                         std::abs(x_at_0343 - 0.9) < 1e-9;
-    r.we_find = std::string(agrees ? "Confirmed" : "Differs from the paper") + ". One incremental run from b/a = 20 to 0.05 (" + num(run.solution.steps.size()) +
+    r.we_find = std::string(agrees ? "Confirmed" : "Differs from the paper") +
+                " (thresholds: the q_max peak within 0.05 of b/a = 0.35, q/p within 0.001 of 0.328, at |x|/a = "
+                "0.9). One incremental run from b/a = 20 to 0.05 (" + num(run.solution.steps.size()) +
                 " steps of <= 1 % in a): q_max/p_H peaks at b/a = " + num(B_q_best, 3) + " (q_max/p_H = " +
                 num(q_best, 4) + "); at b/a = 0.343 the largest nodal |q|/p is " + num(qp_at_0343, 4) +
                 " at |x|/a = " + num(x_at_0343, 2) +
@@ -222,9 +249,10 @@ namespace stripcheck::app::paper
     for (std::size_t i = 0; i < snaps.size(); ++i)
       {
         const int col = 2 + 2 * static_cast<int>(i);
-        a << (i ? ", " : "") << "'fig-6a.csv' skip 1 using 1:" << col << " with linespoints pt 7 ps 0.5 lc " << i + 1
+        const std::string lc = " lc rgb '" + colour(snapshot_label(snaps[i], "b/a")) + "'";
+        a << (i ? ", " : "") << "'fig-6a.csv' skip 1 using 1:" << col << " with linespoints pt 7 ps 0.5" << lc
           << " title '" << snapshot_label(snaps[i], "b/a") << "', '' skip 1 using 1:" << col + 1
-          << " with linespoints dt 2 pt 5 ps 0.4 lc " << i + 1 << " notitle";
+          << " with linespoints dt 2 pt 5 ps 0.4" << lc << " notitle";
       }
     a << "\n";
     compare::run_gnuplot(folder, "fig-6a.gp", a.str());
@@ -239,9 +267,10 @@ namespace stripcheck::app::paper
     folder.write("fig-6b.csv", csv({"b_over_a", "a_over_aH", "qmax_over_pH", "max_q_over_p"}, cols));
     std::ostringstream b;
     b << plot_header("fig-6b.png", "Fig. 6(b): frictional indentation, f = 0.2: contact size and maximum shear (one run)",
-                     "b/a", "")
-      << "set logscale x\nplot 'fig-6b.csv' skip 1 using 1:2 with lines lw 2 title 'a/a_H', "
-      << "'' skip 1 using 1:3 with lines lw 2 title 'q_{max}/p_H'\n";
+                     "b/a", "a/a_H,  q_{max}/p_H")
+      << "set logscale x\nplot 'fig-6b.csv' skip 1 using 1:2 with lines lw 2 lc rgb '" << colour("a/a_H")
+      << "' title 'a/a_H', '' skip 1 using 1:3 with lines lw 2 lc rgb '" << colour("q_max/p_H")
+      << "' title 'q_{max}/p_H'\n";
     compare::run_gnuplot(folder, "fig-6b.gp", b.str());
 
     // Against adhesive at the same S and b/a: the effect of finite friction.
@@ -278,7 +307,8 @@ namespace stripcheck::app::paper
     r.paper_says = "The effect of finite friction on the direct traction is very small; there is a more pronounced "
                    "shift of the shear traction distribution towards the centre of contact (cf. Figs. 5(a), 6(a)).";
     r.we_find = std::string(dp < 0.02 && xf < xa ? "Confirmed" : "Not confirmed") +
-                " at b/a = 0.343 against full stick at the same S = 20: max |p_frictional - p_adhesive|/p_H = " +
+                " (thresholds: 'very small' = below 0.02 p_H; 'towards the centre' = the peak |q| at a smaller "
+                "|x|/a) at b/a = 0.343 against full stick at the same S = 20: max |p_frictional - p_adhesive|/p_H = " +
                 num(dp, 3) + "; the peak |q|/p_H moves from |x|/a = " + num(xa, 3) + " (adhesive, " + num(qa, 4) +
                 ") to " + num(xf, 3) + " (frictional, " + num(qf, 4) + ").";
     return r;
@@ -313,9 +343,29 @@ namespace stripcheck::app::paper
       }
     folder.write("fig-7.csv", csv({"b_over_a", "a_over_aH", "c_over_a", "c_over_a_running_mean"}, cols));
     std::ostringstream gp;
-    gp << plot_header("fig-7.png", "Fig. 7: frictional indentation, f = 0.2, S = 20: stick zone |x| < c", "b/a", "")
-       << "set logscale x\nset yrange [0:1.1]\nplot 'fig-7.csv' skip 1 using 1:3 with steps lc 1 title 'c/a (nodal rule)', "
-       << "'' skip 1 using 1:4 with lines lw 2 lc 2 title 'c/a, running mean', '' skip 1 using 1:2 with lines lw 2 lc 3 title 'a/a_H'\n";
+    // The flat minimum: the b/a over which the running mean stays within half a node spacing
+    // (0.5/S = 0.025 a, the resolution of c at S = 20) of its minimum, around the minimum.
+    double B_flat_lo = B_min, B_flat_hi = B_min;
+    {
+      int i_min = 0;
+      for (int i = 0; i < n; ++i)
+        if (steps[i].b_over_a == B_min)
+          i_min = i;
+      const double band = 0.5 / 20;
+      for (int i = i_min; i >= w && cols[3][i] <= c_min + band; --i)
+        B_flat_hi = steps[i].b_over_a; // b/a falls along the run: earlier steps have larger b/a
+      for (int i = i_min; i < n - w && cols[3][i] <= c_min + band; ++i)
+        B_flat_lo = steps[i].b_over_a;
+    }
+    const bool flat_contains = B_flat_lo <= 0.6 && 0.6 <= B_flat_hi;
+    gp << plot_header("fig-7.png", "Fig. 7: frictional indentation, f = 0.2, S = 20: stick zone |x| < c", "b/a",
+                      "stick boundary c/a")
+       << "set logscale x\nset yrange [0:1.1]\nset y2label 'a/a_H'\nset y2range [0.6:1.05]\nset y2tics\nset ytics nomirror\n"
+       << "set object 1 rect from " << B_flat_lo << ", graph 0 to " << B_flat_hi
+       << ", graph 1 fc rgb '#eeeeee' fs solid 1.0 noborder behind\n"
+       << "plot 'fig-7.csv' skip 1 using 1:3 with steps lc rgb '" << colour("c/a")
+       << "' title 'c/a (nodal rule)', '' skip 1 using 1:4 with lines lw 2 lc rgb '#a05000' title 'c/a, running mean', "
+       << "'' skip 1 using 1:2 axes x1y2 with lines lw 2 lc rgb '" << colour("a/a_H") << "' title 'a/a_H (right axis)'\n";
     compare::run_gnuplot(folder, "fig-7.gp", gp.str());
     FigureReport r;
     r.title = "Fig. 7 — frictional indentation, nu = 0.3, f = 0.2: stick and slip zones";
@@ -325,11 +375,14 @@ namespace stripcheck::app::paper
                    "the contact at about b/a = 0.6, then rapidly recede so that as b/a -> 0 normal Hertzian conditions "
                    "again apply.";
     r.we_find = "Slip first appears at b/a = " + num(B_onset, 3) +
-                (B_onset < 2.0 ? " (full stick above: no slip at all for b/a >= 2, as the paper says)"
+                (B_onset < 2.0 ? " (full stick above, the threshold for 'effectively Hertzian' being no slip at all: none for b/a >= 2, as the paper says)"
                                : " (slip already at b/a >= 2, unlike the paper)") +
                 ". The slip zones are largest (running mean of c/a smallest, " +
                 num(c_min, 3) + ") at b/a = " + num(B_min, 3) +
-                " (paper: ~0.6), and recede towards b/a -> 0 (c/a = " + num(steps.back().stick_end, 3) +
+                " (paper: ~0.6); the minimum is flat: the running mean stays within half a node spacing (0.025 a, the threshold) of "
+                "it for b/a " + num(B_flat_lo, 3) + " to " + num(B_flat_hi, 3) + " (shaded), which " +
+                (flat_contains ? "contains" : "does not contain") +
+                " the paper's 0.6. They recede towards b/a -> 0 (c/a = " + num(steps.back().stick_end, 3) +
                 " at b/a = 0.05). The stick boundary is placed half-way between the last stick and the first slip "
                 "node (at the node when it advances with the limiting traction there); it jitters by a node or two "
                 "from step to step (note 8), hence the running mean.";
@@ -345,8 +398,8 @@ namespace stripcheck::app::paper
     gp << plot_header("fig-8.png", "Fig. 8: Mindlin loading, b/a = 1, f = 0.2, S = 20: shear tractions", "x/a", "q/p_H")
        << "plot ";
     for (std::size_t i = 0; i < snaps.size(); ++i)
-      gp << (i ? ", " : "") << "'fig-8.csv' skip 1 using 1:" << 3 + 2 * i << " with linespoints pt 7 ps 0.5 title '"
-         << snapshot_label(snaps[i], "Q/fP") << "'";
+      gp << (i ? ", " : "") << "'fig-8.csv' skip 1 using 1:" << 3 + 2 * i << " with linespoints pt 7 ps 0.5 lc rgb '"
+         << colour(snapshot_label(snaps[i], "Q/fP")) << "' title '" << snapshot_label(snaps[i], "Q/fP") << "'";
     gp << "\n";
     compare::run_gnuplot(folder, "fig-8.gp", gp.str());
     double dp = 0;
@@ -362,7 +415,8 @@ namespace stripcheck::app::paper
     r.data = {"fig-8.csv"};
     r.paper_says = "For these b/a and f the coupling is so small that the direct tractions are almost identical to the "
                    "case Q = 0, and the variation of a with Q is negligible (a is kept fixed).";
-    r.we_find = std::string(dp < 0.05 ? "Confirmed" : "Not confirmed") + ": between Q = 0 and Q/fP = " +
+    r.we_find = std::string(dp < 0.05 ? "Confirmed" : "Not confirmed") +
+                " (threshold for 'almost identical': below 0.05 p_H): between Q = 0 and Q/fP = " +
                 num(snaps.back().load_ratio, 3) +
                 " the largest change in p/p_H is " + num(dp, 3) +
                 "; with a fixed (as in the paper) the load the contact carries changes by " + num(100 * load_change, 3) +
@@ -393,9 +447,10 @@ namespace stripcheck::app::paper
     std::ostringstream gp;
     gp << plot_header("fig-9.png", "Fig. 9: Mindlin loading, b/a = 1, f = 0.2, S = 20: stick zone c1 < x < c2", "Q/(fP)",
                       "x/a")
-       << "set yrange [-1.05:1.05]\nplot 'fig-9.csv' skip 1 using 1:2 with steps lw 2 lc 1 title 'c_1/a', "
-       << "'' skip 1 using 1:3 with steps lw 2 lc 2 title 'c_2/a', '' skip 1 using 1:4 with lines dt 2 lc 0 title "
-          "'Cattaneo (half-planes)', '' skip 1 using 1:5 with lines dt 2 lc 0 notitle\n";
+       << "set yrange [-1.05:1.05]\nplot 'fig-9.csv' skip 1 using 1:2 with steps lw 2 lc rgb '" << colour("c/a")
+       << "' title 'c_1/a', '' skip 1 using 1:3 with steps lw 2 lc rgb '#a05000' title 'c_2/a', '' skip 1 using 1:4 "
+          "with lines dt 2 lc rgb 'black' title 'Cattaneo (half-planes)', '' skip 1 using 1:5 with lines dt 2 lc rgb "
+          "'black' notitle\n";
     compare::run_gnuplot(folder, "fig-9.gp", gp.str());
     const auto &pre = steps[i_pre];
     const auto &half = *std::find_if(steps.begin(), steps.end(), [](const bem::StepRecord &r) {
@@ -408,40 +463,77 @@ namespace stripcheck::app::paper
     r.paper_says = "One stick zone grows considerably at the expense of the other (slip zones of opposite sign exist "
                    "before Q is applied; the depleted one re-sticks at once).";
     const double shift = (half.stick_start + half.stick_end) / 2;
-    r.we_find = std::string(std::abs(shift) > 0.1 ? "Confirmed" : "Not confirmed") + ": before Q the stick zone is [" +
-                num(pre.stick_start, 3) + ", " + num(pre.stick_end, 3) +
-                "]; the first increment re-sticks the depleted slip zone (c2 -> " + num(steps[i_pre + 1].stick_end, 3) +
+    // Which side re-sticks at the first increment (the depleted slip zone), from the data.
+    const auto  &first      = steps[i_pre + 1];
+    const double grow_right = first.stick_end - pre.stick_end, grow_left = pre.stick_start - first.stick_start;
+    const int    restuck    = grow_right > grow_left ? +1 : -1; // +1: x > 0 re-sticks
+    const double slip_left_pre = pre.stick_start + 1, slip_right_pre = 1 - pre.stick_end;
+    const double slip_left     = half.stick_start + 1, slip_right = 1 - half.stick_end;
+    const bool   towards       = shift * restuck > 0;
+    // "Grows considerably": the stick zone's centre moves by more than 0.1 a.
+    r.we_find = std::string(std::abs(shift) > 0.1 ? "Confirmed" : "Not confirmed") +
+                " (threshold for 'considerably': the stick zone's centre moves by more than 0.1 a). Before Q the stick "
+                "zone is [" + num(pre.stick_start, 3) + ", " + num(pre.stick_end, 3) +
+                "]; the first increment re-sticks the depleted slip zone at x " + (restuck > 0 ? "> 0" : "< 0") +
+                " (c" + (restuck > 0 ? "2 -> " + num(first.stick_end, 3) : "1 -> " + num(first.stick_start, 3)) +
                 "), and at Q/fP = 0.5 the stick zone is [" + num(half.stick_start, 3) + ", " + num(half.stick_end, 3) +
-                "] against Cattaneo's +-" + num(std::sqrt(0.5), 3) +
-                " for half-planes: its centre moves to x/a = " + num(shift, 3) +
-                ", towards the re-stuck side, and the slip zone at x < 0 (where q = +f p before Q) grows.";
+                "] against Cattaneo's +-" + num(std::sqrt(0.5), 3) + " for half-planes: its centre moves to x/a = " +
+                num(shift, 3) + ", " + (towards ? "towards" : "away from") + " the re-stuck side; the slip zone at x < 0 "
+                "goes from " + num(slip_left_pre, 3) + " a to " + num(slip_left, 3) + " a and the one at x > 0 from " +
+                num(slip_right_pre, 3) + " a to " + num(slip_right, 3) +
+                " a. Sign convention: here Q > 0 is the shear the roller exerts on the strip in +x (q > 0, README). "
+                "The paper has the depleted side at x < 0 (after dQ the stick zone is -a < x < c, slip restarting at "
+                "x = -a); this run has it at x " + (restuck > 0 ? "> 0, so its x is the paper's -x: mirror the plot "
+                                                                  "to compare with the paper's Fig. 9."
+                                                                : "< 0, as the paper.");
     return r;
   }
 
-  FigureReport adhesive_fig10_note(Runs &runs, std::vector<std::vector<double>> &cols)
+  AdhesiveCurve adhesive_fig10(Runs &runs, std::vector<std::vector<double>> &cols)
   {
     const HistoryRun &run = runs.adhesive();
-    cols.assign(3, {});
-    double max_dA = 0;
-    int k = 0;
+    cols.assign(4, {});
+    AdhesiveCurve c;
+    double q_best = 0;
+    int    k      = 0;
     for (const auto &r : run.solution.steps)
       {
         cols[0].push_back(r.b_over_a);
-        cols[1].push_back(r.a_over_aH);
-        cols[2].push_back(r.pmax_over_pH);
+        cols[1].push_back(r.b_over_a * r.a_over_aH);
+        cols[2].push_back(r.a_over_aH);
+        cols[3].push_back(r.pmax_over_pH);
+        if (r.pmax_over_pH > c.p_peak)
+          {
+            c.p_peak  = r.pmax_over_pH;
+            c.B_peak  = r.b_over_a;
+            c.Bh_peak = r.b_over_a * r.a_over_aH;
+          }
+        if (r.qmax_over_pH > q_best)
+          {
+            q_best   = r.qmax_over_pH;
+            c.B_qmax = r.b_over_a;
+          }
         if (k++ % 25 == 0)
           {
             bem::Problem p;
             p.elements_per_half_width = 10;
             p.size = {bem::ContactSize::Kind::b_over_a, r.b_over_a};
-            max_dA = std::max(max_dA, std::abs(r.a_over_aH / bem::solve(p).a_over_aH - 1));
+            const bem::Solution f = bem::solve(p);
+            c.max_dA = std::max(c.max_dA, std::abs(r.a_over_aH / f.a_over_aH - 1));
+            c.max_dp = std::max(c.max_dp, std::abs(r.pmax_over_pH / f.pmax_over_pH() - 1));
           }
       }
-    FigureReport note;
-    note.we_find = "The adhesive curve (one incremental run, S = 10) differs from the frictionless one at the same S by at "
-                   "most " +
-                   num(100 * max_dA, 2) + " % in a/a_H over 0.05 <= b/a <= 20 (largest at small b/a), so 'almost identical' "
-                   "holds to that extent.";
-    return note;
+    c.p_end = run.solution.steps.back().pmax_over_pH;
+    // The peak's resolution: the same incremental run to the peak's b/a at S = 20 and 40.
+    for (unsigned S : {20u, 40u})
+      {
+        bem::Problem p;
+        p.regime                  = bem::Regime::adhesive;
+        p.elements_per_half_width = S;
+        p.size                    = {bem::ContactSize::Kind::b_over_a, c.B_peak};
+        p.initial_b_over_a        = 20.0;
+        (S == 20 ? c.p_peak_S20 : c.p_peak_S40) = bem::solve(p).pmax_over_pH();
+      }
+    return c;
   }
 } // namespace stripcheck::app::paper

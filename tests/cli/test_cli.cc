@@ -184,6 +184,28 @@ TEST(Cli, PaperFigures)
   for (int k = 3; k <= 10; ++k)
     EXPECT_NE(index.find("## Fig. " + std::to_string(k) + " "), std::string::npos) << k;
   EXPECT_EQ(index.find("nan"), std::string::npos);
+  // The verdicts are computed and say their thresholds (issue 12, item 2): no fixed claim
+  // that the data can contradict, Fig. 10 against b/a_H with the adhesive overshoot, Fig. 9
+  // with the measured side and the paper's sign convention.
+  std::size_t n_thresholds = 0;
+  for (std::size_t at = index.find("threshold"); at != std::string::npos; at = index.find("threshold", at + 1))
+    ++n_thresholds;
+  EXPECT_GE(n_thresholds, 8u);
+  EXPECT_EQ(index.find("grows monotonically"), std::string::npos);
+  EXPECT_NE(index.find("Plotted against b/a_H"), std::string::npos);
+  EXPECT_TRUE(index.find("overshoots sqrt(2)") != std::string::npos ||
+              index.find("does not exceed sqrt(2)") != std::string::npos);
+  EXPECT_NE(index.find("Sign convention"), std::string::npos);
+  EXPECT_NE(index.find("contains the paper's 0.6"), std::string::npos); // measured: b/a 0.447 to 0.716
+  // Every plot labels its y axis.
+  for (const auto &e : fs::directory_iterator(all))
+    if (e.path().extension() == ".gp")
+      {
+        const std::string gp = slurp(e.path());
+        const std::size_t at = gp.find("set ylabel '");
+        ASSERT_NE(at, std::string::npos) << e.path();
+        EXPECT_NE(gp[at + 12], '\'') << e.path() << ": empty y label";
+      }
 }
 
 // Too few load increments for the mesh split the one stick zone of frictional indentation:
