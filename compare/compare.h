@@ -244,6 +244,23 @@ namespace stripcheck::compare
   TractionDifference traction_difference_at(const TractionProfile &reference, const TractionProfile &other,
                                             bool shear, const std::vector<double> &t_over_reference_a);
 
+  /// Stresses in an elastic half-plane, z >= 0 the depth below its surface, x along it, from
+  /// surface tractions (Johnson's convention: compression negative; tau_xz on planes z =
+  /// const in +x; a traction q in +x on the surface gives tau_xz(x, 0) = -q).
+  struct HalfPlaneStress
+  {
+    double sigma_x = 0, sigma_z = 0, tau_xz = 0;
+  };
+  /// McEwen's closed forms (Johnson, Contact Mechanics, eqs. 4.49 and 7.5 with m, n of eq.
+  /// 4.50) for the Hertz pressure p(x) = p0 sqrt(1 - x^2/a^2) ...
+  HalfPlaneStress half_plane_hertz_pressure(double x, double z, double a, double p0);
+  /// ... and for the tangential traction q(x) = q0 sqrt(1 - x^2/a^2) in +x.
+  HalfPlaneStress half_plane_hertz_shear(double x, double z, double a, double q0);
+  /// The Cattaneo-Mindlin line contact: Hertz pressure p0, a, and the shear f p0 sqrt(1 -
+  /// x^2/a^2) - f p0 (c/a) sqrt(1 - x^2/c^2) (stick |x| < c, c/a = sqrt(1 - Q/(f P))), by
+  /// superposition; c = a: no shear; c = 0: full sliding q = f p.
+  HalfPlaneStress half_plane_cattaneo_mindlin(double x, double z, double a, double p0, double f, double c);
+
   /// Positions of a profile's nodes in units of the reference's contact half-width.
   std::vector<double> x_over_reference_a(const TractionProfile &profile, const TractionProfile &reference);
 } // namespace stripcheck::compare

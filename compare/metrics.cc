@@ -241,4 +241,62 @@ namespace stripcheck::compare
     d.interpolation_error_l2 = std::sqrt(sum_interp / 2.0);
     return d;
   }
+  namespace
+  {
+    // Johnson eq. 4.50: m^2, n^2 = (sqrt((a^2 - x^2 + z^2)^2 + 4 x^2 z^2) +- (a^2 - x^2 + z^2))/2,
+    // m with the sign of z, and n here with the sign of -x: the signs of the x-odd terms are
+    // fixed by the integrated Flamant solution (tests/unit/test_half_plane.cc), not by memory
+    // of a printed convention.
+    std::pair<double, double> mcewen_m_n(double x, double z, double a)
+    {
+      const double k = a * a - x * x + z * z, r = std::sqrt(k * k + 4 * x * x * z * z);
+      const double m = std::sqrt(std::max(0.0, 0.5 * (r + k))), n = std::sqrt(std::max(0.0, 0.5 * (r - k)));
+      return {z < 0 ? -m : m, x < 0 ? n : -n};
+    }
+  } // namespace
+
+  HalfPlaneStress half_plane_hertz_pressure(double x, double z, double a, double p0)
+  {
+    const auto [m, n] = mcewen_m_n(x, z, a);
+    const double d    = m * m + n * n;
+    HalfPlaneStress s;
+    if (!(d > 0)) // on the surface at the edge: p = 0 there
+      return s;
+    s.sigma_x = -(p0 / a) * (m * (1 + (z * z + n * n) / d) - 2 * z);
+    s.sigma_z = -(p0 / a) * m * (1 - (z * z + n * n) / d);
+    s.tau_xz  = (p0 / a) * n * ((m * m - z * z) / d);
+    return s;
+  }
+
+  HalfPlaneStress half_plane_hertz_shear(double x, double z, double a, double q0)
+  {
+    const auto [m, n] = mcewen_m_n(x, z, a);
+    const double d    = m * m + n * n;
+    HalfPlaneStress s;
+    if (!(d > 0))
+      return s;
+    s.sigma_x = -(q0 / a) * (n * (2 - (z * z - m * m) / d) + 2 * x); // surface: -2 q0 x/a inside
+    s.sigma_z = (q0 / a) * n * ((m * m - z * z) / d);
+    s.tau_xz  = -(q0 / a) * (m * (1 + (z * z + n * n) / d) - 2 * z);
+    return s;
+  }
+
+  HalfPlaneStress half_plane_cattaneo_mindlin(double x, double z, double a, double p0, double f, double c)
+  {
+    HalfPlaneStress s = half_plane_hertz_pressure(x, z, a, p0);
+    if (f == 0.0 || c >= a)
+      return s;
+    const HalfPlaneStress q1 = half_plane_hertz_shear(x, z, a, f * p0);
+    s.sigma_x += q1.sigma_x;
+    s.sigma_z += q1.sigma_z;
+    s.tau_xz += q1.tau_xz;
+    if (c > 0)
+      {
+        const HalfPlaneStress q2 = half_plane_hertz_shear(x, z, c, f * p0 * c / a);
+        s.sigma_x -= q2.sigma_x;
+        s.sigma_z -= q2.sigma_z;
+        s.tau_xz -= q2.tau_xz;
+      }
+    return s;
+  }
 } // namespace stripcheck::compare

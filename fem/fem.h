@@ -267,6 +267,22 @@ namespace stripcheck::fem
     /// caller mirrors it).
     std::vector<CellStress> cells_near_contact(double half_width) const;
 
+    /// One stress sample of the final state (scene units; compression negative).
+    struct StressSample
+    {
+      double x, y;
+      unsigned int body; // 0 strip, 1 roller
+      double stress_xx, stress_yy, stress_xy, stress_zz, von_mises;
+    };
+    /// After run(): the stresses along the line of symmetry x = 0 through the strip (0 <= y
+    /// <= b) and the roller (b <= y <= b + height_above), from the cells on its x >= 0 side,
+    /// 5 points per cell edge (each cell's own field: where cells meet both values appear),
+    /// ordered by y.
+    std::vector<StressSample> stresses_on_symmetry_line(double height_above) const;
+    /// After run(): the stresses along the strip-base interface y = 0 for |x| <= half_width
+    /// (x >= 0 only on a half model), ordered by x.
+    std::vector<StressSample> stresses_on_base(double half_width) const;
+
   private:
     struct Impl;
     Impl *impl_;

@@ -897,6 +897,75 @@ namespace stripcheck::fem
     return cells;
   }
 
+  namespace
+  {
+    // The stresses on the cell faces that `on_line` accepts (both vertices), 5 points per
+    // face from the cell's own field.
+    template <typename Accept>
+    std::vector<StripRollerModel::StressSample>
+    sample_faces(const FESystem<2> &fe, const DoFHandler<2> &dof_handler, const Vector<double> &u, const Problem &prm,
+                 const Accept &on_line)
+    {
+      std::vector<Point<1>> points;
+      for (int k = 0; k <= 4; ++k)
+        points.emplace_back(0.25 * k);
+      FEFaceValues<2> values(fe, Quadrature<1>(points), update_gradients | update_quadrature_points);
+      std::vector<std::vector<Tensor<1, 2>>> grads(points.size(), std::vector<Tensor<1, 2>>(2));
+      std::vector<StripRollerModel::StressSample> out;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        for (unsigned int f = 0; f < GeometryInfo<2>::faces_per_cell; ++f)
+          {
+            const auto face = cell->face(f);
+            if (!on_line(cell->center(), face->vertex(0), face->vertex(1)))
+              continue;
+            values.reinit(cell, f);
+            values.get_function_gradients(u, grads);
+            const bool      roller = cell->material_id() == meshes::roller_material;
+            const Material &mat    = roller ? prm.roller : prm.strip;
+            for (unsigned int q = 0; q < points.size(); ++q)
+              {
+                Tensor<2, 2> g;
+                for (unsigned int i = 0; i < 2; ++i)
+                  g[i] = grads[q][i];
+                const auto   st = internal::plane_strain_stress(g, mat);
+                const auto   x  = values.quadrature_point(q);
+                out.push_back({x[0], x[1], roller ? 1u : 0u, st[0], st[1], st[2], st[3], st[4]});
+              }
+          }
+      return out;
+    }
+  } // namespace
+
+  std::vector<StripRollerModel::StressSample> StripRollerModel::stresses_on_symmetry_line(double height_above) const
+  {
+    if (!impl_->done)
+      throw std::logic_error("StripRollerModel::stresses_on_symmetry_line before run()");
+    const Impl  &m   = *impl_;
+    const double tol = 1e-9 * m.prm.strip_semi_thickness, top = m.prm.strip_semi_thickness + height_above;
+    auto v = sample_faces(m.fe, m.dof_handler, m.solution, m.prm,
+                          [&](const Point<2> &centre, const Point<2> &v0, const Point<2> &v1) {
+                            return centre[0] > 0 && std::abs(v0[0]) < tol && std::abs(v1[0]) < tol &&
+                                   std::min(v0[1], v1[1]) < top - tol;
+                          });
+    std::stable_sort(v.begin(), v.end(), [](const StressSample &a, const StressSample &b) { return a.y < b.y; });
+    return v;
+  }
+
+  std::vector<StripRollerModel::StressSample> StripRollerModel::stresses_on_base(double half_width) const
+  {
+    if (!impl_->done)
+      throw std::logic_error("StripRollerModel::stresses_on_base before run()");
+    const Impl  &m   = *impl_;
+    const double tol = 1e-9 * m.prm.strip_semi_thickness;
+    auto v = sample_faces(m.fe, m.dof_handler, m.solution, m.prm,
+                          [&](const Point<2> &, const Point<2> &v0, const Point<2> &v1) {
+                            return std::abs(v0[1]) < tol && std::abs(v1[1]) < tol &&
+                                   std::min(std::abs(v0[0]), std::abs(v1[0])) < half_width;
+                          });
+    std::stable_sort(v.begin(), v.end(), [](const StressSample &a, const StressSample &b) { return a.x < b.x; });
+    return v;
+  }
+
   unsigned int mpi_rank()
   {
     ensure_mpi();

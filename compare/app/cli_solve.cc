@@ -50,8 +50,10 @@ namespace stripcheck::app::cli
     folder.write("parameters.prm", scene.resolved_prm);
     for (const auto &[name, content] : profile.extra_files)
       folder.write(name, content);
-    const bool plotted = compare::run_gnuplot(folder, "tractions.gp",
-                                              compare::traction_plot_script(profile, "tractions.png"));
+    bool plotted = compare::run_gnuplot(folder, "tractions.gp", compare::traction_plot_script(profile, "tractions.png"));
+    for (const auto &[name, content] : profile.extra_files)
+      if (name == "subsurface_axis.csv")
+        plotted = compare::run_gnuplot(folder, "subsurface.gp", subsurface_plot_script("", scene.name, scene.strip_semi_thickness / profile.extra("hertz_half_width", 1.0))) && plotted;
     folder.commit();
     print_warnings(profile.warnings);
 

@@ -387,6 +387,83 @@ namespace stripcheck::app
     }
   } // namespace
 
+  namespace
+  {
+    // Stresses along the line of symmetry x = 0 (strip and roller) and the strip-base
+    // interface y = 0, in p_H, beside the half-plane (McEwen) field of the same load: Hertz
+    // pressure (a_H, p_H) with, for sliding, q = f p and, for mindlin, the Cattaneo-Mindlin
+    // shear (c/a = sqrt(1 - Q/(f P))); none in the frictionless, adhesive and frictional
+    // regimes, whose half-plane limit (similar materials) carries no shear. Johnson's (x, z)
+    // has z = b - y into the strip, so sigma_yy = sigma_z and sigma_xy = -tau_xz; the roller's
+    // half-plane field at height z' above the contact is the strip's at depth z' (the pair is
+    // symmetric under a half turn about the contact centre, and x = 0 maps to itself).
+    void add_subsurface_files(const Scene &scene, const fem::Result &r, const fem::StripRollerModel &model,
+                              compare::TractionProfile &t)
+    {
+      const double aH = r.hertz_half_width, pH = r.hertz_peak_pressure, b = scene.strip_semi_thickness;
+      const double nu = scene.poisson_ratio;
+      const double f  = scene.regime == "sliding" || scene.regime == "mindlin" ? scene.friction_coefficient : 0.0;
+      const double c  = scene.regime == "mindlin" ? aH * std::sqrt(std::max(0.0, 1.0 - scene.tangential_load_ratio))
+                      : scene.regime == "sliding" ? 0.0
+                                                   : aH;
+      auto derived = [&](double sxx, double syy, double sxy, double szz, double &vm, double &tmax) {
+        vm   = std::sqrt(0.5 * ((sxx - syy) * (sxx - syy) + (syy - szz) * (syy - szz) + (szz - sxx) * (szz - sxx)) +
+                       3 * sxy * sxy);
+        tmax = std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
+      };
+      auto rows = [&](const std::vector<fem::StripRollerModel::StressSample> &v, bool axis) {
+        std::ostringstream o;
+        o << std::setprecision(8)
+          << (axis ? "y_over_aH,depth_over_aH,body," : "x_over_aH,depth_over_aH,body,")
+          << "sigma_xx,sigma_yy,sigma_xy,von_mises,tau_max,half_plane_sigma_xx,half_plane_sigma_yy,"
+             "half_plane_sigma_xy,half_plane_von_mises,half_plane_tau_max\n";
+        for (const auto &sm : v)
+          {
+            const double depth = std::abs(sm.y - b); // from the contact surface into the body
+            const auto   h     = compare::half_plane_cattaneo_mindlin(sm.x, depth, aH, pH, f, c);
+            const double hxx = h.sigma_x, hyy = h.sigma_z, hxy = -h.tau_xz, hzz = nu * (hxx + hyy);
+            double       vm, tm, hvm, htm;
+            derived(sm.stress_xx, sm.stress_yy, sm.stress_xy, sm.stress_zz, vm, tm);
+            derived(hxx, hyy, hxy, hzz, hvm, htm);
+            o << (axis ? sm.y : sm.x) / aH << ',' << depth / aH << ',' << (sm.body ? "roller" : "strip") << ','
+              << sm.stress_xx / pH << ',' << sm.stress_yy / pH << ',' << sm.stress_xy / pH << ',' << vm / pH << ','
+              << tm / pH << ',' << hxx / pH << ',' << hyy / pH << ',' << hxy / pH << ',' << hvm / pH << ','
+              << htm / pH << '\n';
+          }
+        return o.str();
+      };
+      t.extra_files.emplace_back("subsurface_axis.csv", rows(model.stresses_on_symmetry_line(std::max(b, 4.0 * aH)), true));
+      t.extra_files.emplace_back("subsurface_base.csv", rows(model.stresses_on_base(6.0 * aH), false));
+    }
+  } // namespace
+
+  std::string subsurface_plot_script(const std::string &prefix, const std::string &title, double b_over_aH)
+  {
+    std::ostringstream g;
+    const char *col[4] = {"#1f77b4", "#d62728", "#2ca02c", "#000000"};
+    const char *name[4] = {"{/Symbol s}_{xx}", "{/Symbol s}_{yy}", "{/Symbol s}_{xy}", "von Mises"};
+    g << "set terminal pngcairo size 1200,600 font 'Sans,11'\nset output '" << prefix << "subsurface.png'\n"
+      << "set datafile separator ','\nset grid\nset multiplot layout 1,2 title '" << title
+      << ": FEM stresses (solid) and the half-plane field of the same load (dashed)'\n"
+      << "set title 'along the line of symmetry x = 0 (strip below, roller above the contact)'\n"
+      << "set xlabel 'stress / p_H'\nset ylabel '(y - b)/a_H   (y = b: the contact surface)'\nset key bottom left\n"
+      << "set yrange [" << -std::min(b_over_aH, 5.0) << ":5]\nplot ";
+    for (int k = 0; k < 4; ++k)
+      g << (k ? ", " : "") << "'" << prefix << "subsurface_axis.csv' skip 1 using " << 4 + (k == 3 ? 3 : k)
+        << ":(strcol(3) eq 'strip' ? -$2 : $2) with lines lw 2 lc rgb '" << col[k] << "' title '" << name[k]
+        << "', '' skip 1 using " << 9 + (k == 3 ? 3 : k)
+        << ":(strcol(3) eq 'strip' ? -$2 : $2) with lines dt 2 lc rgb '" << col[k] << "' notitle";
+    g << ", 0 with lines lc rgb 'gray' notitle\n"
+      << "set title 'along the strip-base interface y = 0'\nset xlabel 'x/a_H'\nset ylabel 'stress / p_H'\n"
+      << "set key bottom right\nset autoscale y\nplot ";
+    for (int k = 0; k < 4; ++k)
+      g << (k ? ", " : "") << "'" << prefix << "subsurface_base.csv' skip 1 using 1:" << 4 + (k == 3 ? 3 : k)
+        << " with lines lw 2 lc rgb '" << col[k] << "' title '" << name[k] << "', '' skip 1 using 1:"
+        << 9 + (k == 3 ? 3 : k) << " with lines dt 2 lc rgb '" << col[k] << "' notitle";
+    g << "\nunset multiplot\n";
+    return g.str();
+  }
+
   FemRun run_fem_at(const Scene &scene, double P)
   {
     FemRun run;
@@ -402,6 +479,7 @@ namespace stripcheck::app
     const fem::Result &r = run.model->run();
     run.profile          = fem_profile(scene, r);
     check_contact_conditions(scene, run.profile);
+    add_subsurface_files(scene, r, *run.model, run.profile);
     if (scene.fem_error_estimate)
       {
         const auto t1 = std::chrono::steady_clock::now();

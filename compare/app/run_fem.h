@@ -32,6 +32,12 @@ namespace stripcheck::app
   /// Solve the scene with the FEM at its own load (scene_normal_load).
   FemRun run_fem(const Scene &scene);
 
+  /// The gnuplot script of subsurface.png (prefix: the files' prefix, "" or "fem-"): the FEM
+  /// stresses along x = 0 and along the strip-base interface beside the half-plane field, from
+  /// PREFIXsubsurface_axis.csv and PREFIXsubsurface_base.csv (which run_fem_at adds to the
+  /// profile's extra files); the axis shown to 5 a_H (or b) either side of the contact.
+  std::string subsurface_plot_script(const std::string &prefix, const std::string &title, double b_over_aH);
+
   /// Write the FEM mesh of the scene (sized from its load) as VTU; returns a one-line summary.
   std::string write_fem_mesh(const Scene &scene, const std::string &file);
 } // namespace stripcheck::app
