@@ -39,7 +39,6 @@ namespace stripcheck::app::cli
 
     const auto            t0 = std::chrono::steady_clock::now();
     compare::OutputFolder folder(out, ctx.command_line);
-    folder.write("comparison.md", r.markdown);
     folder.write("parameters.prm", scene.resolved_prm);
     folder.write("bem-summary.json", compare::summary_json(c.bem));
     folder.write("fem-summary.json", compare::summary_json(c.fem));
@@ -83,6 +82,13 @@ namespace stripcheck::app::cli
     const std::string timing_key = "\"timing\": {";
     json.insert(json.find(timing_key) + timing_key.size(), "\"output_seconds\": " + compare::json_number(t_out) + ", ");
     folder.write("comparison.json", json);
+    // comparison.md says what the page says: the figures with their captions, and the times.
+    std::string md = r.markdown + "\n## Figures\n\n";
+    for (const auto &[f, made] : figures)
+      md += made ? "![" + f.png + "](" + f.png + ")\n\n" + f.caption + "\n\n"
+                 : f.png + " was not made (gnuplot failed): " + f.caption + "\n\n";
+    md += "Output (files and plots): " + compare::json_number(t_out) + " s.\n";
+    folder.write("comparison.md", md);
     folder.write("report.html", report_html(scene, c, r, figures, {c.bem_seconds, c.fem_seconds, t_out}));
     folder.commit();
 

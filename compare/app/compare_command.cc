@@ -390,7 +390,7 @@ namespace stripcheck::app
          "estimate of the contact half-width (the edge position is judged by a/a_H). The interpolation's own "
          "error, estimated by interpolating from every other node, is "
       << fmt(dp.interpolation_error, 2) << " (p) and " << fmt(dq.interpolation_error, 2) << " (q).\n\n"
-      << "![p overlay](overlay_p.png)\n\n![q overlay](overlay_q.png)\n\n"
+      << "The figures (overlays, differences, ...) are listed below and in report.html.\n\n"
       << "Time: BEM " << fmt(c.bem_seconds, 3) << " s (error bars " << fmt(B.extra("error_estimate_seconds"), 3)
       << " s of it), FEM " << fmt(c.fem_seconds, 3) << " s (error bars " << fmt(F.extra("error_estimate_seconds"), 3)
       << " s of it).\n";

@@ -130,7 +130,6 @@ namespace stripcheck::app
     if (history)
       {
         // Stick zones through the load history, both solvers, each in its own x/a.
-        const double bah_final = b / aH; // b/a_H at the final load
         std::ostringstream g;
         const bool mindlin = scene.regime == "mindlin";
         g << header("stick_history.png", mindlin ? 1200 : 900, 560)
@@ -139,23 +138,21 @@ namespace stripcheck::app
                       : "set title '" + scene.name + ": stick zone through the normal loading'\n")
           << "set ylabel 'stick boundary x/a (each solver''s own a)'\nset yrange [-1.05:1.05]\nset key bottom "
              "left\nset logscale x\nset xrange [*:*] reverse\nset xlabel 'b/a (loading runs to the right)'\n";
-        // FEM b/a of a step: b / (a_over_aH a_H(P)), a_H(P) = a_H sqrt(P/P_final).
-        const std::string fem_ba =
-          "(" + fmt(bah_final, 12) + "/($4*sqrt($2/" + fmt(F.normal_load, 12) + ")))";
+        // Both steps.csv share the first columns' names: BEM 2 b_over_a, 8 load_ratio, 9-10
+        // stick_start/end; FEM 2 b_over_a, 4 load_ratio, 5-6 stick_start/end, 10 n_stick.
         g << "plot 'bem-steps.csv' skip 1 using 2:($8 == 0 ? $9 : 1/0) with lines lw 2 lc rgb '" << bem_colour
           << "' title 'BEM start', '' skip 1 using 2:($8 == 0 ? $10 : 1/0) with lines lw 2 dt 2 lc rgb '"
           << bem_colour << "' title 'BEM end', "
-          << "'fem-steps.csv' skip 1 using " << fem_ba << ":($3 == 0 && ($7 > 0) ? $17 : 1/0) with linespoints pt 6 "
-          << "ps 0.6 lc rgb '" << fem_colour << "' title 'FEM start', '' skip 1 using " << fem_ba
-          << ":($3 == 0 && ($7 > 0) ? $18 : 1/0) with linespoints pt 4 ps 0.6 lc rgb '" << fem_colour
-          << "' title 'FEM end'\n";
+          << "'fem-steps.csv' skip 1 using 2:($4 == 0 && $10 > 0 ? $5 : 1/0) with linespoints pt 6 ps 0.6 lc rgb '"
+          << fem_colour << "' title 'FEM start', '' skip 1 using 2:($4 == 0 && $10 > 0 ? $6 : 1/0) with linespoints "
+          << "pt 4 ps 0.6 lc rgb '" << fem_colour << "' title 'FEM end'\n";
         if (mindlin)
           g << "unset logscale x\nset xrange [0:*] noreverse\nset xlabel 'Q/fP'\nset title 'tangential loading'\n"
             << "plot 'bem-steps.csv' skip 1 using 8:($8 > 0 ? $9 : 1/0) with lines lw 2 lc rgb '" << bem_colour
             << "' title 'BEM start', '' skip 1 using 8:($8 > 0 ? $10 : 1/0) with lines lw 2 dt 2 lc rgb '"
-            << bem_colour << "' title 'BEM end', 'fem-steps.csv' skip 1 using 3:($3 > 0 && $7 > 0 ? $17 : 1/0) "
+            << bem_colour << "' title 'BEM end', 'fem-steps.csv' skip 1 using 4:($4 > 0 && $10 > 0 ? $5 : 1/0) "
             << "with linespoints pt 6 ps 0.6 lc rgb '" << fem_colour
-            << "' title 'FEM start', '' skip 1 using 3:($3 > 0 && $7 > 0 ? $18 : 1/0) with linespoints pt 4 ps "
+            << "' title 'FEM start', '' skip 1 using 4:($4 > 0 && $10 > 0 ? $6 : 1/0) with linespoints pt 4 ps "
                "0.6 lc rgb '"
             << fem_colour << "' title 'FEM end'\nunset multiplot\n";
         files.figures.push_back(

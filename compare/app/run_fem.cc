@@ -104,13 +104,16 @@ namespace stripcheck::app
     }
 
     // Per-step log of a history run (one row per converged step).
-    std::string fem_steps_csv(const fem::Result &r, double friction_coefficient)
+    // The first columns are the BEM's steps.csv names and units (b_over_a, a_over_aH,
+    // load_ratio = Q/fP, stick_start, stick_end in x/a, tangential_shift_2R_over_aH2 with
+    // the step's own a_H); stick_start = stick_end = 0 when n_stick = 0.
+    std::string fem_steps_csv(const fem::Result &r, double friction_coefficient, double b, double R)
     {
       std::ostringstream o;
       o.precision(10);
-      o << "step,normal_load,tangential_load_over_fP,a_over_aH,e_over_a,tangential_shift,n_stick,n_slip,"
-           "n_open,n_iterations,n_cutbacks,n_cycle_breaks,coulomb_violation,complementarity,"
-           "normal_equilibrium,tangential_equilibrium,stick_start_over_a,stick_end_over_a,seconds\n";
+      o << "step,b_over_a,a_over_aH,load_ratio,stick_start,stick_end,tangential_shift_2R_over_aH2,normal_load,"
+           "e_over_a,n_stick,n_slip,n_open,n_iterations,n_cutbacks,n_cycle_breaks,coulomb_violation,complementarity,"
+           "normal_equilibrium,tangential_equilibrium,seconds\n";
       for (const auto &st : r.steps)
         {
           const double a = st.contact_half_width, c0 = -st.eccentricity;
@@ -132,12 +135,13 @@ namespace stripcheck::app
           const bool   any   = !zones.empty();
           const double x1 = any ? zones.front().first : 0.0, x2 = any ? zones.back().second : 0.0;
           const double fP = friction_coefficient * st.normal_load;
-          o << st.index << ',' << st.normal_load << ',' << (fP > 0 ? st.tangential_load / fP : 0.0) << ','
-            << a / r.hertz_half_width * std::sqrt(r.normal_load / st.normal_load) << ',' << st.eccentricity / a << ','
-            << st.tangential_shift << ',' << st.n_stick << ',' << st.n_slip << ',' << st.n_open << ','
-            << st.n_iterations << ',' << st.n_cutbacks << ',' << st.n_cycle_breaks << ',' << st.coulomb_violation
-            << ',' << st.complementarity << ',' << st.normal_equilibrium << ',' << st.tangential_equilibrium << ','
-            << (any ? x1 : 0.0) << ',' << (any ? x2 : 0.0) << ',' << st.seconds << '\n';
+          const double aH_step = r.hertz_half_width * std::sqrt(st.normal_load / r.normal_load);
+          o << st.index << ',' << b / a << ',' << a / aH_step << ',' << (fP > 0 ? st.tangential_load / fP : 0.0) << ','
+            << (any ? x1 : 0.0) << ',' << (any ? x2 : 0.0) << ',' << st.tangential_shift * 2 * R / (aH_step * aH_step)
+            << ',' << st.normal_load << ',' << st.eccentricity / a << ',' << st.n_stick << ',' << st.n_slip << ','
+            << st.n_open << ',' << st.n_iterations << ',' << st.n_cutbacks << ',' << st.n_cycle_breaks << ','
+            << st.coulomb_violation << ',' << st.complementarity << ',' << st.normal_equilibrium << ','
+            << st.tangential_equilibrium << ',' << st.seconds << '\n';
         }
       return o.str();
     }
@@ -223,7 +227,7 @@ namespace stripcheck::app
         for (double &u : u_rel)
           u *= to_bem_unit;
         t.extra_columns = {{"u_rel_2R_over_aH2", u_rel}};
-        t.extra_files.emplace_back("steps.csv", fem_steps_csv(r, scene.friction_coefficient));
+        t.extra_files.emplace_back("steps.csv", fem_steps_csv(r, scene.friction_coefficient, scene.strip_semi_thickness, scene.roller_radius));
         for (const auto &st : r.steps)
           {
             std::ostringstream o, name;
