@@ -351,13 +351,25 @@ namespace stripcheck::app
       // extrapolation overshot by about the raw error (b/a 3 and 20, measured 2026-12).
       t.pmax_over_pH_estimate =
         with_floor(from_levels(R, [](const fem::Result &r) { return r.pmax / r.hertz_peak_pressure; }, 2.0));
+      // As in the BEM: levels whose element size at the contact, a_H/N, exceeds the strip's
+      // semi-thickness b do not resolve the strip's own length scale, so they are not in the
+      // asymptotic range and the extrapolation is not trusted beyond its correction: the error
+      // bar is at least the whole correction (b/a = 0.05, N = 8: the 3-level bar was 4 % below
+      // the true error at element order 2 and 2x below at orders 3-4; measured 2026-12-16).
+      const double N_coarsest   = std::min(R.N[1], L.N[1]);
+      const bool   pre_asymptotic = r0.hertz_half_width / N_coarsest > scene.strip_semi_thickness;
+      if (pre_asymptotic)
+        for (compare::Estimate *x : {&t.a_over_aH_estimate, &t.pmax_over_pH_estimate})
+          x->error = std::max(x->error, std::abs(x->value - x->raw));
       compare::Estimate e;
       e.raw = r0.eccentricity / r0.contact_half_width;
       if (r0.full_model)
         {
           // e = -(a_right - a_left)/2 (fem.h), over a.
           e.value = -0.5 * (er.value - el.value) / a.value;
-          e.error = 0.5 * (er.error + el.error) / a.value + std::abs(e.value) * a.error / a.value;
+          e.error = 0.5 * (er.error + el.error) / a.value + std::abs(e.value) * t.a_over_aH_estimate.error / a.value;
+          if (pre_asymptotic)
+            e.error = std::max(e.error, std::abs(e.value - e.raw));
         }
       else
         e.error = 1e-12; // the half model is symmetric: e = 0 to round-off
@@ -384,8 +396,11 @@ namespace stripcheck::app
       m << " and " << N0 << " elements per a_H (each edge at the same fraction of an element on its levels; "
         << R.n_solves + (r0.full_model ? L.n_solves : 0)
         << " coarse solves); Richardson in h of the two finest (first order for the edges, a and e, second for "
-           "p_max), error 3x the asymptotic remainder implied by the coarsest and at least 5 % of the correction; stick boundaries: max(half a node "
-           "spacing, first-order change from the next level)";
+           "p_max), error 3x the asymptotic remainder implied by the coarsest and at least 5 % of the correction"
+        << (pre_asymptotic ? " and, the coarsest level's element size exceeding b (not yet asymptotic), at least the "
+                             "whole correction"
+                           : "")
+        << "; stick boundaries: max(half a node spacing, first-order change from the next level)";
       t.error_estimate_method = m.str();
       t.extra_numbers.emplace_back("error_estimate_solves", R.n_solves + (r0.full_model ? L.n_solves : 0));
     }

@@ -72,6 +72,10 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
 {
   const std::vector<Case> cases = {
     {"fl-b005", "frictionless", 0.05 / 0.72, 0.3, ""},
+    // b/a = 0.05 itself (b/a_H = 0.0365) at element orders 2 and 4: the FEM's coarse levels
+    // do not resolve b there (the 3-level bar alone was 4 % and 2x under the true error).
+    {"fl-b005-true", "frictionless", 0.05 * 0.73, 0.3, ""},
+    {"fl-b005-order4", "frictionless", 0.05 * 0.73, 0.3, "--set \"fem/element order=4\""},
     {"fl-b05-nu0", "frictionless", 0.5 * 0.855, 0.0, ""},
     {"fl-b1-nu049", "frictionless", 0.923, 0.49, ""},
     {"fl-b3", "frictionless", 3 * 0.987, 0.3, ""},
