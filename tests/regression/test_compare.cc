@@ -369,3 +369,28 @@ TEST(Converge, ResolutionStudyShowsTheOrdersAndBothReferencesAgree)
   EXPECT_LE(std::abs(bem_v - fem_v), bem_e + fem_e);
   fs::remove_all(out);
 }
+
+// Issue 11, item 3: the FEM's sub-node stick boundaries at N = 16 lie within 0.01 a of the
+// BEM's (S = 160, its bar 0.003-0.006 a). Measured differences: frictional b/a = 0.6 0.0066 a,
+// Mindlin b/a = 1 0.0023 and 0.0020 a.
+TEST(Compare, FemStickBoundariesAtN16WithinOneHundredthOfAHeavy)
+{
+  for (const char *scene : {"frictional-f02-b06", "mindlin-b1-q05"})
+    {
+      const Outcome o = compare(scene, "--set \"fem/elements per hertz half-width=16\" --set "
+                                       "\"bem/elements per half-width=160\"");
+      ASSERT_TRUE(o.code == 0 || o.code == 4) << scene << ": " << o.err;
+      const std::string json = slurp(o.out / "comparison.json");
+      int n = 0;
+      for (std::size_t at = json.find("{\"quantity\": \"stick zone"); at != std::string::npos;
+           at = json.find("{\"quantity\": \"stick zone", at + 1))
+        {
+          const std::string line = json.substr(at, json.find('\n', at) - at);
+          const std::size_t d    = line.find("\"difference\": ");
+          ASSERT_NE(d, std::string::npos) << line;
+          EXPECT_LE(std::abs(std::stod(line.substr(d + 14))), 0.01) << scene << ": " << line.substr(0, 60);
+          ++n;
+        }
+      EXPECT_EQ(n, 2) << scene;
+    }
+}
