@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -260,6 +261,13 @@ namespace stripcheck::compare
   /// x^2/a^2) - f p0 (c/a) sqrt(1 - x^2/c^2) (stick |x| < c, c/a = sqrt(1 - Q/(f P))), by
   /// superposition; c = a: no shear; c = 0: full sliding q = f p.
   HalfPlaneStress half_plane_cattaneo_mindlin(double x, double z, double a, double p0, double f, double c);
+
+  /// The von Mises stress of a plane-strain state (sigma_zz given: nu (sigma_xx + sigma_yy)).
+  inline double von_mises(double sxx, double syy, double sxy, double szz)
+  {
+    return std::sqrt(0.5 * ((sxx - syy) * (sxx - syy) + (syy - szz) * (syy - szz) + (szz - sxx) * (szz - sxx)) +
+                     3 * sxy * sxy);
+  }
 
   /// Positions of a profile's nodes in units of the reference's contact half-width.
   std::vector<double> x_over_reference_a(const TractionProfile &profile, const TractionProfile &reference);

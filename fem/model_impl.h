@@ -55,7 +55,7 @@ namespace stripcheck::fem
       const double vm  = std::sqrt(0.5 * ((sxx - syy) * (sxx - syy) + (syy - szz) * (syy - szz) +
                                          (szz - sxx) * (szz - sxx)) +
                                   3 * sxy * sxy);
-      return {sxx, syy, sxy, szz, vm};
+      return {{sxx, syy, sxy, szz, vm}};
     }
 
     // Stresses (plane strain, with sigma_zz), von Mises, from the displacement gradient.

@@ -193,8 +193,7 @@ namespace stripcheck::app
               }
             const auto   h   = compare::half_plane_hertz_pressure(0.0, depth, aH, pH);
             const double szz = scene.poisson_ratio * (h.sigma_x + h.sigma_z);
-            const double v   = std::sqrt(0.5 * ((h.sigma_x - h.sigma_z) * (h.sigma_x - h.sigma_z) +
-                                              (h.sigma_z - szz) * (h.sigma_z - szz) + (szz - h.sigma_x) * (szz - h.sigma_x)));
+            const double v   = compare::von_mises(h.sigma_x, h.sigma_z, 0.0, szz); // no shear on the axis
             if (v > hvm)
               {
                 hvm   = v;

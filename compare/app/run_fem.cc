@@ -426,8 +426,7 @@ namespace stripcheck::app
                       : scene.regime == "sliding" ? 0.0
                                                    : aH;
       auto derived = [&](double sxx, double syy, double sxy, double szz, double &vm, double &tmax) {
-        vm   = std::sqrt(0.5 * ((sxx - syy) * (sxx - syy) + (syy - szz) * (syy - szz) + (szz - sxx) * (szz - sxx)) +
-                       3 * sxy * sxy);
+        vm   = compare::von_mises(sxx, syy, sxy, szz);
         tmax = std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
       };
       auto rows = [&](const std::vector<fem::StripRollerModel::StressSample> &v, bool axis) {
