@@ -246,7 +246,7 @@ TEST(Report, RendersInChromiumWithEveryPictureHeavy)
   EXPECT_EQ(broken, 0u) << d.substr(at, 300);
   const fs::path shot = fs::path(STRIPCHECK_BINARY_DIR) / "tests" / "report-screenshot.png";
   fs::remove(shot);
-  EXPECT_EQ(std::system((chromium + "--window-size=1200,6000 --screenshot=" + shot.string() + " 'file://" +
+  EXPECT_EQ(std::system((chromium + "--window-size=1200,9000 --screenshot=" + shot.string() + " 'file://" +
                          (o.out / "report.html").string() + "' > /dev/null 2>&1")
                           .c_str()),
             0);
