@@ -129,13 +129,17 @@ namespace stripcheck::bem
           const double       beta = width * (p + 0.5 * (gl.x[i] + 1.0));
           const double       wk   = 0.5 * width * gl.w[i];
           const double       t    = z * beta;
-          const double       sinc = std::sin(t) / t;
+          const double       sin_t = std::sin(t), cos_t = std::cos(t);
+          const double       sinc = sin_t / t;
           const double       base = wk * sinc * sinc / beta;
-          fp[k]                   = 2.0 * base * strip_cp(beta);
-          fq[k]                   = -2.0 * base * strip_cq(beta);
-          fc[k]                   = 2.0 * base * strip_sc(beta); // sin 2t = 2 sin t cos t
-          rot_c[k]                = std::cos(t);
-          rot_s[k]                = std::sin(t);
+          // strip_cp, strip_cq and strip_sc with their common E = e^-beta and Den evaluated
+          // once (the same operations, so the same numbers: 3 transcendentals instead of 6).
+          const double E = std::exp(-beta), D = den(beta, E);
+          fp[k]          = 2.0 * base * (2.0 * E * (beta - std::expm1(-beta)) / D);
+          fq[k]          = -2.0 * base * (2.0 * E * (1.0 - beta + E) / D);
+          fc[k]          = 2.0 * base * (2.0 * E * beta / D); // sin 2t = 2 sin t cos t
+          rot_c[k]       = cos_t;
+          rot_s[k]       = sin_t;
         }
 
     StripCorrections r;
