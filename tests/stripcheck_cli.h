@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,6 +26,16 @@ namespace stripcheck::testing
     std::stringstream s;
     s << f.rdbuf();
     return s.str();
+  }
+
+  /// The comma-separated fields of one CSV line (no quoting: stripcheck writes none).
+  inline std::vector<std::string> csv_fields(const std::string &line)
+  {
+    std::vector<std::string> v;
+    std::istringstream       l(line);
+    for (std::string c; std::getline(l, c, ',');)
+      v.push_back(c);
+    return v;
   }
 
   /// A path in this test process's own scratch folder (parent created).

@@ -29,20 +29,12 @@ namespace
     std::istringstream csv(slurp(out / "subsurface_axis.csv"));
     std::string        line;
     std::getline(csv, line);
-    std::vector<std::string> head;
-    {
-      std::istringstream h(line);
-      for (std::string c; std::getline(h, c, ',');)
-        head.push_back(c);
-    }
+    const std::vector<std::string> head = stripcheck::testing::csv_fields(line);
     std::map<std::string, double> worst;
     std::size_t                   n = 0;
     while (std::getline(csv, line))
       {
-        std::vector<std::string> c;
-        std::istringstream       l(line);
-        for (std::string x; std::getline(l, x, ',');)
-          c.push_back(x);
+        const std::vector<std::string> c = stripcheck::testing::csv_fields(line);
         if (c.size() != head.size())
           continue;
         const double depth = std::stod(c[1]);

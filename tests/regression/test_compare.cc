@@ -312,12 +312,7 @@ TEST(Converge, ResolutionStudyShowsTheOrdersAndBothReferencesAgree)
   std::istringstream csv(slurp(out / "converge.csv"));
   std::string        line;
   std::getline(csv, line);
-  std::vector<std::string> header;
-  {
-    std::istringstream h(line);
-    for (std::string c; std::getline(h, c, ',');)
-      header.push_back(c);
-  }
+  const std::vector<std::string> header = stripcheck::testing::csv_fields(line);
   auto column = [&](const std::string &name) {
     for (std::size_t i = 0; i < header.size(); ++i)
       if (header[i] == name)
@@ -334,10 +329,7 @@ TEST(Converge, ResolutionStudyShowsTheOrdersAndBothReferencesAgree)
   std::vector<R> r;
   while (std::getline(csv, line))
     {
-      std::vector<std::string> c;
-      std::istringstream       l(line);
-      for (std::string x; std::getline(l, x, ',');)
-        c.push_back(x);
+      std::vector<std::string> c = stripcheck::testing::csv_fields(line);
       c.resize(header.size());
       r.push_back({c[0], std::stod(c[column("value")]), std::stod(c[column("error_a")]),
                    std::stod(c[column("error_pmax")]), c[column("order_a")], c[column("order_pmax")]});
