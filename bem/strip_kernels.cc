@@ -56,23 +56,24 @@ namespace stripcheck::bem
     };
   } // namespace
 
-  double strip_cp(double beta)
+  namespace
   {
-    const double E = std::exp(-beta);
-    return 2.0 * E * (beta - std::expm1(-beta)) / den(beta, E);
-  }
+    // The three strip factors with their common E = e^-beta and Den evaluated once (the
+    // kernel table needs all three at every quadrature point).
+    struct StripFactors
+    {
+      double cp, cq, sc;
+    };
+    StripFactors strip_factors(double beta)
+    {
+      const double E = std::exp(-beta), D = den(beta, E);
+      return {2.0 * E * (beta - std::expm1(-beta)) / D, 2.0 * E * (1.0 - beta + E) / D, 2.0 * E * beta / D};
+    }
+  } // namespace
 
-  double strip_cq(double beta)
-  {
-    const double E = std::exp(-beta);
-    return 2.0 * E * (1.0 - beta + E) / den(beta, E);
-  }
-
-  double strip_sc(double beta)
-  {
-    const double E = std::exp(-beta);
-    return 2.0 * E * beta / den(beta, E);
-  }
+  double strip_cp(double beta) { return strip_factors(beta).cp; }
+  double strip_cq(double beta) { return strip_factors(beta).cq; }
+  double strip_sc(double beta) { return strip_factors(beta).sc; }
 
   double half_plane_ell(long j)
   {
@@ -132,12 +133,10 @@ namespace stripcheck::bem
           const double       sin_t = std::sin(t), cos_t = std::cos(t);
           const double       sinc = sin_t / t;
           const double       base = wk * sinc * sinc / beta;
-          // strip_cp, strip_cq and strip_sc with their common E = e^-beta and Den evaluated
-          // once (the same operations, so the same numbers: 3 transcendentals instead of 6).
-          const double E = std::exp(-beta), D = den(beta, E);
-          fp[k]          = 2.0 * base * (2.0 * E * (beta - std::expm1(-beta)) / D);
-          fq[k]          = -2.0 * base * (2.0 * E * (1.0 - beta + E) / D);
-          fc[k]          = 2.0 * base * (2.0 * E * beta / D); // sin 2t = 2 sin t cos t
+          const StripFactors g = strip_factors(beta);
+          fp[k]                = 2.0 * base * g.cp;
+          fq[k]                = -2.0 * base * g.cq;
+          fc[k]                = 2.0 * base * g.sc; // sin 2t = 2 sin t cos t
           rot_c[k]       = cos_t;
           rot_s[k]       = sin_t;
         }

@@ -178,28 +178,6 @@ namespace stripcheck::app
     // Subsurface stresses (the FEM's files fem-subsurface_*.csv) beside the half-plane.
     if (c.fem_model)
       {
-        // How the strip changes them: the largest von Mises on the strip's axis and its depth,
-        // against the half-plane field of the same load at the same points.
-        double vm = 0, z_vm = 0, hvm = 0, z_hvm = 0;
-        for (const auto &sm : c.fem_model->stresses_on_symmetry_line(0.0))
-          {
-            if (sm.body != 0)
-              continue;
-            const double depth = b - sm.y;
-            if (sm.von_mises > vm)
-              {
-                vm   = sm.von_mises;
-                z_vm = depth;
-              }
-            const auto   h   = compare::half_plane_hertz_pressure(0.0, depth, aH, pH);
-            const double szz = scene.poisson_ratio * (h.sigma_x + h.sigma_z);
-            const double v   = compare::von_mises(h.sigma_x, h.sigma_z, 0.0, szz); // no shear on the axis
-            if (v > hvm)
-              {
-                hvm   = v;
-                z_hvm = depth;
-              }
-          }
         files.figures.push_back(
           {"fem-subsurface.png", subsurface_plot_script("fem-", scene.name, b / aH),
            "The FEM's stresses along the line of symmetry x = 0 (through strip and roller) and along the strip-base "
@@ -208,9 +186,11 @@ namespace stripcheck::app
              std::string(scene.regime == "mindlin"   ? " with the Cattaneo-Mindlin shear"
                          : scene.regime == "sliding" ? " with q = f p"
                                                      : "") +
-             "). How the strip changes them: on the strip's axis the largest von Mises is " + fmt(vm / pH, 3) +
-             " p_H at depth " + fmt(z_vm / aH, 3) + " a_H; the half-plane's (pressure alone) over the same depths is " +
-             fmt(hvm / pH, 3) + " p_H at " + fmt(z_hvm / aH, 3) + " a_H."});
+             "). How the strip changes them: on the strip's axis the largest von Mises is " +
+             fmt(F.extra("axis_max_von_mises_over_pH"), 3) + " p_H at depth " +
+             fmt(F.extra("axis_max_von_mises_depth_over_aH"), 3) + " a_H; the half-plane's over the same depths is " +
+             fmt(F.extra("half_plane_axis_max_von_mises_over_pH"), 3) + " p_H at " +
+             fmt(F.extra("half_plane_axis_max_von_mises_depth_over_aH"), 3) + " a_H."});
       }
 
     // FEM mesh and stress near the contact.

@@ -8,6 +8,7 @@
 #include <limits>
 #include <iomanip>
 #include <sstream>
+#include <tuple>
 
 namespace stripcheck::app
 {
@@ -429,6 +430,9 @@ namespace stripcheck::app
         vm   = compare::von_mises(sxx, syy, sxy, szz);
         tmax = std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
       };
+      // How the strip changes them (summary.json): the largest von Mises on the strip's axis
+      // and its depth, FEM and half-plane, over the same points.
+      double vm_max = 0, vm_depth = 0, hvm_max = 0, hvm_depth = 0;
       auto rows = [&](const std::vector<fem::StripRollerModel::StressSample> &v, bool axis) {
         std::ostringstream o;
         o << std::setprecision(8)
@@ -443,6 +447,13 @@ namespace stripcheck::app
             double       vm, tm, hvm, htm;
             derived(sm.stress_xx, sm.stress_yy, sm.stress_xy, sm.stress_zz, vm, tm);
             derived(hxx, hyy, hxy, hzz, hvm, htm);
+            if (axis && sm.body == 0)
+              {
+                if (vm > vm_max)
+                  std::tie(vm_max, vm_depth) = std::pair{vm, depth};
+                if (hvm > hvm_max)
+                  std::tie(hvm_max, hvm_depth) = std::pair{hvm, depth};
+              }
             o << (axis ? sm.y : sm.x) / aH << ',' << depth / aH << ',' << (sm.body ? "roller" : "strip") << ','
               << sm.stress_xx / pH << ',' << sm.stress_yy / pH << ',' << sm.stress_xy / pH << ',' << vm / pH << ','
               << tm / pH << ',' << hxx / pH << ',' << hyy / pH << ',' << hxy / pH << ',' << hvm / pH << ','
@@ -452,6 +463,10 @@ namespace stripcheck::app
       };
       t.extra_files.emplace_back("subsurface_axis.csv", rows(model.stresses_on_symmetry_line(std::max(b, 4.0 * aH)), true));
       t.extra_files.emplace_back("subsurface_base.csv", rows(model.stresses_on_base(6.0 * aH), false));
+      t.extra_numbers.insert(t.extra_numbers.end(), {{"axis_max_von_mises_over_pH", vm_max / pH},
+                                                     {"axis_max_von_mises_depth_over_aH", vm_depth / aH},
+                                                     {"half_plane_axis_max_von_mises_over_pH", hvm_max / pH},
+                                                     {"half_plane_axis_max_von_mises_depth_over_aH", hvm_depth / aH}});
     }
   } // namespace
 
