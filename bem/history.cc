@@ -10,11 +10,13 @@
 //   equilibrium: sum Q_n - r f sum P_n = 0,   r = Q/(fP)
 // The load is an output: P/(p* b) = h~ sum P_n, so a_H/b = sqrt(2 h~ sum P_n).
 #include "bem/bem.h"
+#include "bem/reused_factorisation.h"
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -188,7 +190,10 @@ namespace stripcheck::bem
       }
     };
 
-    State solve_config(const InfluenceTable &t, const Config &c, double f)
+    // `solver`: the march's reused factorisation (bem/reused_factorisation.h); without one, a
+    // direct LU.
+    State solve_config(const InfluenceTable &t, const Config &c, double f,
+                       internal::ReusedFactorisation *solver = nullptr)
     {
       const int S = static_cast<int>(t.elements_per_half_width());
       const int ni = 2 * S - 1;
@@ -262,8 +267,7 @@ namespace stripcheck::bem
         }
       ++row;
 
-      const Eigen::PartialPivLU<Eigen::MatrixXd> lu(K);
-      const Eigen::VectorXd x = lu.solve(rhs);
+      const Eigen::VectorXd x = solver ? solver->solve(K, rhs) : Eigen::PartialPivLU<Eigen::MatrixXd>(K).solve(rhs);
       const double residual = (K * x - rhs).norm() / std::max(1.0, rhs.norm());
       if (!x.allFinite() || residual > 1e-8)
         throw NoConvergence("stick/slip collocation system is singular at b/a = " + std::to_string(t.b_over_a()),
@@ -400,7 +404,8 @@ namespace stripcheck::bem
       unsigned n_solves = 0;
     };
 
-    NormalStep normal_step(const InfluenceTable &t, const History &hist, double c_prev, double f, bool full_stick)
+    NormalStep normal_step(const InfluenceTable &t, const History &hist, double c_prev, double f, bool full_stick,
+                           internal::ReusedFactorisation &solver, int advance_hint = 0)
     {
       const int S = static_cast<int>(t.elements_per_half_width());
       const double h = 1.0 / (S * t.b_over_a());
@@ -454,39 +459,85 @@ namespace stripcheck::bem
       if (full_stick)
         {
           best.config = make(S, true);
-          best.state = solve_config(t, best.config, f);
+          best.state = solve_config(t, best.config, f, &solver);
           best.M = S;
           best.advancing = true;
           best.n_solves = 1;
         }
       else
         {
-          // The stable reading of note 8: move the boundary from its previous position one
-          // node at a time; take the largest stick zone with no stick node above f p.
-          Config c0 = make(M0, false);
-          State s0 = solve_config(t, c0, f);
-          unsigned n_solves = 1;
-          bool found = valid(s0, M0);
-          best = {s0, c0, M0, false, 0, 0, 0};
-          if (found)
-            for (int M = M0 + 1; M <= S; ++M)
+          // The stable reading of note 8: take the largest stick zone with no stick node
+          // above f p. A stick zone that holds also holds when smaller (the reading the
+          // node-by-node search of the paper makes too), so the largest valid advance is found
+          // by a search from the last step's advance `advance_hint` (1 % in a moves the
+          // boundary by about S c/a / 100 nodes): that advance, then up in doubling strides to
+          // the first invalid one, then bisection. Measured: the same zones as the node-by-node
+          // search on every regression scene, in about two solves a step instead of
+          // advance + 2 (and 9 instead of S + 1 on the first step, which sticks fully).
+          // Only when no advance holds is the static zone solved, and receded from if it
+          // fails.
+          unsigned n_solves = 0;
+          std::map<int, std::pair<bool, NormalStep>> advanced; // trials by M
+          auto advance_to = [&](int M) {
+            auto it = advanced.find(M);
+            if (it == advanced.end())
               {
                 Config c = make(M, true);
-                State s = solve_config(t, c, f);
+                State s = solve_config(t, c, f, &solver);
                 ++n_solves;
-                if (!valid(s, M))
-                  break;
-                best = {s, c, M, true, 0, 0, 0};
+                const bool ok = valid(s, M);
+                it = advanced.emplace(M, std::make_pair(ok, NormalStep{s, c, M, true, 0, 0, 0})).first;
               }
+            return it->second.first;
+          };
+          const int start = M0 + std::max(1, advance_hint);
+          bool found = false;
+          if (start <= S && advance_to(start))
+            {
+              int lo = start, hi = S + 1, stride = 1;
+              while (lo < S)
+                {
+                  const int M = std::min(S, lo + stride);
+                  if (!advance_to(M))
+                    {
+                      hi = M;
+                      break;
+                    }
+                  lo = M;
+                  stride *= 2;
+                }
+              while (hi - lo > 1)
+                {
+                  const int M = (lo + hi) / 2;
+                  (advance_to(M) ? lo : hi) = M;
+                }
+              best = advanced.at(lo).second;
+              found = true;
+            }
           else
-            for (int M = M0 - 1; M >= 0 && !found; --M)
+            for (int M = M0 + 1; M < start && M <= S; ++M)
               {
-                Config c = make(M, false);
-                State s = solve_config(t, c, f);
-                ++n_solves;
-                best = {s, c, M, false, 0, 0, 0};
-                found = valid(s, M);
+                if (!advance_to(M))
+                  break;
+                best = advanced.at(M).second;
+                found = true;
               }
+          if (!found)
+            {
+              Config c0 = make(M0, false);
+              State s0 = solve_config(t, c0, f, &solver);
+              ++n_solves;
+              found = valid(s0, M0);
+              best = {s0, c0, M0, false, 0, 0, 0};
+              for (int M = M0 - 1; M >= 0 && !found; --M)
+                {
+                  Config c = make(M, false);
+                  State s = solve_config(t, c, f, &solver);
+                  ++n_solves;
+                  best = {s, c, M, false, 0, 0, 0};
+                  found = valid(s, M);
+                }
+            }
           if (!valid(best.state, best.M))
             throw NoConvergence("no stick zone satisfies the Coulomb bound at b/a = " + std::to_string(t.b_over_a()),
                                 n_solves, 0.0, 1, 2 * S - 2);
@@ -638,14 +689,16 @@ namespace stripcheck::bem
     const double B0 = std::max(p.initial_b_over_a, 1.5 * B_end);
 
     History hist;
+    internal::ReusedFactorisation solver; // one for the whole run: nearby systems (see its header)
     double c = 0.0; // stick boundary, x~
     std::optional<State> prev;
     NormalStep last;
+    int last_advance = 0; // nodes the stick boundary advanced in the last step (search hint)
     Solution sol;
     const std::vector<double> Bs = march(B0, B_end, p.b_over_a_step, p.waypoints);
     auto take_step = [&](double B) {
       const InfluenceTable t(S, B, p.quadrature);
-      NormalStep st = normal_step(t, hist, c, f, full_stick);
+      NormalStep st = normal_step(t, hist, c, f, full_stick, solver, last_advance);
       const std::vector<double> against = prev ? slip_against(st.state, *prev, st.config) : std::vector<double>();
       return std::make_pair(st, against);
     };
@@ -653,6 +706,7 @@ namespace stripcheck::bem
       append_to_history(hist, st);
       c = st.c;
       prev = st.state;
+      last_advance = st.advancing ? st.M - last.M : 0;
       last = st;
       sol.steps.push_back(record(st.state, -st.c_report, st.c_report, 0.0, st.n_solves, against));
       observe(p, st.state, st.config, 0.0);
@@ -695,7 +749,9 @@ namespace stripcheck::bem
                              {"march_start_b_over_a", B0},
                              {"n_slip_against_traction_total", static_cast<double>(against)},
                              {"max_q_over_p_x_over_a", out.steps.back().x_of_max_q_over_p},
-                             {"friction_coefficient", f}};
+                             {"friction_coefficient", f},
+                             {"n_linear_solves", static_cast<double>(solver.n_solves())},
+                             {"n_factorisations", static_cast<double>(solver.n_factorisations())}};
         return out;
       }
 
@@ -751,7 +807,7 @@ namespace stripcheck::bem
         for (;;)
           {
             cfg = make(ratio);
-            s = solve_config(t, cfg, f);
+            s = solve_config(t, cfg, f, &solver);
             ++n_solves;
             int worst = 0;
             double excess = 0.0;
@@ -801,7 +857,9 @@ namespace stripcheck::bem
                          {"tangential_equilibrium_residual", std::abs(sumQ - r_target * f * sumP) / std::max(1e-300, f * sumP)},
                          {"load_change_during_Q", sumP / sumP0 - 1.0},
                          {"tangential_shift_2R_over_aH2", s.delta / (nm.aH_over_b * nm.aH_over_b)},
-                         {"friction_coefficient", f}};
+                         {"friction_coefficient", f},
+                         {"n_linear_solves", static_cast<double>(solver.n_solves())},
+                         {"n_factorisations", static_cast<double>(solver.n_factorisations())}};
     return out;
   }
 } // namespace stripcheck::bem

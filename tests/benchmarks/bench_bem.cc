@@ -98,12 +98,15 @@ namespace
     state.counters["n_increments"] = s.steps.size();
     state.counters["n_linear_solves"] = solves;
     state.counters["n_unknowns"] = s.n_unknowns;
+    for (const auto &[name, value] : s.extra_numbers)
+      if (name == "n_factorisations")
+        state.counters["n_factorisations"] = value;
   }
 } // namespace
 
 BENCHMARK_TEMPLATE(BM_history, Regime::adhesive)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_history, Regime::frictional)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_history, Regime::mindlin)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_history, Regime::mindlin)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_kernels)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_solve)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);

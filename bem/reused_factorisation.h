@@ -1,0 +1,79 @@
+// Internal to bem (not part of its public interface): the dense solves of the history march.
+//
+// A history run solves a long sequence of collocation systems K_k x = r_k that differ little
+// from one to the next: within a load step the trial stick zones differ in one or two rows
+// (a node changes from stick to slip), and from one step to the next the kernel changes
+// smoothly with b/a (1 % in a). Factorising each one is O(n^3) (n = 4S+1..4S+3 unknowns),
+// which made the S = 160 Mindlin history 43x the S = 40 one (issue 15).
+//
+// Here the LU of an earlier matrix K_0 of the same size is kept and K x = r is solved by GMRES
+// right-preconditioned with it: K K_0^{-1} y = r, x = K_0^{-1} y. Since
+// K K_0^{-1} = I + (K - K_0) K_0^{-1}, a change of rank k converges in k + 1 iterations
+// (exactly, in exact arithmetic), and a small smooth change by about its relative size per
+// iteration. Each iteration is O(n^2) (a product with K and two triangular solves). The solve
+// is accepted only when the true residual |K x - r| <= tolerance |r| (computed, not the
+// GMRES estimate); otherwise, or when the iteration count passes a limit, K itself is
+// factorised and solved directly, so no result is less accurate than the direct solve's
+// tolerance. A matrix that needed many iterations becomes the new reference.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <map>
+
+namespace stripcheck::bem::internal
+{
+  class ReusedFactorisation
+  {
+  public:
+    struct Options
+    {
+      /// |K x - r| <= relative_tolerance |r|: 1e-13 is a few hundred round-offs of the
+      /// entries (O(1) kernel values), so the iterative result equals the direct one to
+      /// the digits the outputs carry (checked on the regression golds).
+      double       relative_tolerance = 1e-13;
+      /// Iterations before falling back to a new factorisation, and after which the
+      /// matrix becomes the new reference. An LU of n unknowns costs about n/6 iterations
+      /// ((2/3) n^3 against 4 n^2 flops: one product with K and two triangular solves), so
+      /// both limits grow with n; the fractions were chosen by timing the Mindlin history at
+      /// S = 40, 80, 160 (bench_bem BM_history), not by its results, which do not depend on
+      /// them beyond the tolerance.
+      double       max_iterations_per_unknown = 1.0 / 8.0, refresh_after_per_unknown = 1.0 / 40.0;
+      unsigned int min_max_iterations = 20, min_refresh_after = 6;
+    };
+
+    ReusedFactorisation() = default;
+    explicit ReusedFactorisation(const Options &options)
+      : options_(options)
+    {}
+
+    /// x with K x = rhs, to the relative tolerance (the direct LU's accuracy at worst).
+    Eigen::VectorXd solve(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs);
+
+    unsigned int n_factorisations() const { return n_factorisations_; }
+    unsigned int n_iterations() const { return n_iterations_; }
+    unsigned int n_solves() const { return n_solves_; }
+
+  private:
+    unsigned int max_iterations(Eigen::Index n) const
+    {
+      return std::max(options_.min_max_iterations, static_cast<unsigned int>(options_.max_iterations_per_unknown * n));
+    }
+    unsigned int refresh_after(Eigen::Index n) const
+    {
+      return std::max(options_.min_refresh_after, static_cast<unsigned int>(options_.refresh_after_per_unknown * n));
+    }
+    Eigen::VectorXd direct(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs);
+    // GMRES without restart on K dx = rhs, to relative_tolerance * rhs_scale; false if the
+    // result is not finite.
+    bool gmres(const Eigen::PartialPivLU<Eigen::MatrixXd> &lu, const Eigen::MatrixXd &K,
+               const Eigen::VectorXd &rhs, double rhs_scale, Eigen::VectorXd &x,
+               unsigned int &n_iterations) const;
+
+    Options options_;
+    std::map<Eigen::Index, Eigen::PartialPivLU<Eigen::MatrixXd>> reference_; // by system size
+    std::map<Eigen::Index, Eigen::VectorXd> last_solution_;                  // by system size
+    unsigned int n_factorisations_ = 0, n_iterations_ = 0, n_solves_ = 0;
+  };
+} // namespace stripcheck::bem::internal
