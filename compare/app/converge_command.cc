@@ -165,7 +165,7 @@ namespace stripcheck::app
       if (want_bem)
         {
           std::vector<unsigned> S;
-          for (unsigned s = 5; s <= (history(base) ? 80u : 640u); s *= 2)
+          for (unsigned s = 5; s <= (history(base) ? 320u : 640u); s *= 2)
             S.push_back(s);
           series("bem", "S", "bem/elements per half-width", S);
         }

@@ -370,10 +370,11 @@ namespace stripcheck::app
     require(s.b_over_a_step >= 1e-3, "bem/b over a step", fmt(s.b_over_a_step),
             "must be >= 0.001 (smaller steps change nothing measurable and make the march take hours)");
     if (history)
-      require(S <= 160, "bem/elements per half-width", std::to_string(S),
-              "must be <= 160 in the history regimes (adhesive, frictional, mindlin): each of their "
-              "hundreds of load steps solves a dense system of about 4S unknowns, O(S^3), so S = 160 "
-              "takes about 20 s, S = 320 about 3 min and S = 2000 would take hours");
+      require(S <= 640, "bem/elements per half-width", std::to_string(S),
+              "must be <= 640 in the history regimes (adhesive, frictional, mindlin): each of their "
+              "hundreds of load steps solves a dense system of about 4S unknowns (O(S^2) a solve with "
+              "the reused factorisation, O(S^3) a refactorisation), so S = 320 takes about 10 s, "
+              "S = 640 about a minute and S = 2000 would take an hour");
 
     require(fem_order >= 1 && fem_order <= 4, "fem/element order", std::to_string(fem_order),
             "must satisfy 1 <= order <= 4");
