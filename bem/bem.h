@@ -73,7 +73,11 @@ namespace stripcheck::bem
     double       beta_max            = 45.0;
     double       max_panel_width     = 0.5;
     double       max_phase_per_panel = 2.0;
-    unsigned int points_per_panel    = 16;
+    /// 8 Gauss points (exact to degree 15) on panels of width <= 0.5 in beta, against an
+    /// integrand analytic in beta that varies on the scale 1: the tables equal those of 16
+    /// points, and of 24 points on panels half as wide, to 1e-14 (b/a >= 0.343) .. 2e-11
+    /// (b/a = 0.01), measured for S = 5 .. 640 (issue 15: half the kernel time).
+    unsigned int points_per_panel    = 8;
   };
 
   struct StripCorrections

@@ -216,6 +216,7 @@ namespace stripcheck::fem
     double assembly_seconds = 0;      // mesh, dofs, stiffness and loads
     double factorization_seconds = 0; // sparse LU of K (history path) or of each system
     double solve_seconds = 0;         // back-substitutions and the contact iterations
+    double condensation_seconds = 0;  // of which the condensation's back-substitutions (history path)
 
     // History path (regime != frictionless); frictionless leaves these at their defaults.
     Regime regime = Regime::frictionless;

@@ -606,7 +606,7 @@ namespace stripcheck::fem
           cell->get_dof_indices(dofs);
           constraints.add_entries_local_to_global(dofs, sp, false);
         }
-      system_matrix.reinit(locally_owned, locally_owned, sp, parallel() ? comm : MPI_COMM_SELF, parallel());
+      system_matrix.reinit(locally_owned, locally_owned, sp, MPI_COMM_SELF);
       Vector<double> dummy(n);
       assemble_system(constraints, 0.0, system_matrix, dummy);
     }
@@ -674,21 +674,63 @@ namespace stripcheck::fem
     std::vector<double> sMy, sMx;
     f = unit_moment_load;
     respond(&sMy, &sMx, 0);
-    for (unsigned int j = 0; j < c.m; ++j)
-      {
-        const Pair &p = pairs[candidates[j]];
-        f             = 0;
-        f(p.roller_y) = 1;
-        f(p.strip_y)  = -1;
-        respond(nullptr, nullptr, j);
-        if (c.t_index[j] >= 0)
-          {
-            f             = 0;
-            f(p.roller_x) = 1;
-            f(p.strip_x)  = -1;
-            respond(nullptr, nullptr, c.m + c.t_index[j]);
-          }
-      }
+    // One back-substitution per unit pair force: the columns of Ry and Rx. With a direct
+    // solver they go in blocks (the factors are read once per group of right-hand sides:
+    // N = 32 Mindlin, 161 pairs, measured below in the README's speed table); under mpirun each
+    // rank, holding the whole factorisation, takes every n_ranks-th column and the columns are
+    // summed, so np ranks give the serial columns exactly.
+    {
+      std::vector<std::pair<unsigned int, bool>> columns; // (pair, tangential)
+      for (unsigned int j = 0; j < c.m; ++j)
+        {
+          columns.emplace_back(j, false);
+          if (c.t_index[j] >= 0)
+            columns.emplace_back(j, true);
+        }
+      std::vector<std::size_t> mine;
+      for (std::size_t k = rank; k < columns.size(); k += n_ranks)
+        mine.push_back(k);
+      const std::size_t block = prm.linear_solver == LinearSolver::direct ? 16 : 1;
+      std::vector<Vector<double>> F, U;
+      for (std::size_t start = 0; start < mine.size(); start += block)
+        {
+          const std::size_t nb = std::min(block, mine.size() - start);
+          F.assign(nb, Vector<double>(n));
+          for (std::size_t b = 0; b < nb; ++b)
+            {
+              const auto [j, tangential] = columns[mine[start + b]];
+              const Pair &p = pairs[candidates[j]];
+              F[b](tangential ? p.roller_x : p.roller_y) = 1;
+              F[b](tangential ? p.strip_x : p.strip_y)   = -1;
+              for (unsigned int i = 0; i < n; ++i)
+                if (constraints.is_constrained(i))
+                  F[b](i) = 0;
+            }
+          if (prm.linear_solver == LinearSolver::direct)
+            solve_block(F, U);
+          else
+            {
+              U.assign(nb, Vector<double>(n));
+              for (std::size_t b = 0; b < nb; ++b)
+                solve_again(F[b], U[b]);
+            }
+          for (std::size_t b = 0; b < nb; ++b)
+            {
+              const auto [j, tangential] = columns[mine[start + b]];
+              const unsigned int column = tangential ? c.m + c.t_index[j] : j;
+              for (unsigned int i = 0; i < c.m; ++i)
+                {
+                  const Pair &p = pairs[candidates[i]];
+                  c.Ry(i, column) = U[b](p.roller_y) - U[b](p.strip_y);
+                  c.Rx(i, column) = U[b](p.roller_x) - U[b](p.strip_x);
+                }
+            }
+        }
+      if (n_ranks > 1)
+        for (FullMatrix<double> *R : {&c.Ry, &c.Rx})
+          Utilities::MPI::sum(ArrayView<const double>(&(*R)(0, 0), R->n_elements()), comm,
+                              ArrayView<double>(&(*R)(0, 0), R->n_elements()));
+    }
     for (unsigned int i = 0; i < c.m; ++i) // the couple x_j lambda_n,j of each normal force
       for (unsigned int j = 0; j < c.m; ++j)
         {
@@ -704,6 +746,7 @@ namespace stripcheck::fem
 
     // ---- the load history
     const double w = full ? 1.0 : 0.5, P = prm.normal_load, fr = prm.friction_coefficient;
+    result.condensation_seconds = seconds_since(ts);
     HistorySolver solver(c, prm, w, centre);
     State         prev;
     prev.lambda_n.assign(c.m, 0.0);

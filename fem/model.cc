@@ -15,7 +15,6 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/base/mpi.h>
-#include <deal.II/distributed/shared_tria.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
@@ -32,6 +31,8 @@
 #include <deal.II/numerics/data_postprocessor.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <Amesos.h>
+#include <Epetra_MultiVector.h>
 #include <mpi.h>
 
 #include <algorithm>
@@ -188,11 +189,7 @@ namespace stripcheck::fem
     meshes::Spec s = mesh_spec(prm);
     if (prm.loading == Problem::Loading::uniform_pressure) // the block as wide as the strip
       s.roller_size_factor = (1.25 * aH + s.strip_length_factor * s.strip_semi_thickness) / aH;
-    if (parallel())
-      tria = std::make_unique<parallel::shared::Triangulation<2>>(comm, Triangulation<2>::none, false,
-                                                                   parallel::shared::Triangulation<2>::partition_metis);
-    else
-      tria = std::make_unique<Triangulation<2>>();
+    tria = std::make_unique<Triangulation<2>>(); // every rank its own copy (see model_impl.h)
     mesh_info = meshes::build(s, *tria);
     dof_handler.reinit(*tria);
     h         = mesh_info.element_size;
@@ -322,8 +319,8 @@ namespace stripcheck::fem
           for (auto j : ext)
             dsp.add(i, j);
       }
-    stiffness.reinit(locally_owned, locally_owned, dsp, parallel() ? comm : MPI_COMM_SELF, parallel());
-    system_matrix.reinit(locally_owned, locally_owned, dsp, parallel() ? comm : MPI_COMM_SELF, parallel());
+    stiffness.reinit(locally_owned, locally_owned, dsp, MPI_COMM_SELF);
+    system_matrix.reinit(locally_owned, locally_owned, dsp, MPI_COMM_SELF);
     load.reinit(n);
     system_rhs.reinit(n);
     solution.reinit(n);
@@ -434,9 +431,6 @@ namespace stripcheck::fem
         c.distribute_local_to_global(cm, cr, dofs, matrix, rhs);
       }
     matrix.compress(VectorOperation::add);
-    if (parallel()) // rhs is replicated: sum the ranks' cell contributions
-      Utilities::MPI::sum(ArrayView<const double>(rhs.begin(), rhs.size()), comm,
-                          ArrayView<double>(rhs.begin(), rhs.size()));
   }
 
   // The linear system of the current active set: augmented Lagrangian — each active pair
@@ -494,9 +488,17 @@ namespace stripcheck::fem
     const auto t0 = std::chrono::steady_clock::now();
     if (prm.linear_solver == LinearSolver::direct)
       {
-        direct = std::make_unique<TrilinosWrappers::SolverDirect>(
-          direct_control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
-        direct->initialize(system_matrix);
+        direct.reset();
+        direct_problem = std::make_unique<Epetra_LinearProblem>();
+        direct_problem->SetOperator(const_cast<Epetra_CrsMatrix *>(&system_matrix.trilinos_matrix()));
+        Amesos factory;
+        direct.reset(factory.Create("Amesos_Klu", *direct_problem));
+        AssertThrow(direct, ExcMessage("Trilinos was built without Amesos_Klu"));
+        const int e1 = direct->SymbolicFactorization(), e2 = e1 == 0 ? direct->NumericFactorization() : e1;
+        if (e2 != 0)
+          throw NoConvergence("the sparse LU (Amesos_Klu) of the stiffness matrix failed (error " +
+                                std::to_string(e2) + ")",
+                              0, 0.0, 0, 0);
       }
     else
       {
@@ -514,14 +516,17 @@ namespace stripcheck::fem
 
   void StripRollerModel::Impl::solve_again(const Vector<double> &rhs, Vector<double> &u)
   {
-    const MPI_Comm c = parallel() ? comm : MPI_COMM_SELF;
-    TrilinosWrappers::MPI::Vector x(locally_owned, c), f(locally_owned, c);
+    if (prm.linear_solver == LinearSolver::direct)
+      {
+        std::vector<Vector<double>> u1;
+        solve_block({rhs}, u1);
+        u = u1.front();
+        return;
+      }
+    TrilinosWrappers::MPI::Vector x(locally_owned, MPI_COMM_SELF), f(locally_owned, MPI_COMM_SELF);
     for (const auto i : locally_owned)
       f[i] = rhs[i];
     f.compress(VectorOperation::insert);
-    if (prm.linear_solver == LinearSolver::direct)
-      direct->solve(x, f);
-    else
       {
         SolverControl                           sc(20000, 1e-13 * f.l2_norm());
         SolverCG<TrilinosWrappers::MPI::Vector> cg(sc);
@@ -540,8 +545,28 @@ namespace stripcheck::fem
     u = 0;
     for (const auto i : locally_owned)
       u[i] = x[i];
-    if (parallel()) // replicate the solution on every rank
-      Utilities::MPI::sum(ArrayView<const double>(u.begin(), u.size()), comm, ArrayView<double>(u.begin(), u.size()));
+  }
+
+  void StripRollerModel::Impl::solve_block(const std::vector<Vector<double>> &rhs, std::vector<Vector<double>> &u)
+  {
+    const int          k   = static_cast<int>(rhs.size());
+    const Epetra_Map  &map = system_matrix.trilinos_matrix().DomainMap();
+    Epetra_MultiVector X(map, k), B(map, k);
+    for (int j = 0; j < k; ++j)
+      for (int l = 0; l < map.NumMyElements(); ++l)
+        B[j][l] = rhs[j][map.GID(l)];
+    direct_problem->SetLHS(&X);
+    direct_problem->SetRHS(&B);
+    const int err = direct->Solve();
+    direct_problem->SetLHS(nullptr);
+    direct_problem->SetRHS(nullptr);
+    if (err != 0)
+      throw NoConvergence("the sparse triangular solves (Amesos_Klu) failed (error " + std::to_string(err) + ")", 0,
+                          0.0, 0, 0);
+    u.assign(k, Vector<double>(rhs.front().size()));
+    for (int j = 0; j < k; ++j)
+      for (int l = 0; l < map.NumMyElements(); ++l)
+        u[j][map.GID(l)] = X[j][l];
   }
 
   // p = M_AA^{-1} lambda_A: the trace-space pressure, supported on the active pairs, whose
@@ -606,7 +631,7 @@ namespace stripcheck::fem
     ensure_mpi();
     // In parallel every regime takes the condensed path (frictionless as one step in which
     // every closed pair slips without friction: the same discrete problem).
-    if (prm.regime != Regime::frictionless || parallel())
+    if (prm.regime != Regime::frictionless || n_ranks > 1)
       {
         run_history();
         return;

@@ -20,6 +20,8 @@
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
+#include <Amesos_BaseSolver.h>
+#include <Epetra_LinearProblem.h>
 #include <mpi.h>
 
 #include <array>
@@ -134,6 +136,9 @@ namespace stripcheck::fem
     void factorize(); // of system_matrix (direct) or its AMG preconditioner
     std::vector<Point<2>> all_support_points() const;
     void solve_again(const Vector<double> &rhs, Vector<double> &u); // same matrix, new rhs
+    /// Several right-hand sides against the same factorisation at once (direct solver only):
+    /// KLU's triangular solves take them in groups, reading the factors once per group.
+    void solve_block(const std::vector<Vector<double>> &rhs, std::vector<Vector<double>> &u);
     void contact_state(std::vector<double> &lambda, std::vector<double> &gap) const;
     double initial_gap(double x) const
     {
@@ -147,13 +152,14 @@ namespace stripcheck::fem
     Problem            prm;
     Result             result;
     double             aH = 0, pH = 0, h = 0, eps = 0;
-    // Serial: a Triangulation. Under mpirun -np N > 1: a parallel::shared::Triangulation
-    // (every rank holds the mesh, cells and DoFs are partitioned, the matrices are Trilinos
-    // distributed matrices); vectors stay replicated (solve_again gathers its result).
+    // Under mpirun -np N > 1 the model is replicated: every rank builds the same serial
+    // Triangulation, assembles and factorises the whole system (matrices on MPI_COMM_SELF)
+    // and solves the condensed contact problem; only the condensation's back-substitutions
+    // are split between the ranks and summed (run_history), so every rank holds the serial
+    // run's numbers. Every run under mpirun takes the history path for that reason.
     std::unique_ptr<Triangulation<2>> tria;
     MPI_Comm     comm = MPI_COMM_WORLD;
     unsigned int n_ranks = 1, rank = 0;
-    bool parallel() const { return n_ranks > 1; }
     IndexSet locally_owned; // DoFs of this rank (all of them in a serial run)
     meshes::Info       mesh_info;
     FESystem<2>        fe;
@@ -174,8 +180,10 @@ namespace stripcheck::fem
     std::vector<double> edge_aware_pressure(const std::vector<double> &lambda, double a_right, double a_left) const;
     std::vector<bool>              active;
     unsigned int                   linear_iterations = 0;
-    SolverControl                                   direct_control;
-    std::unique_ptr<TrilinosWrappers::SolverDirect> direct;   // factorisation of the last system
+    // The factorisation of the last system (Amesos KLU, used directly rather than through
+    // TrilinosWrappers::SolverDirect for its multi-vector solves).
+    std::unique_ptr<Epetra_LinearProblem> direct_problem;
+    std::unique_ptr<Amesos_BaseSolver>    direct;
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;   // preconditioner of the last system
     bool                           done = false;
     double seconds_assembly = 0, seconds_factorization = 0, seconds_solve = 0;

@@ -21,24 +21,14 @@ namespace stripcheck::fem
   using namespace internal;
 
   // One VTU of a displacement field: displacement, stresses, von Mises, the contact-surface
-  // fields (state and pressure; shear and slip when given) and the material. Collective on a
-  // parallel mesh (every rank calls it); rank 0 writes every cell of the replicated field.
+  // fields (state and pressure; shear and slip when given) and the material. Every rank holds
+  // the whole mesh and field (the model is replicated); the caller lets rank 0 write.
   void StripRollerModel::Impl::write_fields(const Vector<double> &u, const Vector<double> &contact,
                                             const Vector<double> *shear, const std::filesystem::path &file) const
   {
     StressPostprocessor stress(prm.strip, prm.roller);
     DataOut<2>          out;
     out.attach_dof_handler(dof_handler);
-    if (parallel()) // every cell, not only this rank's
-      {
-        using cell_iterator = Triangulation<2>::cell_iterator;
-        out.set_cell_selection([](const Triangulation<2> &t) { return cell_iterator(t.begin_active()); },
-                               [](const Triangulation<2> &, const cell_iterator &c) {
-                                 Triangulation<2>::active_cell_iterator a(c);
-                                 ++a;
-                                 return cell_iterator(a);
-                               });
-      }
     out.add_data_vector(u, std::vector<std::string>{"displacement", "displacement"}, DataOut<2>::type_dof_data,
                         std::vector<DataComponentInterpretation::DataComponentInterpretation>(
                           2, DataComponentInterpretation::component_is_part_of_vector));

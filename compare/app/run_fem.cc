@@ -204,7 +204,8 @@ namespace stripcheck::app
                        {"element_order", scene.fem_element_order},
                        {"assembly_seconds", r.assembly_seconds},
                        {"factorization_seconds", r.factorization_seconds},
-                       {"solve_seconds", r.solve_seconds}};
+                       {"solve_seconds", r.solve_seconds},
+                       {"condensation_seconds", r.condensation_seconds}};
     if (history)
       {
         const double fP = scene.friction_coefficient * r.normal_load;

@@ -55,7 +55,7 @@ namespace stripcheck::app
       prm.enter_subsection("bem");
       prm.declare_entry("elements per half-width", "20", Integer(),
                         "S: the BEM uses 2S-1 nodal tractions over -a < x < a, 2 <= S <= 2000 "
-                        "(<= 320 in the history regimes adhesive, frictional, mindlin).");
+                        "(<= 640 in the history regimes adhesive, frictional, mindlin).");
       prm.declare_entry("error estimate", "true", Bool(),
                         "Estimate the error of a/a_H, p_max/p_H, e/a and the stick-zone boundaries "
                         "from the same problem at S/2 and S/4 (first-order Richardson; adds about "
