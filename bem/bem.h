@@ -125,7 +125,8 @@ namespace stripcheck::bem
     sliding,
     adhesive,
     frictional,
-    mindlin
+    mindlin,
+    fretting // mindlin's Q raised to Q* = r f P, then cycled Q* -> -Q* -> Q* (n_cycles times)
   };
   std::string to_string(Regime regime);
 
@@ -169,7 +170,8 @@ namespace stripcheck::bem
     double       tangential_load_ratio   = 0.0; // Q/(fP), mindlin only
     double       initial_b_over_a        = 20.0; // history regimes: start of the march
     double       b_over_a_step           = 0.01; // history regimes: relative growth of a per step
-    double       load_ratio_step         = 0.02; // mindlin: increment of Q/(fP)
+    double       load_ratio_step         = 0.02; // mindlin, fretting: increment of Q/(fP)
+    unsigned int n_cycles                = 2;    // fretting: full cycles Q* -> -Q* -> Q*, 1..1000
     std::function<void(const StepView &)> step_observer; // called on every converged step
     std::vector<double> waypoints; // history regimes: b/a values the march steps onto exactly
     QuadratureOptions quadrature;
@@ -185,12 +187,23 @@ namespace stripcheck::bem
     double qmax_over_pH;
     double max_q_over_p;        // over nodes with p > 0
     double x_of_max_q_over_p;   // x/a of that node
-    double load_ratio;          // Q/(fP) (mindlin; 0 otherwise)
-    double stick_start, stick_end; // stick zone [x1/a, x2/a] (rule: see Solution)
+    double load_ratio;          // Q/(fP) (mindlin, fretting: signed; 0 otherwise)
+    double stick_start, stick_end; // stick zone [x1/a, x2/a] (rule: see Solution); fretting:
+                                   // the nodes that have not slipped since the last reversal,
+                                   // boundaries between nodes (margin rule, see history.cc);
+                                   // the reverse-slip zones are [-1, x1] and [x2, 1]
     double tangential_shift;    // delta_t 2R/a_H^2 (mindlin; convention in the note of Solution)
     unsigned int n_solves;      // linear solves spent on this step's stick/slip search
     unsigned int n_slip_against_traction; // slip nodes whose slip increment opposes q
     std::vector<double> x_slip_against_traction; // their positions, x/a
+    // fretting only (0 otherwise):
+    int    slip_direction = 0;  // sign of dQ on this branch: the sign of q in the slip zones it grows
+    int    cycle = 0;           // 0: first loading 0 -> Q*; k >= 1: the k-th cycle Q* -> -Q* -> Q*
+    double dissipation = 0;     // work of q on the slip increments of this step, W/(4 f^2 P^2 ...)
+                                // normalised as energy_per_cycle_normalised (note in history.cc)
+    double loop_work = 0;       // -Q d(delta) of this step, same unit (sum over a cycle = loop area)
+    double balance_residual = 0; // |external work - stored-energy change - dissipation| of this
+                                 // step, same unit (reciprocity; history.cc)
   };
 
   struct Solution
@@ -215,6 +228,8 @@ namespace stripcheck::bem
     /// Regime-specific scalars and per-node columns (reported as they are).
     std::vector<std::pair<std::string, double>> extra_numbers;
     std::vector<std::pair<std::string, std::vector<double>>> extra_columns;
+    /// Regime-specific lists (fretting: energy per cycle, one per cycle).
+    std::vector<std::pair<std::string, std::vector<double>>> extra_lists;
 
     double pmax_over_pH() const;
     double qmax_over_pH() const;   // max |q|/p_H

@@ -609,6 +609,271 @@ namespace stripcheck::bem
         }
       return Bs;
     }
+    // ------------------------------------------------------------------ fretting
+    // Sub-node stick boundary on the side of the slip (or edge) node `out` of the stick run
+    // [m1, m2]: the margin m = f p - |q| of a stick node vanishes like sqrt(distance) at a
+    // smooth stick/slip transition (Cattaneo), so m^2 is linear there; its zero, from the last
+    // two stick nodes with a positive margin, clamped between the last stick node and `out`.
+    // The rule of compare::stick_zones_between_nodes (issue 11), applied at every step so that
+    // a reverse-slip zone is located from zero width on (an edge node, p = q = 0, counts as
+    // the slip side: the reverse-slip zone starts at the contact edge).
+    double sub_node_boundary(const State &s, int m1, int m2, bool right, double f)
+    {
+      const int S = (static_cast<int>(s.P.size()) - 1) / 2;
+      double pmax = 0;
+      for (double v : s.P)
+        pmax = std::max(pmax, v);
+      const double tiny = 1e-9 * f * std::max(pmax, 1e-300);
+      auto margin = [&](int m) { return std::max(0.0, f * s.P[m + S] - std::abs(s.Q[m + S])); };
+      const int out = right ? m2 + 1 : m1 - 1;
+      const double fallback = std::max(-1.0, std::min(1.0, (right ? m2 + 0.5 : m1 - 0.5) / S));
+      std::vector<int> pos;
+      for (int k = right ? m2 : m1;; k += right ? -1 : 1)
+        {
+          if (margin(k) > tiny)
+            pos.push_back(k);
+          if (pos.size() == 2 || k == (right ? m1 : m2))
+            break;
+        }
+      if (pos.size() < 2)
+        return fallback;
+      const double g0 = margin(pos[0]) * margin(pos[0]), g1 = margin(pos[1]) * margin(pos[1]);
+      const double d = g1 - g0;
+      if (!(d > 0))
+        return fallback;
+      const double x0 = static_cast<double>(pos[0]) / S, x1 = static_cast<double>(pos[1]) / S;
+      const double c = x0 + g0 * (x0 - x1) / d;
+      const double xo = static_cast<double>(out) / S;
+      return std::min(std::max(x0, xo), std::max(std::min(x0, xo), c));
+    }
+
+    // Stored elastic energy of a state, (h/2) sum (P w_el - Q u_el), in p* b^3/(2R): the
+    // work-conjugate pairs of note 2.3 are (p, w_rel) and (q, -u_rel) (the roller carries -q),
+    // and w_el = D' + 2 x e - x^2 is the normal row, u_el = u + delta the tangential one. The
+    // kernels' absorbed constants shift it by terms the trapezoidal work shifts alike.
+    double stored_energy(const State &s)
+    {
+      const int S = (static_cast<int>(s.P.size()) - 1) / 2;
+      double E = 0;
+      for (int m = -S; m <= S; ++m)
+        {
+          const double x = m * s.h;
+          E += s.P[m + S] * (s.Dp + 2 * x * s.e - x * x) - s.Q[m + S] * (s.u[m + S] + s.delta);
+        }
+      return 0.5 * s.h * E;
+    }
+
+    // Fretting: the Mindlin loading of note 9 to Q* = r f P, then Q* -> -Q* -> Q* n times, a
+    // fixed (as in note 9, item 4). The general Coulomb history: every stick node keeps the
+    // slip u~ it had when it last stuck (the row u~_m = U_m with the shift delta an unknown,
+    // note 1: u_rel = U + delta_t), a slip node carries q = s f p with s the direction of its
+    // slip. At a reversal of dQ every node re-sticks at once with U_m = its u~ at the turning
+    // point (a slipping node's q = s f p and its slip rate would have opposite signs at the
+    // first reverse increment: the depleted-zone argument of note 9, item 2, for the whole
+    // contact); on the new branch the stick zone recedes from its ends one node at a time, as
+    // in mindlin, each departing node slipping with the sign of its stick traction (the sign
+    // of dQ): the reverse-slip zones grow from the edges with q = s f p, s = sign dQ. The
+    // stick zone only recedes within a branch (monotone Q), so this is the whole history.
+    Solution solve_fretting(const Problem &p, const NormalStep &last, double B0, std::vector<StepRecord> steps,
+                            double size_residual)
+    {
+      const unsigned S = p.elements_per_half_width;
+      const int Si = static_cast<int>(S);
+      const double f = p.friction_coefficient;
+      const double r = p.tangential_load_ratio;
+      const InfluenceTable t(S, last.state.B, p.quadrature);
+      const State pre = last.state;
+      const double L0 = pre.load();
+      // W/(4 f^2 L^2) is W pi mu/(4 (1-nu) f^2 P^2) for W in p* b^3/(2R) and L = P/(p* b).
+      const double wscale = 1.0 / (4.0 * f * f * L0 * L0);
+      int m1 = -last.M, m2 = Si - 1;
+      std::vector<double> slip_sign(2 * S + 1, 1.0), U = pre.u;
+      auto make = [&](double ratio) {
+        Config cfg;
+        cfg.load_ratio = ratio;
+        cfg.node.resize(2 * S + 1);
+        for (int m = -(Si - 1); m <= Si - 1; ++m)
+          {
+            NodeCondition &nc = cfg.node[m + Si];
+            if (m >= m1 && m <= m2)
+              {
+                nc.row = Row::stick_known;
+                nc.U = U[m + Si];
+              }
+            else
+              {
+                nc.row = Row::slip;
+                nc.slip_sign = slip_sign[m + Si];
+              }
+          }
+        return cfg;
+      };
+      struct Leg
+      {
+        double from, to;
+        int    cycle;
+      };
+      std::vector<Leg> legs = {{0.0, r, 0}};
+      for (unsigned k = 1; k <= p.n_cycles; ++k)
+        {
+          legs.push_back({r, -r, static_cast<int>(k)});
+          legs.push_back({-r, r, static_cast<int>(k)});
+        }
+      std::vector<double> W_slip(p.n_cycles, 0.0), W_loop(p.n_cycles, 0.0), W_normal(p.n_cycles, 0.0);
+      double max_residual = 0, max_coulomb_excess = -1e300, load_min = L0, load_max = L0;
+      unsigned against_total = 0;
+      State s = pre, s_prev = pre;
+      Config cfg = make(0.0);
+      std::vector<double> u_plus, u_minus, u_minus_prev_plus; // u~ at the last turning points
+      std::pair<double, double> zone_plus{-1, 1}, zone_minus{-1, 1};
+      State at_minus = pre;
+      for (std::size_t l = 0; l < legs.size(); ++l)
+        {
+          const Leg &leg = legs[l];
+          const int dir = leg.to > leg.from ? 1 : -1;
+          if (l > 0)
+            {
+              // Reversal: the whole contact re-sticks at the turning point.
+              m1 = -(Si - 1);
+              m2 = Si - 1;
+              U = s.u;
+            }
+          const int n_inc =
+            std::max(1, static_cast<int>(std::ceil(std::abs(leg.to - leg.from) / p.load_ratio_step - 1e-9)));
+          for (int k = 1; k <= n_inc; ++k)
+            {
+              const double ratio = leg.from + (leg.to - leg.from) * k / n_inc;
+              unsigned n_solves = 0;
+              for (;;)
+                {
+                  cfg = make(ratio);
+                  s = solve_config(t, cfg, f);
+                  ++n_solves;
+                  int worst = 0;
+                  double excess = 0.0;
+                  for (int m = m1; m <= m2; ++m)
+                    if (violates(s, m, f))
+                      {
+                        const double e = std::abs(s.Q[m + Si]) - f * s.P[m + Si];
+                        if (e > excess)
+                          {
+                            excess = e;
+                            worst = m;
+                          }
+                      }
+                  if (excess == 0.0)
+                    break;
+                  if (m1 == m2)
+                    throw NoConvergence("Q/(fP) = " + std::to_string(ratio) + " leaves no stick node at S = " +
+                                          std::to_string(S) +
+                                          " (the stick zone is narrower than a node spacing: raise S)",
+                                        n_solves, excess, 1, 2 * S - 2);
+                  const int end = (worst - m1 <= m2 - worst) ? m1 : m2;
+                  slip_sign[end + Si] = s.Q[end + Si] >= 0 ? 1.0 : -1.0;
+                  (end == m1 ? m1 : m2) = (end == m1 ? m1 + 1 : m2 - 1);
+                }
+              // Energy of the step (trapezoidal in the load parameter): dissipation D = h sum
+              // q du~ (the work of the shear tractions on the slip increments; zero at stick
+              // nodes, whose u~ is fixed), the normal work h sum p dw_el, the tangential work
+              // of the load -Q d(delta) (the roller's rigid shift is -delta_t, note 1), and
+              // their balance with the stored energy: exact for a reciprocal (symmetric)
+              // flexibility, so its residual checks the signs and conjugate pairs used here.
+              double D = 0, N = 0, Qt = 0, Qtp = 0;
+              for (int m = -Si; m <= Si; ++m)
+                {
+                  const std::size_t i = static_cast<std::size_t>(m + Si);
+                  const double x = m * s.h;
+                  D += 0.5 * (s.Q[i] + s_prev.Q[i]) * (s.u[i] - s_prev.u[i]);
+                  const double w = s.Dp + 2 * x * s.e - x * x, wp = s_prev.Dp + 2 * x * s_prev.e - x * x;
+                  N += 0.5 * (s.P[i] + s_prev.P[i]) * (w - wp);
+                  Qt += s.Q[i];
+                  Qtp += s_prev.Q[i];
+                  if (s.P[i] > 0)
+                    max_coulomb_excess = std::max(max_coulomb_excess, (std::abs(s.Q[i]) - f * s.P[i]));
+                }
+              D *= s.h;
+              N *= s.h;
+              const double T = -0.5 * s.h * (Qt + Qtp) * (s.delta - s_prev.delta);
+              const double residual = std::abs(N + T - (stored_energy(s) - stored_energy(s_prev)) - D);
+              const std::vector<double> against = slip_against(s, s_prev, cfg);
+              against_total += static_cast<unsigned>(against.size());
+              const double x1 = sub_node_boundary(s, m1, m2, false, f);
+              const double x2 = sub_node_boundary(s, m1, m2, true, f);
+              StepRecord rec = record(s, x1, x2, ratio, n_solves, against);
+              rec.slip_direction = dir;
+              rec.cycle = leg.cycle;
+              rec.dissipation = D * wscale;
+              rec.loop_work = T * wscale;
+              rec.balance_residual = residual * wscale;
+              steps.push_back(rec);
+              if (leg.cycle > 0)
+                {
+                  W_slip[leg.cycle - 1] += D * wscale;
+                  W_loop[leg.cycle - 1] += T * wscale;
+                  W_normal[leg.cycle - 1] += N * wscale;
+                  max_residual = std::max(max_residual, residual * wscale);
+                }
+              load_min = std::min(load_min, s.load());
+              load_max = std::max(load_max, s.load());
+              s_prev = s;
+              observe(p, s, cfg, ratio);
+            }
+          if (dir > 0)
+            {
+              zone_plus = {steps.back().stick_start, steps.back().stick_end};
+              u_minus_prev_plus = u_plus;
+              u_plus = s.u;
+            }
+          else
+            {
+              zone_minus = {steps.back().stick_start, steps.back().stick_end};
+              u_minus = s.u;
+            }
+        }
+      Solution out = make_solution(p, s, cfg, 4 * S + 1);
+      out.steps = std::move(steps);
+      out.size_residual = size_residual;
+      out.stick_zones = {zone_plus};
+      const Normalised nm = normalise(s);
+      const double uscale = 1.0 / (nm.aH_over_b * nm.aH_over_b);
+      std::vector<double> to_plus, to_minus;
+      for (std::size_t i = 0; i < s.u.size(); ++i)
+        {
+          to_plus.push_back((u_plus[i] - u_minus[i]) * uscale);
+          to_minus.push_back((u_minus[i] - u_minus_prev_plus[i]) * uscale);
+        }
+      // Slip over the last half cycles: from -Q* to +Q* and from the +Q* before it to -Q*.
+      out.extra_columns.emplace_back("slip_to_plus_Q_2R_over_aH2", to_plus);
+      out.extra_columns.emplace_back("slip_to_minus_Q_2R_over_aH2", to_minus);
+      out.extra_lists.emplace_back("energy_per_cycle_by_cycle", W_slip);
+      out.extra_lists.emplace_back("energy_per_cycle_loop_by_cycle", W_loop);
+      out.extra_lists.emplace_back("normal_work_per_cycle_by_cycle", W_normal);
+      double sumP = 0, sumQ = 0;
+      for (double v : s.P)
+        sumP += v;
+      for (double v : s.Q)
+        sumQ += v;
+      out.extra_numbers = {
+        {"n_load_steps", static_cast<double>(out.steps.size())},
+        {"march_start_b_over_a", B0},
+        {"tangential_load_ratio", r},
+        {"n_cycles", static_cast<double>(p.n_cycles)},
+        {"energy_per_cycle_normalised", W_slip.back()},
+        {"energy_per_cycle_loop_normalised", W_loop.back()},
+        {"energy_balance_residual_max_normalised", max_residual},
+        {"coulomb_excess_max_over_pH", max_coulomb_excess / nm.pH},
+        {"n_slip_against_traction_total", static_cast<double>(against_total)},
+        {"stick_at_plus_Q_start", zone_plus.first},
+        {"stick_at_plus_Q_end", zone_plus.second},
+        {"stick_at_minus_Q_start", zone_minus.first},
+        {"stick_at_minus_Q_end", zone_minus.second},
+        {"tangential_equilibrium_residual", std::abs(sumQ - r * f * sumP) / std::max(1e-300, f * sumP)},
+        {"load_change_during_Q", sumP * s.h / L0 - 1.0},
+        {"load_range_during_Q", (load_max - load_min) / L0},
+        {"tangential_shift_2R_over_aH2", s.delta * uscale},
+        {"friction_coefficient", f}};
+      return out;
+    }
   } // namespace
 
   Solution solve_history(const Problem &p)
@@ -624,6 +889,15 @@ namespace stripcheck::bem
     if (p.regime == Regime::mindlin && !(p.tangential_load_ratio >= 0.0 && p.tangential_load_ratio < 1.0))
       throw InvalidArgument("tangential load ratio = " + std::to_string(p.tangential_load_ratio) +
                             ": Q/(fP) >= 1 is gross sliding; a Mindlin problem needs 0 <= Q/(fP) < 1");
+    if (p.regime == Regime::fretting && !(p.tangential_load_ratio > 0.0 && p.tangential_load_ratio < 1.0))
+      throw InvalidArgument("tangential load ratio = " + std::to_string(p.tangential_load_ratio) +
+                            ": fretting needs 0 < Q*/(fP) < 1 (0: no cycle; 1 or more: gross sliding)");
+    if (p.regime == Regime::fretting && !(p.n_cycles >= 1 && p.n_cycles <= 1000))
+      throw InvalidArgument("cycles = " + std::to_string(p.n_cycles) + ": must satisfy 1 <= cycles <= 1000");
+    if ((p.regime == Regime::mindlin || p.regime == Regime::fretting) &&
+        !(p.load_ratio_step > 0.0 && p.load_ratio_step <= 0.5))
+      throw InvalidArgument("load ratio step = " + std::to_string(p.load_ratio_step) +
+                            ": must satisfy 0 < step <= 0.5");
 
     // Target: b/a directly, or the b/a at which the load reaches b/a_H (found by bisection
     // on the last step, each trial restarted from the previous converged step).
@@ -682,6 +956,8 @@ namespace stripcheck::bem
       throw NoConvergence("the load history did not reach the prescribed normal load", sol.steps.size(),
                           std::abs(last.state.load() / load_target - 1));
 
+    if (p.regime == Regime::fretting)
+      return solve_fretting(p, last, B0, std::move(sol.steps), sol.size_residual);
     if (p.regime != Regime::mindlin)
       {
         Solution out = make_solution(p, last.state, last.config, count_unknowns(last.config, S));

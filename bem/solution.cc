@@ -14,6 +14,7 @@ namespace stripcheck::bem
         case Regime::adhesive: return "adhesive";
         case Regime::frictional: return "frictional";
         case Regime::mindlin: return "mindlin";
+        case Regime::fretting: return "fretting";
       }
     return "unknown";
   }

@@ -71,6 +71,8 @@ namespace stripcheck::compare
 
     /// Solver-specific scalars for summary.json (e.g. iteration counts).
     std::vector<std::pair<std::string, double>> extra_numbers;
+    /// Solver-specific lists for summary.json as JSON arrays (e.g. the energy per cycle).
+    std::vector<std::pair<std::string, std::vector<double>>> extra_lists;
     /// Extra per-node columns for tractions.csv (e.g. u_rel in the history regimes).
     std::vector<std::pair<std::string, std::vector<double>>> extra_columns;
     /// Extra files for the output folder (name, content), e.g. the per-step log steps.csv.

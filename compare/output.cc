@@ -124,6 +124,9 @@ namespace stripcheck::compare
     for (const auto &[name, col] : p.extra_columns)
       for (std::size_t i = 0; i < col.size(); ++i)
         check(col[i], name + " of node " + std::to_string(i));
+    for (const auto &[name, list] : p.extra_lists)
+      for (std::size_t i = 0; i < list.size(); ++i)
+        check(list[i], name + " entry " + std::to_string(i));
     for (const auto &[x1, x2] : p.stick_zones)
       {
         check(x1, "stick-zone start");
@@ -186,6 +189,13 @@ namespace stripcheck::compare
     s << "  \"n_unknowns\": " << p.n_unknowns << ",\n";
     for (const auto &[k, v] : p.extra_numbers)
       num(k, v);
+    for (const auto &[k, list] : p.extra_lists)
+      {
+        s << "  \"" << k << "\": [";
+        for (std::size_t i = 0; i < list.size(); ++i)
+          s << (i ? ", " : "") << json_number(list[i]);
+        s << "],\n";
+      }
     s << "  \"wall_seconds\": " << json_number(p.wall_seconds) << "\n";
     s << "}\n";
     return s.str();

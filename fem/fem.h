@@ -34,7 +34,10 @@
 //     iteration (the most violated pair), a failed step is cut back and retried from the
 //     last converged state.
 //   * Load history: P in `load_increments` steps P_k = P (k/n)^2 (so a grows by a/n a step),
-//     then, mindlin, Q in `tangential_increments` equal steps to Q = ratio f P. sliding is the
+//     then, mindlin, Q in `tangential_increments` equal steps to Q = ratio f P (fretting: the
+//     same to Q*, then 2 `tangential_increments` steps per half cycle Q* -> -Q* -> Q*, the
+//     Alart–Curnier stick test against the last converged u_rel being the general Coulomb
+//     history, reversals included). sliding is the
 //     gross-slip state (every closed pair slips in +x, q = f p on the strip, Q = f P), which
 //     does not depend on the history, solved at the full load.
 //   * Symmetric regimes (adhesive, frictional) use the half model (u_x = 0 on x = 0 of both
@@ -99,7 +102,8 @@ namespace stripcheck::fem
     sliding,      // gross slip q = f p
     adhesive,     // full stick, incremental indentation
     frictional,   // Coulomb f, incremental indentation
-    mindlin       // frictional indentation, then tangential load Q = ratio f P
+    mindlin,      // frictional indentation, then tangential load Q = ratio f P
+    fretting      // mindlin to Q* = ratio f P, then Q* -> -Q* -> Q* `n_cycles` times (P constant)
   };
 
   struct Problem
@@ -108,7 +112,8 @@ namespace stripcheck::fem
     double   friction_coefficient  = 0.2; // f >= 0 (sliding, frictional, mindlin)
     double   tangential_load_ratio = 0.5; // Q/(fP), mindlin: 0 <= ratio < 1
     unsigned int load_increments       = 40; // normal-load steps (adhesive, frictional, mindlin)
-    unsigned int tangential_increments = 20; // Q steps (mindlin)
+    unsigned int tangential_increments = 20; // Q steps (mindlin; fretting: per quarter cycle)
+    unsigned int n_cycles              = 2;  // fretting: full cycles after the loading to Q*, 1..1000
     unsigned int max_cutbacks          = 8;  // consecutive halvings of a failed step before NoConvergence
     double       tangential_penalty_factor = 1e3; // penalty method: k_t = factor E/h per area
     Material strip, roller;           // same mu and nu in this build (the scene has one material)

@@ -735,9 +735,21 @@ namespace stripcheck::fem
         const unsigned int nP = prm.load_increments;
         for (unsigned int k = 1; k <= nP; ++k)
           targets.emplace_back(P * (double(k) / nP) * (double(k) / nP), 0.0);
-        if (prm.regime == Regime::mindlin)
+        if (prm.regime == Regime::mindlin || prm.regime == Regime::fretting)
           for (unsigned int k = 1; k <= prm.tangential_increments; ++k)
             targets.emplace_back(P, prm.tangential_load_ratio * fr * P * k / prm.tangential_increments);
+        if (prm.regime == Regime::fretting)
+          {
+            // Each half cycle in 2 n equal steps (the quarter cycle's n twice); the stick
+            // test of every step is against the last converged u_rel, so a reversal re-sticks
+            // the contact and reverse slip grows from the edges by itself.
+            const double       Qs = prm.tangential_load_ratio * fr * P;
+            const unsigned int n2 = 2 * prm.tangential_increments;
+            for (unsigned int c = 0; c < prm.n_cycles; ++c)
+              for (int dir : {-1, 1})
+                for (unsigned int k = 1; k <= n2; ++k)
+                  targets.emplace_back(P, -dir * Qs + dir * 2.0 * Qs * k / n2);
+          }
       }
 
     for (const auto &[Pb, Qb] : targets)

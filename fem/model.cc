@@ -64,7 +64,7 @@ namespace stripcheck::fem
     s.strip_length_factor           = p.strip_length_factor;
     s.roller_size_factor            = p.roller_size_factor;
     s.grading_ratio                 = p.grading_ratio;
-    s.full_width = p.regime == Regime::sliding || p.regime == Regime::mindlin;
+    s.full_width = p.regime == Regime::sliding || p.regime == Regime::mindlin || p.regime == Regime::fretting;
     return s;
   }
 
@@ -153,6 +153,16 @@ namespace stripcheck::fem
             "must satisfy 1 <= n <= 10000");
     require(std::isfinite(p.friction_coefficient) && p.friction_coefficient >= 0, "friction coefficient",
             p.friction_coefficient, "must be >= 0");
+    if (p.regime == Regime::fretting)
+      {
+        require(std::isfinite(p.tangential_load_ratio) && p.tangential_load_ratio > 0 &&
+                  p.tangential_load_ratio < 1,
+                "tangential load ratio", p.tangential_load_ratio,
+                "must satisfy 0 < Q*/(fP) < 1 for fretting");
+        require(p.friction_coefficient > 0, "friction coefficient", p.friction_coefficient,
+                "must be > 0 for fretting");
+        require(p.n_cycles >= 1 && p.n_cycles <= 1000, "cycles", p.n_cycles, "must satisfy 1 <= cycles <= 1000");
+      }
     if (p.regime == Regime::mindlin)
       {
         require(std::isfinite(p.tangential_load_ratio) && p.tangential_load_ratio >= 0 &&

@@ -10,11 +10,11 @@ namespace stripcheck::app
   bem::Regime parse_regime(const std::string &name)
   {
     for (auto r : {bem::Regime::frictionless, bem::Regime::sliding, bem::Regime::adhesive,
-                   bem::Regime::frictional, bem::Regime::mindlin})
+                   bem::Regime::frictional, bem::Regime::mindlin, bem::Regime::fretting})
       if (bem::to_string(r) == name)
         return r;
     throw InputError("entry 'regime' = " + name +
-                     ": must be one of frictionless|sliding|adhesive|frictional|mindlin");
+                     ": must be one of frictionless|sliding|adhesive|frictional|mindlin|fretting");
   }
 
   std::string steps_csv(const std::vector<bem::StepRecord> &steps)
@@ -22,7 +22,18 @@ namespace stripcheck::app
     std::ostringstream c;
     c << "step,b_over_a,a_over_aH,pmax_over_pH,qmax_over_pH,max_q_over_p,x_of_max_q_over_p,load_ratio,"
          "stick_start,stick_end,tangential_shift_2R_over_aH2,n_solves,n_slip_against_traction,"
-         "x_slip_against_traction\n";
+         "x_slip_against_traction";
+    // fretting: the leg (cycle 0: loading to Q*; k: the k-th cycle), the sign of the slip the
+    // leg grows (q = sign f p in its slip zones, the reverse-slip zones after a reversal:
+    // [-1, stick_start] and [stick_end, 1]), and the step's energies normalised as
+    // energy_per_cycle_normalised.
+    bool fretting = false;
+    for (const auto &r : steps)
+      fretting = fretting || r.slip_direction != 0;
+    if (fretting)
+      c << ",cycle,slip_direction,reverse_slip_left,reverse_slip_right,dissipation_normalised,loop_work_normalised,"
+           "balance_residual_normalised";
+    c << "\n";
     c.precision(10);
     for (std::size_t i = 0; i < steps.size(); ++i)
       {
@@ -32,6 +43,9 @@ namespace stripcheck::app
           << r.stick_end << "," << r.tangential_shift << "," << r.n_solves << "," << r.n_slip_against_traction << ",";
         for (std::size_t k = 0; k < r.x_slip_against_traction.size(); ++k)
           c << (k ? ";" : "") << r.x_slip_against_traction[k]; // x/a of each, ';'-separated
+        if (fretting)
+          c << "," << r.cycle << "," << r.slip_direction << ",[-1;" << r.stick_start << "],[" << r.stick_end << ";1],"
+            << r.dissipation << "," << r.loop_work << "," << r.balance_residual;
         c << "\n";
       }
     return c.str();
@@ -44,6 +58,8 @@ namespace stripcheck::app
     p.elements_per_half_width = scene.elements_per_half_width;
     p.friction_coefficient    = scene.friction_coefficient;
     p.tangential_load_ratio   = scene.tangential_load_ratio;
+    p.n_cycles                = scene.n_cycles;
+    p.load_ratio_step         = scene.load_ratio_step;
     p.initial_b_over_a        = scene.initial_b_over_a;
     p.b_over_a_step           = scene.b_over_a_step;
     if (scene.b_over_a > 0.0)
@@ -107,6 +123,17 @@ namespace stripcheck::app
       t.extra_numbers.emplace_back(k, v);
     for (const auto &c : s.extra_columns)
       t.extra_columns.push_back(c);
+    for (const auto &l : s.extra_lists)
+      t.extra_lists.push_back(l);
+    if (s.regime == bem::Regime::fretting)
+      {
+        // W = W* 4 (1-nu) f^2 P^2/(pi mu), per unit length of roller (force x length / length).
+        const double f = scene.friction_coefficient;
+        const double unit = 4.0 * (1.0 - scene.poisson_ratio) * f * f * t.normal_load * t.normal_load /
+                            (M_PI * scene.shear_modulus);
+        t.extra_numbers.emplace_back("energy_per_cycle", unit * t.extra("energy_per_cycle_normalised"));
+        t.extra_numbers.emplace_back("energy_per_cycle_loop", unit * t.extra("energy_per_cycle_loop_normalised"));
+      }
     if (!s.steps.empty())
       t.extra_files.emplace_back("steps.csv", steps_csv(s.steps));
     return t;

@@ -52,12 +52,15 @@ namespace stripcheck::app
       p.regime = fem::Regime::frictional;
     else if (scene.regime == "mindlin")
       p.regime = fem::Regime::mindlin;
+    else if (scene.regime == "fretting")
+      p.regime = fem::Regime::fretting;
     else
       throw InputError("entry 'regime' = " + scene.regime + ": unknown to the FEM");
     p.friction_coefficient          = scene.friction_coefficient;
     p.tangential_load_ratio         = scene.tangential_load_ratio;
     p.load_increments               = scene.fem_load_increments;
     p.tangential_increments         = scene.fem_tangential_increments;
+    p.n_cycles                      = scene.n_cycles;
     p.max_cutbacks                  = scene.fem_max_cutbacks;
     p.tangential_penalty_factor     = scene.fem_tangential_penalty_factor;
     p.strip  = {scene.shear_modulus, scene.poisson_ratio};

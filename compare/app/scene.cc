@@ -23,12 +23,14 @@ namespace stripcheck::app
     void declare(ParameterHandler &prm)
     {
       prm.declare_entry("regime", "frictionless",
-                        Selection("frictionless|sliding|adhesive|frictional|mindlin"),
+                        Selection("frictionless|sliding|adhesive|frictional|mindlin|fretting"),
                         "Loading regime. frictionless: q = 0. sliding: steady sliding of the "
                         "roller in +x relative to the strip, q = f p everywhere. adhesive: full "
                         "stick during normal loading (incremental). frictional: Coulomb friction "
                         "f during normal loading, stick/slip zones (incremental). mindlin: "
-                        "frictional loading, then a tangential force Q = (tangential load ratio) f P.");
+                        "frictional loading, then a tangential force Q = (tangential load ratio) f P. "
+                        "fretting: mindlin to Q* = (tangential load ratio) f P, then Q cycled "
+                        "Q* -> -Q* -> Q* (load/cycles times) at constant P.");
       prm.enter_subsection("material");
       prm.declare_entry("poisson ratio", "0.3", Double(),
                         "Poisson ratio nu of roller and strip (same material), 0 <= nu < 0.5.");
@@ -50,7 +52,11 @@ namespace stripcheck::app
       prm.declare_entry("friction coefficient", "0.2", Double(),
                         "Coulomb friction coefficient f >= 0 (sliding, frictional, mindlin).");
       prm.declare_entry("tangential load ratio", "0", Double(),
-                        "Q/(fP), mindlin only: 0 <= Q/(fP) < 1 (1 or more is gross sliding).");
+                        "Q/(fP): mindlin 0 <= Q/(fP) < 1 (1 or more is gross sliding); fretting: the "
+                        "amplitude Q*/(fP), 0 < ratio < 1.");
+      prm.declare_entry("cycles", "2", Integer(),
+                        "fretting: full load cycles Q* -> -Q* -> Q* after the first loading to Q*, "
+                        "1 <= cycles <= 1000 (from the second on the loop repeats).");
       prm.leave_subsection();
       prm.enter_subsection("bem");
       prm.declare_entry("elements per half-width", "20", Integer(),
@@ -65,6 +71,9 @@ namespace stripcheck::app
                         "History regimes: the b/a at which the incremental march starts "
                         "(there the contact is Hertzian and u_rel is linear in x). A target b/a at or above it "
                         "starts the march at 1.5 x the target instead (summary.json: march_start_b_over_a).");
+      prm.declare_entry("load ratio step", "0.02", Double(),
+                        "mindlin, fretting: the increment of Q/(fP) (each quarter cycle of fretting "
+                        "in equal steps no larger), 1e-4 <= step <= 0.5.");
       prm.declare_entry("b over a step", "0.01", Double(),
                         "History regimes: relative growth of the contact half-width a per "
                         "load step, 0.001 <= step <= 0.2.");
@@ -285,6 +294,7 @@ namespace stripcheck::app
     s.normal_load           = read_double(prm, "normal load");
     s.friction_coefficient  = read_double(prm, "friction coefficient");
     s.tangential_load_ratio = read_double(prm, "tangential load ratio");
+    const long n_cycles     = read_integer(prm, "cycles");
     prm.leave_subsection();
     current_section.clear();
     prm.enter_subsection("bem");
@@ -293,6 +303,7 @@ namespace stripcheck::app
     s.initial_b_over_a    = read_double(prm, "initial b over a");
     s.bem_error_estimate  = prm.get_bool("error estimate");
     s.b_over_a_step       = read_double(prm, "b over a step");
+    s.load_ratio_step     = read_double(prm, "load ratio step");
     prm.leave_subsection();
     current_section.clear();
     prm.enter_subsection("fem");
@@ -354,24 +365,34 @@ namespace stripcheck::app
     if (s.regime == "mindlin")
       require(s.tangential_load_ratio < 1.0, "load/tangential load ratio", fmt(s.tangential_load_ratio),
               "Q/(fP) >= 1 is gross sliding, not a Mindlin problem: use regime = sliding, or a ratio < 1");
-    if (s.regime == "frictional" || s.regime == "mindlin")
+    if (s.regime == "fretting")
+      require(s.tangential_load_ratio > 0.0 && s.tangential_load_ratio < 1.0, "load/tangential load ratio",
+              fmt(s.tangential_load_ratio),
+              "fretting needs an amplitude 0 < Q*/(fP) < 1 (0: nothing cycles; 1 or more is gross sliding)");
+    require(n_cycles >= 1 && n_cycles <= 1000, "load/cycles", std::to_string(n_cycles),
+            "must satisfy 1 <= cycles <= 1000");
+    s.n_cycles = static_cast<unsigned int>(n_cycles);
+    if (s.regime == "frictional" || s.regime == "mindlin" || s.regime == "fretting")
       require(s.friction_coefficient > 0.0, "load/friction coefficient", fmt(s.friction_coefficient),
               "must be > 0 for regime " + s.regime + " (f = 0 is the frictionless regime)");
     require(S >= 2 && S <= 2000, "bem/elements per half-width", std::to_string(S), "must satisfy 2 <= S <= 2000");
     s.elements_per_half_width = static_cast<unsigned int>(S);
     require(finite(s.b_over_a_step) && s.b_over_a_step > 0.0 && s.b_over_a_step <= 0.2,
             "bem/b over a step", fmt(s.b_over_a_step), "must satisfy 0 < step <= 0.2");
+    require(finite(s.load_ratio_step) && s.load_ratio_step >= 1e-4 && s.load_ratio_step <= 0.5,
+            "bem/load ratio step", fmt(s.load_ratio_step), "must satisfy 1e-4 <= step <= 0.5");
     require(finite(s.initial_b_over_a) && s.initial_b_over_a > 0.0 && s.initial_b_over_a <= 1e6,
             "bem/initial b over a", fmt(s.initial_b_over_a), "must satisfy 0 < value <= 1e6");
     // A target at or above the march's start is not refused: the BEM starts the march at
     // 1.5 x the target by itself and reports where it started (march_start_b_over_a).
-    const bool history        = s.regime == "adhesive" || s.regime == "frictional" || s.regime == "mindlin";
+    const bool history        = s.regime == "adhesive" || s.regime == "frictional" || s.regime == "mindlin" ||
+                         s.regime == "fretting";
     const bool history_regime = history;
     require(s.b_over_a_step >= 1e-3, "bem/b over a step", fmt(s.b_over_a_step),
             "must be >= 0.001 (smaller steps change nothing measurable and make the march take hours)");
     if (history)
       require(S <= 160, "bem/elements per half-width", std::to_string(S),
-              "must be <= 160 in the history regimes (adhesive, frictional, mindlin): each of their "
+              "must be <= 160 in the history regimes (adhesive, frictional, mindlin, fretting): each of their "
               "hundreds of load steps solves a dense system of about 4S unknowns, O(S^3), so S = 160 "
               "takes about 20 s, S = 320 about 3 min and S = 2000 would take hours");
 

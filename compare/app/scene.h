@@ -22,7 +22,7 @@ namespace stripcheck::app
   struct Scene
   {
     std::string name;   // file stem of the scene, used for the default output folder
-    std::string regime; // frictionless | sliding | adhesive | frictional | mindlin
+    std::string regime; // frictionless | sliding | adhesive | frictional | mindlin | fretting
 
     double poisson_ratio = 0.3;
     double shear_modulus = 1.0;
@@ -32,13 +32,15 @@ namespace stripcheck::app
     double b_over_a = 1.0;     // target b/a; 0: use normal load
     double normal_load = 0.0;  // P per unit length; 0: use b over a
     double friction_coefficient = 0.2;
-    double tangential_load_ratio = 0.0;
+    double tangential_load_ratio = 0.0; // mindlin: Q/(fP); fretting: the amplitude Q*/(fP)
+    unsigned int n_cycles = 2;          // fretting: full cycles Q* -> -Q* -> Q*
 
     unsigned int elements_per_half_width = 20;
     bool         bem_error_estimate      = true; // levels S/2, S/4 for the error bars
     bool         fem_error_estimate      = true; // two coarser meshes for the error bars
     double initial_b_over_a = 20.0;   // history regimes: where the march starts
     double b_over_a_step = 0.01;      // history regimes: relative growth of a per step
+    double load_ratio_step = 0.02;    // mindlin, fretting: increment of Q/(fP)
 
     // subsection fem (the finite-element model; see fem/fem.h)
     unsigned int fem_element_order = 2;                // Lagrange degree 1..4
