@@ -17,6 +17,33 @@
 
 namespace stripcheck::app::cli
 {
+  namespace
+  {
+    // Fretting: the hysteresis loop Q/(fP) against the tangential shift of steps.csv (2R/a_H^2
+    // units, arbitrary origin: BEM delta_t of note 1, FEM the roller's translation), whose area
+    // is the energy per cycle; and, BEM, the slip over the last half cycles at the turning
+    // points (tractions.csv).
+    std::string fretting_plot_script(const compare::TractionProfile &p, const std::string &name)
+    {
+      const bool bem = p.solver == "bem";
+      std::ostringstream g;
+      g << "set terminal pngcairo size " << (bem ? 1400 : 800) << ",600\nset output 'fretting_loop.png'\n"
+        << "set datafile separator ','\nset grid\n";
+      if (bem)
+        g << "set multiplot layout 1,2 title '" << name << " (" << p.solver << "): fretting'\n";
+      g << "set title 'hysteresis loop (W* = " << compare::json_number(p.extra("energy_per_cycle_normalised"))
+        << ")'\nset xlabel 'tangential shift 2R/a_H^2 (arbitrary origin)'\nset ylabel 'Q/(fP)'\nset key top left\n"
+        << "plot 'steps.csv' every ::1 using " << (bem ? "11:8" : "7:4") << " with linespoints pt 7 ps 0.4 title '"
+        << p.solver << "'\n";
+      if (bem)
+        g << "set title 'slip over the last half cycles'\nset xlabel 'x/a'\nset ylabel 'slip u_{rel} 2R/a_H^2'\n"
+          << "set key bottom center\nplot 'tractions.csv' every ::1 using 1:6 with linespoints pt 7 ps 0.4 title "
+             "'-Q* to +Q*', '' every ::1 using 1:7 with linespoints pt 6 ps 0.4 title '+Q* to -Q*'\n"
+          << "unset multiplot\n";
+      return g.str();
+    }
+  } // namespace
+
   int solve(const Args &args, const Context &ctx)
   {
     if (args.scene.empty())
@@ -51,6 +78,8 @@ namespace stripcheck::app::cli
     for (const auto &[name, content] : profile.extra_files)
       folder.write(name, content);
     bool plotted = compare::run_gnuplot(folder, "tractions.gp", compare::traction_plot_script(profile, "tractions.png"));
+    if (scene.regime == "fretting")
+      plotted = compare::run_gnuplot(folder, "fretting_loop.gp", fretting_plot_script(profile, scene.name)) && plotted;
     for (const auto &[name, content] : profile.extra_files)
       if (name == "subsurface_axis.csv")
         plotted = compare::run_gnuplot(folder, "subsurface.gp", subsurface_plot_script("", scene.name, scene.strip_semi_thickness / profile.extra("hertz_half_width", 1.0))) && plotted;

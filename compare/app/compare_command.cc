@@ -188,6 +188,28 @@ namespace stripcheck::app
             checks.push_back(ch);
           }
 
+    // Fretting: the energy per cycle W* (normalised, the last cycle), relative. Each solver's
+    // error bar is the first-order estimate from its next coarser level, |W - W_c|/(h_c/h - 1)
+    // (the BEM's W converges at second order in 1/S, measured at b/a = 50: errors 3.7e-4,
+    // 9.8e-5, 2.3e-5 of W* at S = 20, 40, 80 with the load-ratio step 0.005, so this bar is
+    // pessimistic for it). The two ways of each solver (slip work, loop area) are both reported.
+    if (scene.regime == "fretting")
+      {
+        const std::string key = "energy_per_cycle_normalised";
+        const double      b = B.extra(key), f = F.extra(key);
+        auto own = [&](const compare::TractionProfile &P) {
+          if (P.coarser.empty() || !(P.coarser_h_ratio > 1.0))
+            return -1.0;
+          return std::abs(P.extra(key) - P.coarser.front().extra(key)) / (P.coarser_h_ratio - 1.0) / std::abs(b);
+        };
+        Check ch{"W* (energy per cycle)", "relative", b, f, rel(b, f), scene.tolerance_energy};
+        ch.bem_error = own(B);
+        ch.fem_error = own(F);
+        ch.note = "loop areas: BEM " + fmt(B.extra("energy_per_cycle_loop_normalised")) + ", FEM " +
+                  fmt(F.extra("energy_per_cycle_loop_normalised"));
+        checks.push_back(ch);
+      }
+
     // Verdicts against the error bars (README, "Verdicts").
     auto cost_note = [&](const Check &ch) {
       // The dominating solver, and the resolution that would bring its error below what the

@@ -31,7 +31,10 @@ namespace stripcheck::app
       return s.str();
     }
 
-    bool history(const Scene &s) { return s.regime == "adhesive" || s.regime == "frictional" || s.regime == "mindlin"; }
+    bool history(const Scene &s)
+    {
+      return s.regime == "adhesive" || s.regime == "frictional" || s.regime == "mindlin" || s.regime == "fretting";
+    }
 
     /// One timed run. estimate = false: the raw solve at this resolution (its own "error
     /// estimate" off, so the time is the one solve); true: with the solver's error bars, the

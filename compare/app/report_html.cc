@@ -38,7 +38,10 @@ namespace stripcheck::app
       return o;
     }
 
-    bool history_regime(const std::string &r) { return r == "adhesive" || r == "frictional" || r == "mindlin"; }
+    bool history_regime(const std::string &r)
+    {
+      return r == "adhesive" || r == "frictional" || r == "mindlin" || r == "fretting";
+    }
 
     const char *bem_colour = "#1f77b4", *fem_colour = "#d62728"; // one colour per solver throughout
 
@@ -131,7 +134,7 @@ namespace stripcheck::app
       {
         // Stick zones through the load history, both solvers, each in its own x/a.
         std::ostringstream g;
-        const bool mindlin = scene.regime == "mindlin";
+        const bool mindlin = scene.regime == "mindlin" || scene.regime == "fretting";
         g << header("stick_history.png", mindlin ? 1200 : 900, 560)
           << (mindlin ? "set multiplot layout 1,2 title '" + scene.name +
                           ": stick zone through the load history'\nset title 'normal loading'\n"

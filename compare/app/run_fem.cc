@@ -151,6 +151,53 @@ namespace stripcheck::app
     }
   } // namespace
 
+  namespace
+  {
+    // Fretting: the energy per cycle two ways, as the BEM's (bem/history.cc): the work of the
+    // pair shear forces on the slip increments, sum over steps and pairs of the trapezoidal
+    // (-lambda_t) du_rel (-lambda_t: the nodal force on the strip in +x), and the loop area
+    // of Q against the roller's translation delta_t, sum of Q d(delta_t) (trapezoidal). A
+    // cycle runs between consecutive steps at Q = +Q* (the sub-steps of a cut-back step end
+    // exactly on the step's target, so the turning points are steps). Normalised by
+    // 4 (1-nu) f^2 P^2/(pi mu), the unit of energy_per_cycle_normalised.
+    void add_fem_fretting_energy(const Scene &scene, const fem::Result &r, compare::TractionProfile &t)
+    {
+      const double f = scene.friction_coefficient, P = r.normal_load, Qs = scene.tangential_load_ratio * f * P;
+      const double unit = 4.0 * (1.0 - scene.poisson_ratio) * f * f * P * P / (M_PI * scene.shear_modulus);
+      std::vector<std::size_t> plus; // indices of the steps at +Q*
+      std::vector<std::size_t> minus;
+      for (std::size_t k = 0; k < r.steps.size(); ++k)
+        {
+          if (std::abs(r.steps[k].tangential_load - Qs) <= 1e-9 * Qs)
+            plus.push_back(k);
+          if (std::abs(r.steps[k].tangential_load + Qs) <= 1e-9 * Qs)
+            minus.push_back(k);
+        }
+      std::vector<double> W_slip, W_loop;
+      for (std::size_t c = 0; c + 1 < plus.size(); ++c)
+        {
+          double D = 0, L = 0;
+          for (std::size_t k = plus[c] + 1; k <= plus[c + 1]; ++k)
+            {
+              const auto &a = r.steps[k - 1], &b = r.steps[k];
+              for (std::size_t i = 0; i < b.nodes.size() && i < a.nodes.size(); ++i)
+                D += -0.5 * (a.nodes[i].tangential_force + b.nodes[i].tangential_force) * (b.nodes[i].slip - a.nodes[i].slip);
+              L += 0.5 * (a.tangential_load + b.tangential_load) * (b.tangential_shift - a.tangential_shift);
+            }
+          W_slip.push_back(D / unit);
+          W_loop.push_back(L / unit);
+        }
+      if (W_slip.empty())
+        return;
+      t.extra_numbers.emplace_back("energy_per_cycle_normalised", W_slip.back());
+      t.extra_numbers.emplace_back("energy_per_cycle_loop_normalised", W_loop.back());
+      t.extra_numbers.emplace_back("energy_per_cycle", W_slip.back() * unit);
+      t.extra_numbers.emplace_back("energy_per_cycle_loop", W_loop.back() * unit);
+      t.extra_lists.emplace_back("energy_per_cycle_by_cycle", W_slip);
+      t.extra_lists.emplace_back("energy_per_cycle_loop_by_cycle", W_loop);
+    }
+  } // namespace
+
   compare::TractionProfile fem_profile(const Scene &scene, const fem::Result &r)
   {
     compare::TractionProfile t;
@@ -243,6 +290,8 @@ namespace stripcheck::app
             name << "steps/step-" << std::setw(3) << std::setfill('0') << st.index << ".csv";
             t.extra_files.emplace_back(name.str(), o.str());
           }
+        if (r.regime == fem::Regime::fretting)
+          add_fem_fretting_energy(scene, r, t);
       }
     return t;
   }

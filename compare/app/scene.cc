@@ -142,6 +142,8 @@ namespace stripcheck::app
                         "compare: largest accepted difference of q/p_H anywhere in the contact, > 0.");
       prm.declare_entry("stick boundary tolerance", "0.05", Double(),
                         "compare: largest accepted difference of each stick-zone boundary, in x/a, > 0.");
+      prm.declare_entry("energy tolerance", "0.05", Double(),
+                        "compare (fretting): largest accepted relative difference in the energy per cycle, > 0.");
       prm.leave_subsection();
     }
 
@@ -335,6 +337,7 @@ namespace stripcheck::app
     s.tolerance_shear_l2          = read_double(prm, "shear L2 tolerance");
     s.tolerance_shear_linf        = read_double(prm, "shear Linf tolerance");
     s.tolerance_stick_boundary    = read_double(prm, "stick boundary tolerance");
+    s.tolerance_energy            = read_double(prm, "energy tolerance");
     prm.leave_subsection();
     current_section.clear();
 
@@ -453,7 +456,8 @@ namespace stripcheck::app
                                    {"compare/pressure Linf tolerance", s.tolerance_pressure_linf},
                                    {"compare/shear L2 tolerance", s.tolerance_shear_l2},
                                    {"compare/shear Linf tolerance", s.tolerance_shear_linf},
-                                   {"compare/stick boundary tolerance", s.tolerance_stick_boundary}})
+                                   {"compare/stick boundary tolerance", s.tolerance_stick_boundary},
+                                   {"compare/energy tolerance", s.tolerance_energy}})
       require(finite(v) && v > 0.0, entry, fmt(v), "must be > 0");
 
     // Warnings: where the scene leaves the model's assumptions or its resolution.

@@ -68,6 +68,7 @@ namespace stripcheck::app
     double tolerance_shear_l2 = 0.01;
     double tolerance_shear_linf = 0.05;
     double tolerance_stick_boundary = 0.05;
+    double tolerance_energy = 0.05; // fretting: energy per cycle, relative
 
     std::string resolved_prm; // the fully resolved parameters, as a .prm file
     /// Where the scene leaves the model's assumptions or its resolution (stderr, and the
