@@ -264,6 +264,14 @@ namespace stripcheck::compare
   /// superposition; c = a: no shear; c = 0: full sliding q = f p.
   HalfPlaneStress half_plane_cattaneo_mindlin(double x, double z, double a, double p0, double f, double c);
 
+  /// The energy dissipated per cycle by a line (cylinder) contact of similar half-planes held
+  /// at P while Q cycles between +Q* and -Q* (Mindlin-Deresiewicz in 2D), normalised as
+  /// W* = W pi mu / (4 (1-nu) f^2 P^2):
+  ///   W*(r) = r - r^2/2 + (1 - r) ln(1 - r) = sum_{n>=3} r^n/(n (n-1)),  r = Q*/(fP) in [0, 1],
+  /// so W* ~ r^3/6 at small amplitude and W*(1) = 1/2 (README, "Fretting", for the derivation).
+  /// Throws std::invalid_argument outside [0, 1].
+  double mindlin_deresiewicz_line_energy(double r);
+
   /// The von Mises stress of a plane-strain state (sigma_zz given: nu (sigma_xx + sigma_yy)).
   inline double von_mises(double sxx, double syy, double sxy, double szz)
   {

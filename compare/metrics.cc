@@ -111,6 +111,27 @@ namespace stripcheck::compare
     return zones;
   }
 
+  double mindlin_deresiewicz_line_energy(double r)
+  {
+    if (!(r >= 0.0 && r <= 1.0))
+      throw std::invalid_argument("Q*/(fP) = " + std::to_string(r) + ": the line-contact energy needs 0 <= r <= 1");
+    if (r == 1.0)
+      return 0.5;
+    // The series where the closed form cancels (r^3/6 out of terms of size r): at r = 0.05
+    // its terms fall by 20x each, twelve reach round-off.
+    if (r < 0.05)
+      {
+        double sum = 0, rn = r * r;
+        for (int n = 3; n <= 16; ++n)
+          {
+            rn *= r;
+            sum += rn / (n * (n - 1.0));
+          }
+        return sum;
+      }
+    return r - 0.5 * r * r + (1.0 - r) * std::log1p(-r);
+  }
+
   double interpolate(const std::vector<double> &x, const std::vector<double> &y, double t)
   {
     const std::size_t n = x.size();
