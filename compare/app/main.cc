@@ -60,7 +60,7 @@ namespace
       Lagrangian. Writes DIR/converge.csv, converge.md, converge.png, parameters.prm;
       DIR defaults to ./out/<scene name>-converge/.
 )"},
-      {"paper", R"(  stripcheck paper [--figure N] [--out DIR]      (N = 3 .. 10)
+      {"paper", R"(  stripcheck paper [--figure N] [--out DIR]      (N = 3 .. 10; 11: fretting, beyond the paper)
       Regenerate figure N of the source paper (data CSV and PNG plot) with the paper's S
       and parameters; without --figure, every figure this build has, with an index page.
       DIR defaults to ./out/paper/ (./out/paper/fig-N/ for one figure); a later run of all

@@ -276,12 +276,95 @@ namespace stripcheck::app
       return r;
     }
 
+    // Fig. 11 — beyond the paper (issue 13): the energy a fretting contact dissipates per
+    // cycle, W* = W pi mu/(4 (1-nu) f^2 P^2), against the amplitude Q*/(fP), for b/a = 0.5, 1,
+    // 2 and the half-plane (the 2D Mindlin-Deresiewicz closed form, and the BEM at b/a = 50 as
+    // its check). BEM fretting, f = 0.2, two cycles (the second is the steady loop), S = 40
+    // with S = 20 for the error bar (W converges at second order in 1/S: |W40 - W20|/3).
+    FigureReport figure_11(const compare::OutputFolder &folder, Runs &)
+    {
+      const std::vector<double> Bs = {0.5, 1.0, 2.0, 50.0}, rs = {0.3, 0.5, 0.7, 0.9};
+      std::vector<std::vector<double>> cols(2 + 2 * Bs.size());
+      std::vector<std::string> names = {"load_ratio", "closed_form_half_plane"};
+      for (double B : Bs)
+        {
+          names.push_back("W_b_over_a_" + num(B));
+          names.push_back("W_error_b_over_a_" + num(B));
+        }
+      double worst_half_plane = 0, thin_ratio_min = 1e300, thin_ratio_max = -1e300;
+      for (double r : rs)
+        {
+          const double exact = compare::mindlin_deresiewicz_line_energy(r);
+          cols[0].push_back(r);
+          cols[1].push_back(exact);
+          for (std::size_t k = 0; k < Bs.size(); ++k)
+            {
+              auto W = [&](unsigned S) {
+                bem::Problem p;
+                p.regime = bem::Regime::fretting;
+                p.elements_per_half_width = S;
+                p.size = {bem::ContactSize::Kind::b_over_a, Bs[k]};
+                p.friction_coefficient = 0.2;
+                p.tangential_load_ratio = r;
+                p.n_cycles = 2;
+                p.initial_b_over_a = std::max(20.0, 2.0 * Bs[k]);
+                const bem::Solution s = bem::solve(p);
+                for (const auto &[key, v] : s.extra_numbers)
+                  if (key == "energy_per_cycle_normalised")
+                    return v;
+                return 0.0;
+              };
+              const double w20 = W(40), w10 = W(20);
+              cols[2 + 2 * k].push_back(w20);
+              cols[3 + 2 * k].push_back(std::abs(w20 - w10) / 3.0);
+              if (Bs[k] == 50.0)
+                worst_half_plane = std::max(worst_half_plane, std::abs(w20 / exact - 1));
+              if (Bs[k] == 0.5)
+                {
+                  thin_ratio_min = std::min(thin_ratio_min, w20 / exact);
+                  thin_ratio_max = std::max(thin_ratio_max, w20 / exact);
+                }
+            }
+        }
+      folder.write("fig-11.csv", csv(names, cols));
+      std::ostringstream gp;
+      gp << plot_header("fig-11.png",
+                        "Fig. 11 (beyond the paper): fretting energy per cycle, f = 0.2, BEM S = 40",
+                        "W* = W pi mu / (4 (1-nu) f^2 P^2)")
+         << "set xlabel 'Q*/(fP)'\nset logscale y\nset format y '%g'\nset key inside bottom right\nset xrange [0.25:0.95]\nset yrange [0.002:0.5]\nset samples 200\n"
+         << "W(r) = r - r**2/2 + (1-r)*log(1-r)\n"
+         << "plot W(x) with lines lw 2 lc rgb '" << paper::colour("Hertz")
+         << "' title 'half-plane: Mindlin-Deresiewicz (closed form)', x**3/6 dt 3 lc rgb 'gray40' title 'r^3/6'";
+      const char *pts[] = {"7", "5", "9", "6"};
+      for (std::size_t k = 0; k < Bs.size(); ++k)
+        gp << ", 'fig-11.csv' skip 1 using 1:" << 3 + 2 * k << ":" << 4 + 2 * k << " with yerrorlines pt " << pts[k]
+           << " title 'BEM b/a = " << num(Bs[k]) << "'";
+      gp << "\n";
+      compare::run_gnuplot(folder, "fig-11.gp", gp.str());
+      FigureReport rep;
+      rep.title = "Fig. 11 — beyond the paper: energy dissipated per fretting cycle against the amplitude";
+      rep.plots = {"fig-11.png"};
+      rep.data  = {"fig-11.csv"};
+      rep.paper_says = "Nothing: the paper does not treat cyclic tangential loading. This figure is a result of this "
+                       "tool (issue 13), not a reproduction.";
+      std::ostringstream w;
+      w << "BEM at b/a = 50 against the 2D Mindlin-Deresiewicz closed form W*(r) = r - r^2/2 + (1-r) ln(1-r): "
+           "largest relative difference "
+        << num(100 * worst_half_plane, 2) << " % at S = 40 (threshold 1 %: "
+        << (worst_half_plane < 0.01 ? "within" : "outside") << "). At b/a = 0.5 W* is " << num(thin_ratio_min, 4)
+        << " to " << num(thin_ratio_max, 4)
+        << " times the half-plane's over Q*/(fP) = 0.3 .. 0.9 (the BEM keeps a fixed while Q cycles, so P varies "
+           "by a few per cent at b/a = 0.5: README, Fretting).";
+      rep.we_find = w.str();
+      return rep;
+    }
+
     using Maker = std::function<FigureReport(const compare::OutputFolder &, Runs &)>;
     const std::map<int, Maker> &makers()
     {
       static const std::map<int, Maker> m = {{3, figure_3},         {4, figure_4},         {5, paper::figure_5},
                                              {6, paper::figure_6},  {7, paper::figure_7},  {8, paper::figure_8},
-                                             {9, paper::figure_9},  {10, figure_10}};
+                                             {9, paper::figure_9},  {10, figure_10},        {11, figure_11}};
       return m;
     }
 
