@@ -59,6 +59,21 @@ TEST(Cli, UnknownRegimeOrEntry)
   expect_rejected("load/colour=3", "load/colour", "colour", "not yet declared");
 }
 
+TEST(Cli, FrettingEntries)
+{
+  expect_rejected("load/cycles=0", "load/cycles", "0", "1 <= cycles <= 1000");
+  expect_rejected("load/cycles=1001", "load/cycles", "1001", "1 <= cycles <= 1000");
+  expect_rejected("bem/load ratio step=0", "bem/load ratio step", "0", "1e-4 <= step <= 0.5");
+  const fs::path out = scratch("fretting-rejected");
+  fs::remove_all(out);
+  const RunResult r = run("solve " + default_scene + " --out " + out.string() +
+                          " --set regime=fretting --set \"load/tangential load ratio=0\"");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("load/tangential load ratio"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("0 < Q*/(fP) < 1"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Cli, BothLoadEntriesSet)
 {
   expect_rejected("load/normal load=2", "load/normal load", "2", "give one of the two");
