@@ -188,16 +188,19 @@ namespace stripcheck::app
             checks.push_back(ch);
           }
 
-    // Fretting: the energy per cycle W* (normalised, the last cycle), relative. Each solver's
-    // error bar is the first-order estimate from its next coarser level, |W - W_c|/(h_c/h - 1)
-    // (the BEM's W converges at second order in 1/S, measured at b/a = 50: errors 3.7e-4,
-    // 9.8e-5, 2.3e-5 of W* at S = 20, 40, 80 with the load-ratio step 0.005, so this bar is
-    // pessimistic for it). The two ways of each solver (slip work, loop area) are both reported.
+    // Fretting: the energy per cycle W* (normalised, the last cycle, the raw values), relative.
+    // Each solver's error bar is its own energy_per_cycle_normalised_error (BEM: second-order
+    // Richardson over S/4, S/2, S plus the load-ratio step's error; FEM: first order from its
+    // coarser level), else the first-order change from the next coarser level. The loop areas
+    // (the second way) are reported beside.
     if (scene.regime == "fretting")
       {
         const std::string key = "energy_per_cycle_normalised";
         const double      b = B.extra(key), f = F.extra(key);
         auto own = [&](const compare::TractionProfile &P) {
+          const double e = P.extra(key + "_error", -1.0); // the solver's own bar (run_bem, run_fem)
+          if (e >= 0)
+            return e / std::abs(b);
           if (P.coarser.empty() || !(P.coarser_h_ratio > 1.0))
             return -1.0;
           return std::abs(P.extra(key) - P.coarser.front().extra(key)) / (P.coarser_h_ratio - 1.0) / std::abs(b);

@@ -242,6 +242,32 @@ namespace stripcheck::app
     if (pre_asymptotic)
       for (compare::Estimate *e : {&t.a_over_aH_estimate, &t.pmax_over_pH_estimate, &t.e_over_a_estimate})
         e->error = std::max(e->error, std::abs(e->value - e->raw));
+    if (s.regime == bem::Regime::fretting)
+      {
+        // W*: second order in 1/S (README, Fretting: errors 1.6e-3, 4.3e-4 at S = 40, 80 with a
+        // fine load-ratio step), Richardson of order 2 over the three levels, plus the load-ratio
+        // step's own error, second order in the step: |W(S/2, 2 step) - W(S/2, step)|/3 from
+        // one more solve at S/2.
+        auto W = [](const bem::Solution &x) {
+          for (const auto &[k, v] : x.extra_numbers)
+            if (k == "energy_per_cycle_normalised")
+              return v;
+          return 0.0;
+        };
+        std::vector<std::pair<double, double>> Wl;
+        for (std::size_t i = 0; i < coarse.size(); ++i)
+          Wl.emplace_back(1.0 / levels[i], W(coarse[i]));
+        const compare::Estimate e = compare::richardson(Wl, 2.0);
+        bem::Problem pl            = p;
+        pl.elements_per_half_width = levels[levels.size() - 2];
+        pl.size                    = {bem::ContactSize::Kind::b_over_hertz_half_width, s.b_over_a * s.a_over_aH};
+        pl.load_ratio_step         = std::min(0.5, 2.0 * p.load_ratio_step);
+        const double step_error    = std::abs(W(bem::solve(pl)) - W(coarse[coarse.size() - 2])) / 3.0;
+        t.extra_numbers.emplace_back("energy_per_cycle_normalised_extrapolated", e.value);
+        t.extra_numbers.emplace_back("energy_per_cycle_normalised_error",
+                                     std::abs(e.value - e.raw) + std::max(0.0, e.error) + step_error);
+        t.extra_numbers.emplace_back("energy_per_cycle_normalised_step_error", step_error);
+      }
     if (!t.stick_zones.empty())
       t.stick_zones_error = compare::stick_zone_errors(t.stick_zones, t.coarser.front().stick_zones, 1.0 / S,
                                                        1.0 / levels[levels.size() - 2], 0.5 / S);

@@ -439,6 +439,13 @@ namespace stripcheck::app
           t.stick_zones_error =
             compare::stick_zone_errors(t.stick_zones, c.stick_zones, 1.0 / N0, 1.0 / R.N[0], 0.5 * node);
         }
+      if (scene.regime == "fretting")
+        {
+          // The energy per cycle's error bar: first order from the coarser level (the rule of
+          // compare's W* check), |W - W_c|/(h_c/h - 1), normalised like W*.
+          const double W = t.extra("energy_per_cycle_normalised"), Wc = c.extra("energy_per_cycle_normalised");
+          t.extra_numbers.emplace_back("energy_per_cycle_normalised_error", std::abs(W - Wc) / (N0 / R.N[0] - 1.0));
+        }
       t.coarser.push_back(std::move(c));
       t.coarser_h_ratio = N0 / R.N[0];
 
