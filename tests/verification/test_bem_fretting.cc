@@ -104,7 +104,7 @@ TEST(Fretting, LoopRepeatsFromTheSecondCycleAndStickZonesMatchCattaneo)
   // From the second cycle on the state at +Q* repeats: the loop repeats to round-off (1e-9).
   EXPECT_NEAR(W[2], W[1], 1e-9 * W[1]);
   // In the half-plane the first cycle is already the steady loop (Masing), up to the edge
-  // slip locked in by the indentation (measured 3e-4 relative at b/a = 50, S = 20).
+  // slip locked in by the indentation (measured 4.8e-4 relative at b/a = 50, S = 20, r = 0.5).
   EXPECT_NEAR(W[0], W[1], 2e-3 * W[1]);
   // Stick zones at the turning points: Cattaneo's |x| < c = a sqrt(1 - r) = 0.7071 a, to the
   // S = 20 resolution (sub-node boundaries; 0.01 a, a fifth of the node spacing).
