@@ -71,6 +71,8 @@ namespace stripcheck::compare
 
     /// Solver-specific scalars for summary.json (e.g. iteration counts).
     std::vector<std::pair<std::string, double>> extra_numbers;
+    /// Solver-specific lists for summary.json as JSON arrays (e.g. the energy per cycle).
+    std::vector<std::pair<std::string, std::vector<double>>> extra_lists;
     /// Extra per-node columns for tractions.csv (e.g. u_rel in the history regimes).
     std::vector<std::pair<std::string, std::vector<double>>> extra_columns;
     /// Extra files for the output folder (name, content), e.g. the per-step log steps.csv.
@@ -261,6 +263,14 @@ namespace stripcheck::compare
   /// x^2/a^2) - f p0 (c/a) sqrt(1 - x^2/c^2) (stick |x| < c, c/a = sqrt(1 - Q/(f P))), by
   /// superposition; c = a: no shear; c = 0: full sliding q = f p.
   HalfPlaneStress half_plane_cattaneo_mindlin(double x, double z, double a, double p0, double f, double c);
+
+  /// The energy dissipated per cycle by a line (cylinder) contact of similar half-planes held
+  /// at P while Q cycles between +Q* and -Q* (Mindlin-Deresiewicz in 2D), normalised as
+  /// W* = W pi mu / (4 (1-nu) f^2 P^2):
+  ///   W*(r) = r - r^2/2 + (1 - r) ln(1 - r) = sum_{n>=3} r^n/(n (n-1)),  r = Q*/(fP) in [0, 1],
+  /// so W* ~ r^3/6 at small amplitude and W*(1) = 1/2 (README, "Fretting", for the derivation).
+  /// Throws std::invalid_argument outside [0, 1].
+  double mindlin_deresiewicz_line_energy(double r);
 
   /// The von Mises stress of a plane-strain state (sigma_zz given: nu (sigma_xx + sigma_yy)).
   inline double von_mises(double sxx, double syy, double sxy, double szz)

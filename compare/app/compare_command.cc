@@ -188,6 +188,31 @@ namespace stripcheck::app
             checks.push_back(ch);
           }
 
+    // Fretting: the energy per cycle W* (normalised, the last cycle, the raw values), relative.
+    // Each solver's error bar is its own energy_per_cycle_normalised_error (BEM: second-order
+    // Richardson over S/4, S/2, S plus the load-ratio step's error; FEM: first order from its
+    // coarser level), else the first-order change from the next coarser level. The loop areas
+    // (the second way) are reported beside.
+    if (scene.regime == "fretting")
+      {
+        const std::string key = "energy_per_cycle_normalised";
+        const double      b = B.extra(key), f = F.extra(key);
+        auto own = [&](const compare::TractionProfile &P) {
+          const double e = P.extra(key + "_error", -1.0); // the solver's own bar (run_bem, run_fem)
+          if (e >= 0)
+            return e / std::abs(b);
+          if (P.coarser.empty() || !(P.coarser_h_ratio > 1.0))
+            return -1.0;
+          return std::abs(P.extra(key) - P.coarser.front().extra(key)) / (P.coarser_h_ratio - 1.0) / std::abs(b);
+        };
+        Check ch{"W* (energy per cycle)", "relative", b, f, rel(b, f), scene.tolerance_energy};
+        ch.bem_error = own(B);
+        ch.fem_error = own(F);
+        ch.note = "loop areas: BEM " + fmt(B.extra("energy_per_cycle_loop_normalised")) + ", FEM " +
+                  fmt(F.extra("energy_per_cycle_loop_normalised"));
+        checks.push_back(ch);
+      }
+
     // Verdicts against the error bars (README, "Verdicts").
     auto cost_note = [&](const Check &ch) {
       // The dominating solver, and the resolution that would bring its error below what the

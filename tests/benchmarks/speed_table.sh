@@ -25,7 +25,7 @@ row() { # row SCENE SOLVER PARAMETER VALUE [mpirun prefix]
   "$@" "$exe" solve "compare/scenes/$scene.prm" --solver "$solver" --out "$dir" --set "$key=$value" >/dev/null 2>&1
   t1=$(date +%s.%N)
   local s="$dir/summary.json"
-  printf '| %s | %s | %s | %s | %.2f | %.2f | %.7f ± %.1e | %.7f ± %.1e |\n' "$scene" "$solver" \
+  printf '| %s | %s | %s | %s | %.3g | %.3g | %.7f ± %.1e | %.7f ± %.1e |\n' "$scene" "$solver" \
     "${key##*/} = $value${*:+ ($*)}" "$(field "$s" n_unknowns)" "$(awk "BEGIN {print $t1 - $t0}")" \
     "$(field "$s" wall_seconds)" "$(field "$s" a_over_aH)" "$(field "$s" a_over_aH_error)" \
     "$(field "$s" pmax_over_pH)" "$(field "$s" pmax_over_pH_error)"

@@ -177,10 +177,11 @@ namespace
     for (const std::string &S : std::vector<std::string>{"1", "2", "3", "2000", "2001"})
       v.push_back({"solve " + scene + " --set \"bem/elements per half-width=" + S + "\" --out {out}",
                    S == "1" || S == "2001" ? 2 : 0});
-    for (const std::string &S : std::vector<std::string>{"160", "161"})
+    // The history regimes' cap is S = 640 (S = 640 itself takes minutes: not run here).
+    for (const std::string &S : std::vector<std::string>{"160", "641"})
       v.push_back({"solve " + scene + " --set regime=adhesive --set \"bem/elements per half-width=" + S +
                      "\" --out {out}",
-                   S == "161" ? 2 : 0});
+                   S == "641" ? 2 : 0});
     for (const std::string &step : std::vector<std::string>{"1e-9", "0.001", "0.2", "0.3"})
       v.push_back({"solve " + scene + S10 + " --set regime=frictional --set \"bem/b over a step=" + step +
                      "\" --out {out}",
