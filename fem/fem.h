@@ -116,6 +116,20 @@ namespace stripcheck::fem
     double   strip_semi_thickness = 1.0;    // b > 0
     double   normal_load          = 1.0;    // P > 0 per unit length of roller
 
+    /// half_plane: the truncated half-plane roller with the Flamant far traction (above).
+    /// disc: the cylinder of radius R (meshes/meshes.h), pressed by its axle: a rigid hub of
+    /// radius hub_radius_factor R at the centre (every hub node moves with one master node, so
+    /// the hub translates without rotating: it carries the couple R Q of a tangential load,
+    /// a braked roller). The force (-Q, -P) on the roller acts on the hub; the rim is free;
+    /// the gap is the circle's, g0 = R - sqrt(R^2 - x^2). A hub rather than a point force
+    /// at the centre: a point force in 2D has a logarithmically infinite displacement under
+    /// it (the Kelvin solution), a hub a finite one (its radius enters the hub's own approach
+    /// logarithmically, not the contact: the hub's field at the contact is that of its
+    /// resultant, to O(r_h/R)^2).
+    meshes::Roller roller_model       = meshes::Roller::half_plane;
+    double         hub_radius_factor  = 0.1; // disc: r_h/R
+    double         max_element_factor = 0.1; // disc: far cells about factor R
+
     unsigned int element_order                 = 2;  // Lagrange degree, 1..4
     double       elements_per_hertz_half_width = 8;  // N: h = a_H/N in the contact zone
     double       strip_length_factor           = 8;  // L_strip = 1.25 a_H + factor b
@@ -211,7 +225,15 @@ namespace stripcheck::fem
     unsigned int nonlinear_iterations = 0;
     std::vector<unsigned int> active_set_sizes; // per iteration
     unsigned int n_dofs = 0, n_cells = 0;
-    double h = 0, strip_length = 0, roller_size = 0; // mesh as built
+    double h = 0, strip_length = 0, roller_size = 0; // mesh as built (disc: roller_size = R)
+    /// Disc roller only (0 otherwise), final state, scene length unit, y up:
+    /// diameter_change = u_y(top of the disc, x = 0) - u_y(roller rim at the contact centre)
+    /// (< 0: the vertical diameter shortens); hub_approach = u_y(hub) - u_y(rim at the contact
+    /// centre) (< 0). By Betti's theorem the diameter change under the hub load equals the
+    /// approach of the centre under a diametral load (Johnson, Contact Mechanics, eq. 5.36:
+    /// -(P (1 - nu^2)/(pi E)) (2 ln(4R/a) - 1) for a Hertzian contact pressure), to
+    /// O(r_h/R)^2 and O(a/R)^2; the hub's own approach depends on r_h.
+    double disc_diameter_change = 0, hub_approach = 0, hub_radius = 0;
     double wall_seconds = 0;
     double assembly_seconds = 0;      // mesh, dofs, stiffness and loads
     double factorization_seconds = 0; // sparse LU of K (history path) or of each system

@@ -561,10 +561,12 @@ namespace stripcheck::fem
     };
     constraints.clear();
     constraints.merge(fixed_constraints);
-    std::vector<types::global_dof_index> pins{nearest(roller_y_dofs, Point<2>(0.0, ytop))};
+    // Disc: the pins are the hub's master DoFs (the hub, tied to them, is then held: its
+    // translations are delta_n, delta_t; it does not rotate, fem.h).
+    std::vector<types::global_dof_index> pins{disc() ? hub_y : nearest(roller_y_dofs, Point<2>(0.0, ytop))};
     if (full)
       {
-        pins.push_back(nearest(roller_x_dofs, Point<2>(0.0, ytop)));
+        pins.push_back(disc() ? hub_x : nearest(roller_x_dofs, Point<2>(0.0, ytop)));
         // The strip's rigid x mode (its ends are free): u_x = 0 at the centre of the base;
         // its reaction vanishes, the end tractions balancing the contact's tangential force.
         pins.push_back(nearest(body_dofs(meshes::strip_material, 0), Point<2>(0.0, 0.0)));
@@ -585,7 +587,7 @@ namespace stripcheck::fem
     // and holding the corners level without the step -0.0613 and -0.0623 (measured with the
     // strip end held; with the free end: -0.06372 and -0.06368).
     rotation_per_unit_tangential = 0;
-    if (full)
+    if (full && !disc()) // the disc's hub holds the tilt
       {
         const double L  = mesh_info.roller_size;
         const auto   yl = nearest(roller_y_dofs, Point<2>(-L, prm.strip_semi_thickness));
@@ -890,6 +892,7 @@ namespace stripcheck::fem
     result.h            = h;
     result.strip_length = mesh_info.strip_length;
     result.roller_size  = mesh_info.roller_size;
+    disc_measures();
     result.wall_seconds          = seconds_since(t0);
     result.assembly_seconds      = seconds_assembly;
     result.factorization_seconds = seconds_factorization;

@@ -65,6 +65,10 @@ namespace stripcheck::fem
     s.roller_size_factor            = p.roller_size_factor;
     s.grading_ratio                 = p.grading_ratio;
     s.full_width = p.regime == Regime::sliding || p.regime == Regime::mindlin;
+    s.roller             = p.roller_model;
+    s.roller_radius      = p.roller_radius;
+    s.hub_radius_factor  = p.hub_radius_factor;
+    s.max_element_factor = p.max_element_factor;
     return s;
   }
 
@@ -171,6 +175,8 @@ namespace stripcheck::fem
             "tangential penalty factor", p.tangential_penalty_factor, "must be > 0");
     require(p.regime == Regime::frictionless || p.loading == Problem::Loading::flamant, "loading",
             static_cast<double>(p.loading), "friction regimes run the Flamant scene only");
+    require(p.roller_model == meshes::Roller::half_plane || p.loading == Problem::Loading::flamant, "loading",
+            static_cast<double>(p.loading), "the disc roller runs the scene's loading only (no patch test)");
     aH = hertz_half_width(p.normal_load, p.roller_radius, p.strip.shear_modulus, p.strip.poisson_ratio);
     pH = 2 * p.normal_load / (M_PI * aH);
     try
@@ -219,10 +225,37 @@ namespace stripcheck::fem
       VectorTools::interpolate_boundary_values(dof_handler, id, zero, fixed_constraints, fe.component_mask(ux));
     VectorTools::interpolate_boundary_values(dof_handler, meshes::strip_base, zero, fixed_constraints,
                                              fe.component_mask(uy));
+    const std::vector<Point<2>> support = all_support_points();
+    hub_x = hub_y = numbers::invalid_dof_index;
+    if (disc())
+      {
+        // The rigid hub (fem.h, Problem::roller_model): each hub DoF follows the master of its
+        // component, the hub node at the bottom of the hub (x = 0); in the half model the
+        // hub's u_x is 0 (symmetry).
+        const Point<2> bottom(0.0, prm.strip_semi_thickness + prm.roller_radius - mesh_info.hub_radius);
+        const bool     full = mesh_spec(prm).full_width;
+        for (unsigned int comp = 0; comp < 2; ++comp)
+          {
+            const IndexSet s = DoFTools::extract_boundary_dofs(dof_handler, fe.component_mask(comp == 0 ? ux : uy),
+                                                               {meshes::roller_hub});
+            types::global_dof_index master = *s.begin();
+            for (auto d : s)
+              if (support[d].distance(bottom) < support[master].distance(bottom))
+                master = d;
+            const bool held = comp == 0 && !full;
+            for (auto d : s)
+              if ((held || d != master) && !fixed_constraints.is_constrained(d))
+                {
+                  fixed_constraints.add_line(d);
+                  if (!held)
+                    fixed_constraints.add_entry(d, master, 1.0);
+                }
+            (comp == 0 ? hub_x : hub_y) = held ? numbers::invalid_dof_index : master;
+          }
+      }
     fixed_constraints.close();
 
     // Contact pairs: strip-top and roller-bottom support points at the same x.
-    const std::vector<Point<2>> support = all_support_points();
     auto collect = [&](meshes::BoundaryId id, unsigned int comp) {
       std::map<long long, types::global_dof_index> m;
       const IndexSet s = DoFTools::extract_boundary_dofs(dof_handler, fe.component_mask(comp == 0 ? ux : uy), {id});
@@ -321,6 +354,8 @@ namespace stripcheck::fem
         for (auto i : ext)
           for (auto j : ext)
             dsp.add(i, j);
+        if (disc()) // the hub's ties couple its cells to the master DoFs
+          fixed_constraints.add_entries_local_to_global(cd, dsp, true);
       }
     stiffness.reinit(locally_owned, locally_owned, dsp, parallel() ? comm : MPI_COMM_SELF, parallel());
     system_matrix.reinit(locally_owned, locally_owned, dsp, parallel() ? comm : MPI_COMM_SELF, parallel());
@@ -410,7 +445,7 @@ namespace stripcheck::fem
                   for (unsigned int i = 0; i < nd; ++i)
                     cr(i) += ffv[u].value(i, k)[0] * tangential / (2 * b) * ffv.JxW(k);
               }
-        if ((P != 0.0 || tangential != 0.0) && prm.loading == Problem::Loading::flamant)
+        if ((P != 0.0 || tangential != 0.0) && prm.loading == Problem::Loading::flamant && !disc())
           for (const unsigned int f : cell->face_indices())
             if (cell->face(f)->at_boundary() && (cell->face(f)->boundary_id() == meshes::roller_side ||
                                                  cell->face(f)->boundary_id() == meshes::roller_top))
@@ -437,6 +472,18 @@ namespace stripcheck::fem
     if (parallel()) // rhs is replicated: sum the ranks' cell contributions
       Utilities::MPI::sum(ArrayView<const double>(rhs.begin(), rhs.size()), comm,
                           ArrayView<double>(rhs.begin(), rhs.size()));
+    if (disc() && prm.loading == Problem::Loading::flamant)
+      {
+        // The axle: the force -(tangential, P) on the rigid hub, its master DoFs (the share
+        // w of the model: 1/2 on the half model); none where the master is pinned (history
+        // path: the pin's reaction is the hub force, closed by the contact's force balance).
+        // The load position x0 does not enter: the hub carries the couple.
+        const double w = mesh_spec(prm).full_width ? 1.0 : 0.5;
+        if (hub_y != numbers::invalid_dof_index && !c.is_constrained(hub_y))
+          rhs(hub_y) -= w * P;
+        if (hub_x != numbers::invalid_dof_index && !c.is_constrained(hub_x))
+          rhs(hub_x) -= w * tangential;
+      }
   }
 
   // The linear system of the current active set: augmented Lagrangian — each active pair
@@ -759,11 +806,38 @@ namespace stripcheck::fem
             result.pmax              = std::max(result.pmax, result.nodes[i].pressure);
           }
       }
+    disc_measures();
     result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     result.assembly_seconds      = seconds_assembly;
     result.factorization_seconds = seconds_factorization;
     result.solve_seconds         = result.wall_seconds - seconds_assembly - seconds_factorization;
     done = true;
+  }
+
+  void StripRollerModel::Impl::disc_measures()
+  {
+    result.hub_radius = disc() ? mesh_info.hub_radius : 0.0;
+    if (!disc())
+      return;
+    std::size_t centre = 0;
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      if (std::abs(pairs[i].x) < std::abs(pairs[centre].x))
+        centre = i;
+    const std::vector<Point<2>> support = all_support_points();
+    const Point<2>              top(0.0, prm.strip_semi_thickness + 2 * prm.roller_radius);
+    types::global_dof_index     t = pairs[centre].roller_y;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->material_id() == meshes::roller_material)
+        {
+          std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+          cell->get_dof_indices(dofs);
+          for (unsigned int k = 0; k < dofs.size(); ++k)
+            if (fe.system_to_component_index(k).first == 1 && support[dofs[k]].distance(top) < support[t].distance(top))
+              t = dofs[k];
+        }
+    const double u0             = solution(pairs[centre].roller_y);
+    result.disc_diameter_change = solution(t) - u0;
+    result.hub_approach         = solution(hub_y) - u0;
   }
 
   // ------------------------------------------------------------------ public wrapper

@@ -137,8 +137,19 @@ namespace stripcheck::fem
     void contact_state(std::vector<double> &lambda, std::vector<double> &gap) const;
     double initial_gap(double x) const
     {
-      return prm.loading == Problem::Loading::flamant ? x * x / (2 * prm.roller_radius) : 0.0;
+      if (prm.loading != Problem::Loading::flamant)
+        return 0.0;
+      const double R = prm.roller_radius;
+      // disc: the circle, R - sqrt(R^2 - x^2) written without cancellation; half-plane: the
+      // BEM's parabola.
+      return disc() ? x * x / (R + std::sqrt(std::max(0.0, R * R - x * x))) : x * x / (2 * R);
     }
+    bool disc() const { return prm.roller_model == meshes::Roller::disc; }
+    /// Disc: the hub's master DoFs (every other hub DoF of that component follows it; in the
+    /// half model the hub's x DoFs are held at 0 by symmetry and hub_x is invalid).
+    types::global_dof_index hub_x = numbers::invalid_dof_index, hub_y = numbers::invalid_dof_index;
+    /// Disc: fill Result::disc_diameter_change and hub_approach from `solution`.
+    void disc_measures();
     void run();
     void output_results(const std::string &dir, const std::string &stem, bool steps) const;
     void write_fields(const Vector<double> &u, const Vector<double> &contact, const Vector<double> *shear,

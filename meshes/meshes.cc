@@ -42,6 +42,33 @@ namespace stripcheck::meshes
       return x;
     }
 
+    // `prefix` (increasing from 0), continued by increments growing by q from its last one,
+    // capped at `cap`, to end exactly at `length` (the increments after the prefix scaled).
+    std::vector<double> continued_points(std::vector<double> prefix, double q, double cap, double length)
+    {
+      const std::size_t n0 = prefix.size();
+      double s = n0 > 1 ? prefix[n0 - 1] - prefix[n0 - 2] : cap;
+      std::vector<double> inc;
+      double sum = 0, rest = length - prefix.back();
+      while (sum < rest * (1 - 1e-12))
+        {
+          s = std::min(cap, s * q);
+          inc.push_back(s);
+          sum += s;
+        }
+      // Drop the last increment when that ends closer to the end, then scale to end there.
+      if (inc.size() > 1 && std::abs(sum - inc.back() - rest) < std::abs(sum - rest))
+        {
+          sum -= inc.back();
+          inc.pop_back();
+        }
+      double x = prefix.back();
+      for (double v : inc)
+        prefix.push_back(x += v * rest / sum);
+      prefix.back() = length;
+      return prefix;
+    }
+
     std::size_t first_at_or_beyond(const std::vector<double> &x, double length)
     {
       for (std::size_t i = 0; i < x.size(); ++i)
@@ -66,6 +93,21 @@ namespace stripcheck::meshes
             s.roller_size_factor, "must be >= 2");
     require(std::isfinite(s.grading_ratio) && s.grading_ratio > 1 && s.grading_ratio <= 2, "grading ratio",
             s.grading_ratio, "must satisfy 1 < q <= 2");
+    if (s.roller == Roller::disc)
+      {
+        require(std::isfinite(s.roller_radius) && s.roller_radius > 0, "roller radius", s.roller_radius,
+                "must be > 0 for the disc roller");
+        require(s.hertz_half_width <= 0.25 * s.roller_radius, "a_H/R", s.hertz_half_width / s.roller_radius,
+                "must be <= 0.25 for the disc roller (its paired rim, the contact zone 1.25 a_H, must lie "
+                "within |x| <= R/2)");
+        require(std::isfinite(s.hub_radius_factor) && s.hub_radius_factor > 0 && s.hub_radius_factor <= 0.5,
+                "hub radius factor", s.hub_radius_factor, "must satisfy 0 < r_h/R <= 0.5");
+        require(std::isfinite(s.max_element_factor) && s.max_element_factor > 0 && s.max_element_factor <= 0.5,
+                "max element factor", s.max_element_factor, "must satisfy 0 < h_far/R <= 0.5");
+        require(s.hertz_half_width / s.elements_per_hertz_half_width < s.max_element_factor * s.roller_radius,
+                "elements per Hertz half-width", s.elements_per_hertz_half_width,
+                "must make h = a_H/N smaller than the disc's far cells (max element factor R)");
+      }
     const double b_over_aH = s.strip_semi_thickness / s.hertz_half_width;
     require(b_over_aH >= 1e-3 && b_over_aH <= 1e4, "b/a_H", b_over_aH,
             "must lie in [1e-3, 1e4] for the finite-element mesh");
@@ -81,8 +123,10 @@ namespace stripcheck::meshes
     const double strip_length = 1.25 * aH + s.strip_length_factor * b;
     const double roller_size  = s.roller_size_factor * aH;
 
+    const bool   disc = s.roller == Roller::disc;
+    const double R    = s.roller_radius;
     const std::vector<double> xs =
-      graded_points(h, n_uniform, s.grading_ratio, std::max(strip_length, roller_size));
+      graded_points(h, n_uniform, s.grading_ratio, std::max(strip_length, disc ? 0.5 * R : roller_size));
     const std::size_t nx_s = first_at_or_beyond(xs, strip_length);
     const std::size_t n_r  = first_at_or_beyond(xs, roller_size);
 
@@ -156,7 +200,92 @@ namespace stripcheck::meshes
           }
     };
     add_body(nx_s, ys, ny_s, 0.0, strip_material);
-    add_body(n_r, xs, n_r, b, roller_material);
+    double       x_paired = 0, hub = 0;
+    std::size_t  n_disc_cells = 0;
+    if (!disc)
+      add_body(n_r, xs, n_r, b, roller_material);
+    else
+      {
+        // The disc (file comment). Arc length along the rim from the bottom: the strip's x
+        // grid (arc R asin(x/R)) while x <= R/2 and its cells are below the far size, then
+        // growing to the far size and on to the top (pi R). Depth from the rim: the same
+        // grid, then growing to the hub.
+        const double cap = s.max_element_factor * R;
+        hub              = s.hub_radius_factor * R;
+        std::vector<double> x_rim{0.0}, depth{0.0};
+        for (std::size_t i = 1; i < xs.size() && xs[i] <= 0.5 * R && xs[i] - xs[i - 1] <= cap; ++i)
+          x_rim.push_back(xs[i]);
+        for (std::size_t i = 1; i < xs.size() && xs[i] <= 0.5 * (R - hub) && xs[i] - xs[i - 1] <= cap; ++i)
+          depth.push_back(xs[i]);
+        x_paired = x_rim.back();
+        std::vector<double> arc;
+        for (double x : x_rim)
+          arc.push_back(R * std::asin(x / R));
+        arc   = continued_points(arc, s.grading_ratio, cap, M_PI * R);
+        depth = continued_points(depth, s.grading_ratio, cap, R - hub);
+        // Rays: (sin, cos) of the angle phi from the downward vertical; the paired ones
+        // exactly through x_i (sin = x_i/R).
+        std::vector<double> sn, cs;
+        for (std::size_t i = 0; i < arc.size(); ++i)
+          {
+            const double phi = arc[i] / R;
+            if (i < x_rim.size())
+              {
+                sn.push_back(x_rim[i] / R);
+                cs.push_back(std::sqrt(1 - sn.back() * sn.back()));
+              }
+            else
+              {
+                sn.push_back(i + 1 == arc.size() ? 0.0 : std::sin(phi));
+                cs.push_back(i + 1 == arc.size() ? -1.0 : std::cos(phi));
+              }
+          }
+        // Full model: phi from -pi to pi, the ray at +-pi shared (a closed ring).
+        // rx: the rim vertex's x, exactly the strip's x_i on the paired rays.
+        std::vector<double> rs, rc, rx; // rays in counter-clockwise order about the centre
+        auto rim_x = [&](std::size_t i) { return i < x_rim.size() ? x_rim[i] : R * sn[i]; };
+        if (s.full_width)
+          for (std::size_t i = sn.size() - 1; i > 0; --i)
+            {
+              rs.push_back(-sn[i]);
+              rc.push_back(cs[i]);
+              rx.push_back(-rim_x(i));
+            }
+        for (std::size_t i = 0; i < sn.size(); ++i)
+          {
+            rs.push_back(sn[i]);
+            rc.push_back(cs[i]);
+            rx.push_back(rim_x(i));
+          }
+        const std::size_t n_rays = s.full_width ? rs.size() - 1 : rs.size(); // distinct rays
+        const std::size_t n_seg  = s.full_width ? n_rays : n_rays - 1;
+        const std::size_t nd     = depth.size() - 1;
+        const auto        base   = static_cast<unsigned int>(vertices.size());
+        for (std::size_t j = 0; j <= nd; ++j)
+          for (std::size_t i = 0; i < n_rays; ++i)
+            {
+              // x = (R - t) sin phi; y = b + t cos phi + R (1 - cos phi), the last term
+              // written as R sin^2/(1 + cos) (no cancellation near the contact; cos = -1 at
+              // the top ray, where sin = 0 exactly: 2R).
+              const double t = depth[j], sv = rs[i], cv = rc[i];
+              const double one_minus_cos = cv > 0 ? sv * sv / (1 + cv) : 1 - cv;
+              const double x = j == 0 ? rx[i] : (R - t) * sv;
+              vertices.emplace_back(x, b + t * cv + R * one_minus_cos);
+            }
+        auto vid = [&](std::size_t i, std::size_t j) {
+          return base + static_cast<unsigned int>(j * n_rays + (i % n_rays));
+        };
+        for (std::size_t j = 0; j < nd; ++j)
+          for (std::size_t i = 0; i < n_seg; ++i)
+            {
+              // Lexicographic: direction 1 along the rays' counter-clockwise order, 2 inward.
+              dealii::CellData<2> c;
+              c.vertices    = {vid(i, j), vid(i + 1, j), vid(i, j + 1), vid(i + 1, j + 1)};
+              c.material_id = roller_material;
+              cells.push_back(c);
+            }
+        n_disc_cells = n_seg * nd;
+      }
     tria.create_triangulation(vertices, cells, dealii::SubCellData());
 
     Info info;
@@ -166,7 +295,13 @@ namespace stripcheck::meshes
     info.n_cells        = tria.n_active_cells();
     const std::size_t mirror = s.full_width ? 2 : 1;
     info.n_strip_cells  = static_cast<unsigned int>(mirror * nx_s * ny_s);
-    info.n_roller_cells = static_cast<unsigned int>(mirror * n_r * n_r);
+    info.n_roller_cells = static_cast<unsigned int>(disc ? n_disc_cells : mirror * n_r * n_r);
+    if (disc)
+      {
+        info.roller_size      = R;
+        info.hub_radius       = hub;
+        info.contact_zone_end = x_paired;
+      }
 
     const double eps = 1e-9 * std::max({info.strip_length, info.roller_size, b});
     for (const auto &cell : tria.active_cell_iterators())
@@ -184,6 +319,23 @@ namespace stripcheck::meshes
                   cell->face(f)->set_boundary_id(strip_end);
                 else
                   cell->face(f)->set_boundary_id(strip_top);
+              }
+            else if (disc)
+              {
+                // Faces of the disc: the symmetry line, the rim (paired near the contact:
+                // roller_bottom; the rest free: roller_side), the hub.
+                const auto   face = cell->face(f);
+                const double yc   = b + R;
+                const double rho  = std::hypot(c[0], c[1] - yc);
+                const bool   low  = std::max(std::abs(face->vertex(0)[0]), std::abs(face->vertex(1)[0])) <=
+                                     x_paired * (1 + 1e-12) &&
+                                   c[1] < yc;
+                if (!s.full_width && std::abs(c[0]) < 1e-9 * R)
+                  face->set_boundary_id(roller_symmetry);
+                else if (rho > 0.5 * (R + hub))
+                  face->set_boundary_id(low ? roller_bottom : roller_side);
+                else
+                  face->set_boundary_id(roller_hub);
               }
             else
               {

@@ -9,6 +9,17 @@
 // top and the roller bottom are separate, coincident boundaries whose vertices (and hence
 // Lagrange support points) are matched pairwise in x, which makes node-to-node contact exact.
 //
+// Roller model disc (Spec::roller = disc): the roller is the actual cylinder of radius R,
+// centre (0, b + R), meshed as a polar grid (rays from the centre x rings of constant
+// depth) between its rim and a rigid hub of radius r_h = hub_radius_factor R at the centre.
+// The rays through the rim vertices of the contact zone are placed at the strip's x grid
+// (rim vertex (x_i, b + R - sqrt(R^2 - x_i^2))), so the node-to-node pairing in x is kept; the
+// ring depths follow the same grid as the half-plane roller's y grid; both then grow by the
+// grading ratio up to about max_element_factor R (the far cells) and end at the top of the
+// disc and at the hub. Near the contact (depth << R) this is the half-plane roller's
+// tensor grid bent onto the circle. The cells are straight-sided (the rim is the polygon
+// through the vertices: sagitta h^2/(8R), far cells (R/10)^2/(8R) = R/800).
+//
 // Grading: cells of size h = a_H / (elements per Hertz half-width) in a uniform square zone
 // of side 1.25 a_H at the contact corner (a <= a_H always holds, so the whole contact is
 // uniformly resolved), then growing geometrically by `grading_ratio` per cell in x and in y
@@ -35,7 +46,13 @@ namespace stripcheck::meshes
     roller_symmetry = 10, // x = 0 of the roller: u_x = 0
     roller_bottom   = 11, // y = b: contact surface of the roller
     roller_side     = 12, // x = roller_size: far boundary, half-plane (Flamant) traction
-    roller_top      = 13  // y = b + roller_size: far boundary, Flamant traction
+    roller_top      = 13, // y = b + roller_size: far boundary, Flamant traction
+    roller_hub      = 14  // disc: the circle r = r_h about the roller's centre (the rigid hub)
+  };
+  enum class Roller
+  {
+    half_plane, // the truncated half-plane y > b (the BEM's roller)
+    disc        // the cylinder of radius R (see the file comment)
   };
   enum MaterialId : unsigned int
   {
@@ -56,6 +73,10 @@ namespace stripcheck::meshes
     /// about x = 0 (-strip_length <= x <= strip_length, likewise the roller), with no
     /// symmetry boundaries: both ends of the strip are strip_end, both roller sides roller_side.
     bool full_width = false;
+    Roller roller = Roller::half_plane;
+    double roller_radius       = 0;    // R (disc): a_H <= R/4 (the contact zone 1.25 a_H within R/2)
+    double hub_radius_factor   = 0.1;  // disc: r_h = factor R, 0 < factor <= 0.5
+    double max_element_factor  = 0.1;  // disc: far cells grow to about factor R, 0 < factor <= 0.5
   };
 
   /// The mesh as built: actual sizes (the far boundaries fall on the graded grid).
@@ -63,7 +84,9 @@ namespace stripcheck::meshes
   {
     double       element_size   = 0; // h in the contact zone
     double       strip_length   = 0;
-    double       roller_size    = 0;
+    double       roller_size    = 0; // half-plane: the square's side; disc: R
+    double       hub_radius     = 0; // disc: r_h
+    double       contact_zone_end = 0; // disc: the paired rim ends at |x| = this (roller_bottom)
     unsigned int n_cells        = 0;
     unsigned int n_strip_cells  = 0;
     unsigned int n_roller_cells = 0;

@@ -70,6 +70,7 @@ namespace stripcheck::app
     p.strip_length_factor           = scene.fem_strip_length_factor;
     p.roller_size_factor            = scene.fem_roller_size_factor;
     p.grading_ratio                 = scene.fem_grading_ratio;
+    p.roller_model = scene.fem_roller_model == "disc" ? meshes::Roller::disc : meshes::Roller::half_plane;
     p.method                        = parse_method(scene.fem_contact_method);
     p.penalty_factor                = scene.fem_penalty_factor;
     p.tolerance                     = scene.fem_tolerance;
@@ -205,6 +206,20 @@ namespace stripcheck::app
                        {"assembly_seconds", r.assembly_seconds},
                        {"factorization_seconds", r.factorization_seconds},
                        {"solve_seconds", r.solve_seconds}};
+    if (scene.fem_roller_model == "disc")
+      {
+        // The disc's measures (fem.h): the diameter change against Johnson's eq. 5.36 for
+        // this P, a and material (the centre approach under a diametral load, equal to the
+        // diameter change under the hub load by Betti's theorem).
+        const double nu = scene.poisson_ratio, mu = scene.shear_modulus, R = scene.roller_radius;
+        const double johnson = -r.normal_load * (1 - nu) / (2 * M_PI * mu) * (2 * std::log(4 * R / a) - 1);
+        const std::vector<std::pair<std::string, double>> more = {
+          {"disc_diameter_change", r.disc_diameter_change},
+          {"disc_diameter_change_johnson", johnson},
+          {"disc_hub_approach", r.hub_approach},
+          {"disc_hub_radius", r.hub_radius}};
+        t.extra_numbers.insert(t.extra_numbers.end(), more.begin(), more.end());
+      }
     if (history)
       {
         const double fP = scene.friction_coefficient * r.normal_load;

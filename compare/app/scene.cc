@@ -81,6 +81,13 @@ namespace stripcheck::app
       prm.declare_entry("roller size factor", "16", Double(),
                         "The roller (a half-plane, as in the BEM) is meshed over a square of side "
                         "factor a_H loaded on its far sides by the half-plane (Flamant) traction of P. >= 2.");
+      prm.declare_entry("roller model", "half-plane", Selection("half-plane|disc"),
+                        "half-plane: the roller is the truncated half-plane of the BEM (square of side "
+                        "roller size factor a_H, Flamant traction on its far sides, gap x^2/(2R)). disc: "
+                        "the actual cylinder of radius R, pressed by P through a rigid hub of radius R/10 "
+                        "at its centre (the hub translates, does not rotate), free rim, gap R - "
+                        "sqrt(R^2 - x^2); cells graded from h at the contact to about R/10. Needs "
+                        "a_H <= R/4.");
       prm.declare_entry("grading ratio", "1.25", Double(),
                         "Growth of the cell size per cell away from the contact zone, 1 < q <= 2.");
       prm.declare_entry("contact method", "augmented lagrangian", Selection("penalty|augmented lagrangian"),
@@ -302,6 +309,7 @@ namespace stripcheck::app
     s.fem_strip_length_factor             = read_double(prm, "strip length factor");
     s.fem_roller_size_factor              = read_double(prm, "roller size factor");
     s.fem_grading_ratio                   = read_double(prm, "grading ratio");
+    s.fem_roller_model                    = prm.get("roller model");
     s.fem_contact_method                  = prm.get("contact method");
     s.fem_penalty_factor                  = read_double(prm, "penalty factor");
     s.fem_tolerance                       = read_double(prm, "tolerance");
@@ -446,6 +454,10 @@ namespace stripcheck::app
         s.warnings.push_back("the contact half-width (about " + fmt(aH) + ") is not small against the roller radius " +
                              fmt(s.roller_radius) + " (a/R about " + fmt(aH / s.roller_radius) +
                              " > 0.01): both solvers treat the roller as a half-plane, which assumes a << R");
+      if (s.fem_roller_model == "disc")
+        require(aH <= 0.25 * s.roller_radius, "fem/roller model", s.fem_roller_model,
+                "needs a_H/R <= 0.25 (the scene has a_H/R about " + fmt(aH / s.roller_radius) +
+                  "): the disc's paired rim, holding the contact zone 1.25 a_H, lies within |x| <= R/2");
       const double b_over_aH = s.strip_semi_thickness / aH;
       const double n_thick   = b_over_aH * s.fem_elements_per_hertz_half_width;
       if (n_thick < 4.0)

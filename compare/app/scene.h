@@ -46,6 +46,7 @@ namespace stripcheck::app
     double fem_strip_length_factor = 8;                // L_strip = 1.25 a_H + factor b
     double fem_roller_size_factor = 16;                // meshed roller square side = factor a_H
     double fem_grading_ratio = 1.25;                   // cell growth away from the contact
+    std::string fem_roller_model = "half-plane";       // | disc (fem/fem.h Problem::roller_model)
     std::string fem_contact_method = "augmented lagrangian"; // | penalty
     double fem_penalty_factor = 1e3;                   // eps = factor E/h
     double fem_tolerance = 1e-10;                      // max penetration / a_H
