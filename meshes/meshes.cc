@@ -303,6 +303,9 @@ namespace stripcheck::meshes
         info.contact_zone_end = x_paired;
       }
 
+    for (const auto &cell : tria.active_cell_iterators())
+      if (cell->material_id() == roller_material)
+        info.largest_roller_cell = std::max(info.largest_roller_cell, cell->diameter());
     const double eps = 1e-9 * std::max({info.strip_length, info.roller_size, b});
     for (const auto &cell : tria.active_cell_iterators())
       for (const unsigned int f : cell->face_indices())

@@ -77,6 +77,40 @@ namespace stripcheck::app
     return c;
   }
 
+  std::string roller_attribution(const Scene &scene, const compare::TractionProfile &B,
+                                 const compare::TractionProfile &F)
+  {
+    const double t  = F.contact_half_width / scene.roller_radius;
+    const double ea = half_plane_error_a.at(t), ep = half_plane_error_pmax.at(t);
+    const double da = F.a_over_aH / B.a_over_aH - 1, dp = F.pmax_over_pH() / B.pmax_over_pH() - 1;
+    std::ostringstream o;
+    o << std::setprecision(3) << "a/R = " << t << ". ";
+    auto share = [](double law, double d) {
+      std::ostringstream s;
+      s << std::setprecision(3);
+      if (d == 0)
+        s << "(the difference is 0)";
+      else
+        s << "(" << std::min(999.0, 100 * law / std::abs(d)) << " % of the difference's size)";
+      return s.str();
+    };
+    if (scene.fem_roller_model == "disc")
+      o << "The FEM meshes the disc of radius R, the BEM treats the roller as a half-plane. The half-plane "
+           "idealisation alone accounts for about "
+        << 100 * ea << " % in a/a_H " << share(ea, da) << " and " << 100 * ep << " % in p_max/p_H "
+        << share(ep, dp) << " of the FEM - BEM differences (" << 100 * da << " %, " << 100 * dp
+        << " %): the law |disc/half-plane - 1| = 0.38 (a/R)^1.98 (a/a_H), 0.61 (a/R)^2.38 (p_max/p_H) measured by "
+           "`stripcheck converge --study roller`; the FEM's a/a_H is smaller and its p_max/p_H larger on the "
+           "disc. The rest is the solvers' discretisation (their error bars).";
+    else
+      o << "Both solvers treat the roller as a half-plane, so none of the FEM - BEM difference is that "
+           "idealisation; against the real disc both are off by about "
+        << 100 * ea << " % in a/a_H and " << 100 * ep
+        << " % in p_max/p_H here (measured law 0.38 (a/R)^1.98, 0.61 (a/R)^2.38, `converge --study roller`; run "
+           "with fem/roller model = disc to see it).";
+    return o.str();
+  }
+
   ComparisonReport report(const Scene &scene, const Comparison &c)
   {
     const compare::TractionProfile &B = c.bem, &F = c.fem;
@@ -362,6 +396,7 @@ namespace stripcheck::app
           m << "- " << w << "\n";
         m << "\n";
       }
+    m << "**Roller:** " << roller_attribution(scene, B, F) << "\n\n";
     m << "Same physical load P = " << fmt(B.normal_load, 8) << " (the BEM's load for the scene's b/a, or the "
       << "scene's load). BEM: S = " << fmt(1.0 / bem_spacing) << " (node spacing a/" << fmt(1.0 / bem_spacing) << "), "
       << B.n_unknowns << " unknowns, " << fmt(c.bem_seconds, 3) << " s. FEM: element size " << fmt(fem_spacing, 3)

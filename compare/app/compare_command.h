@@ -44,6 +44,15 @@ namespace stripcheck::app
     std::string difference_csv;
   };
 
+  /// What part of the FEM - BEM discrepancy is the half-plane roller (issue 14): one
+  /// paragraph for comparison.md and report.html, from the measured law of `converge --study
+  /// roller` (scene.h, HalfPlaneErrorLaw) at the scene's a/R. With fem/roller model = disc the
+  /// FEM has the real roller and the BEM the half-plane: that share of the a/a_H and p_max/p_H
+  /// differences is expected from the idealisation alone; with the half-plane FEM neither
+  /// solver has it, and the same law says how far both may be from the real roller.
+  std::string roller_attribution(const Scene &scene, const compare::TractionProfile &bem,
+                                 const compare::TractionProfile &fem);
+
   /// The discrepancies against the scene's tolerances (subsection compare) and both
   /// solvers' error bars.
   ComparisonReport report(const Scene &scene, const Comparison &comparison);

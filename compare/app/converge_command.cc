@@ -317,6 +317,180 @@ namespace stripcheck::app
       cs.plot = gp.str();
       return cs;
     }
+    /// Least-squares line through (log x, log y): y = C x^k; k's standard error from the
+    /// residuals (0 with two points).
+    struct PowerLaw
+    {
+      double k = std::nan(""), C = std::nan(""), k_error = std::nan("");
+      std::size_t n = 0;
+      double at(double x) const { return C * std::pow(x, k); }
+      double where(double y) const { return std::pow(y / C, 1.0 / k); }
+    };
+    PowerLaw fit_power_law(const std::vector<std::pair<double, double>> &xy)
+    {
+      PowerLaw f;
+      f.n = xy.size();
+      if (xy.size() < 2)
+        return f;
+      double sx = 0, sy = 0, sxx = 0, sxy = 0;
+      for (const auto &[x, y] : xy)
+        {
+          const double lx = std::log(x), ly = std::log(y);
+          sx += lx;
+          sy += ly;
+          sxx += lx * lx;
+          sxy += lx * ly;
+        }
+      const double n = static_cast<double>(xy.size()), d = n * sxx - sx * sx;
+      f.k = (n * sxy - sx * sy) / d;
+      f.C = std::exp((sy - f.k * sx) / n);
+      if (xy.size() > 2)
+        {
+          double ss = 0;
+          for (const auto &[x, y] : xy)
+            ss += std::pow(std::log(y) - std::log(f.at(x)), 2);
+          f.k_error = std::sqrt(ss / (n - 2) * n / d);
+        }
+      else
+        f.k_error = 0;
+      return f;
+    }
+
+    /// The roller study (issue 14): the FEM with the half-plane roller and with the disc at
+    /// a/R = 1e-3 .. 0.2 (R set from the scene's a = b/(b/a); the load scaled as 1/R, which
+    /// keeps the BEM's b/a exact), each with its own error bars; the difference disc -
+    /// half-plane (the half-plane idealisation's error) in a/a_H and p_max/p_H, resolved where
+    /// it exceeds the sum of the two error bars; the growth law |difference| = C (a/R)^k
+    /// fitted to the resolved points, and where it passes 0.1 % and 1 %.
+    ConvergenceStudy roller_study(const Scene &base, const std::string &scene_file,
+                                  const std::vector<std::string> &overrides, double load)
+    {
+      if (!(base.b_over_a > 0))
+        throw InputError("option --study = roller: needs a scene that gives load/b over a (the study sets R from "
+                         "a = b/(b/a)); this one gives load/normal load = " + fmt(base.normal_load));
+      const double a = base.strip_semi_thickness / base.b_over_a;
+      struct Row
+      {
+        double t, R, P;
+        Run    hp, disc;
+      };
+      std::vector<Row> rows;
+      for (double t : {1e-3, 1e-2, 0.05, 0.1, 0.2})
+        {
+          const double R = a / t, P = load * base.roller_radius / R;
+          std::vector<std::string> o = overrides;
+          o.push_back("geometry/roller radius=" + fmt(R, 17));
+          auto with_model = [&](const std::string &m) {
+            std::vector<std::string> v = o;
+            v.push_back("fem/roller model=" + m);
+            return v;
+          };
+          Row r{t, R, P, run_one("fem", scene_file, with_model("half-plane"), "a/R", t, P, true),
+                run_one("fem", scene_file, with_model("disc"), "a/R", t, P, true)};
+          rows.push_back(std::move(r));
+        }
+      // Relative difference of two estimates and its error bar (the two bars added: the
+      // levels share the strip mesh, so this is conservative).
+      struct Diff
+      {
+        double d, err, raw;
+        bool   resolved() const { return std::abs(d) > err; }
+      };
+      auto diff = [](const compare::Estimate &h, const compare::Estimate &c) {
+        return Diff{c.value / h.value - 1, (std::abs(h.error) + std::abs(c.error)) / std::abs(h.value),
+                    c.raw / h.raw - 1};
+      };
+      std::vector<std::pair<double, double>> fa, fp;
+      std::ostringstream csv, md, gp;
+      csv << std::setprecision(10)
+          << "a_over_R,R,P,a_over_aH_half_plane,error,a_over_aH_disc,error,difference_a,difference_a_error,"
+             "difference_a_raw,pmax_over_pH_half_plane,error,pmax_over_pH_disc,error,difference_pmax,"
+             "difference_pmax_error,difference_pmax_raw,n_cells_half_plane,n_cells_disc,seconds_half_plane,"
+             "seconds_disc,disc_diameter_change_over_johnson\n";
+      for (const auto &r : rows)
+        {
+          const auto &h = r.hp.profile, &c = r.disc.profile;
+          const Diff  da = diff(h.a_over_aH_estimate, c.a_over_aH_estimate);
+          const Diff  dp = diff(h.pmax_over_pH_estimate, c.pmax_over_pH_estimate);
+          if (da.resolved())
+            fa.emplace_back(r.t, std::abs(da.d));
+          if (dp.resolved())
+            fp.emplace_back(r.t, std::abs(dp.d));
+          csv << r.t << "," << r.R << "," << r.P << "," << h.a_over_aH_estimate.value << ","
+              << h.a_over_aH_estimate.error << "," << c.a_over_aH_estimate.value << "," << c.a_over_aH_estimate.error
+              << "," << da.d << "," << da.err << "," << da.raw << "," << h.pmax_over_pH_estimate.value << ","
+              << h.pmax_over_pH_estimate.error << "," << c.pmax_over_pH_estimate.value << ","
+              << c.pmax_over_pH_estimate.error << "," << dp.d << "," << dp.err << "," << dp.raw << ","
+              << h.extra("n_cells", 0) << "," << c.extra("n_cells", 0) << "," << r.hp.seconds << ","
+              << r.disc.seconds << ","
+              << c.extra("disc_diameter_change", 0) / c.extra("disc_diameter_change_johnson", 1) << "\n";
+        }
+      const PowerLaw la = fit_power_law(fa), lp = fit_power_law(fp);
+      auto law = [&](const PowerLaw &l, const std::string &what) {
+        std::ostringstream o;
+        if (l.n < 2)
+          o << what << ": fewer than two resolved points, no law fitted";
+        else
+          o << what << ": |difference| = " << fmt(l.C, 3) << " (a/R)^" << fmt(l.k, 3)
+            << (l.n > 2 ? " +- " + fmt(l.k_error, 2) : std::string(" (two points)")) << " (" << l.n
+            << " resolved points); passes 0.1 % at a/R = " << fmt(l.where(1e-3), 3) << ", 1 % at a/R = "
+            << fmt(l.where(1e-2), 3);
+        return o.str();
+      };
+      ConvergenceStudy cs;
+      cs.summary.push_back(law(la, "a/a_H"));
+      cs.summary.push_back(law(lp, "p_max/p_H"));
+      md << "# stripcheck converge: " << base.name << " (" << base.regime << "), study: roller\n\n"
+         << "The FEM with the half-plane roller (the BEM's idealisation) and with the disc of radius R, at the "
+         << "scene's b/a and a/R = 1e-3 .. 0.2 (R = a/(a/R), a = b/(b/a) = " << fmt(a) << "; P scaled as 1/R). "
+         << "Each value is the FEM's extrapolated one with its own error bar; difference = disc/half-plane - 1 "
+         << "(the half-plane's error if the disc is the real roller), its bar the sum of the two (the raw "
+         << "difference on the one mesh beside it); resolved where |difference| > bar. The growth law is fitted "
+         << "(least squares in log-log) to the resolved points only.\n\n"
+         << "| a/R | a/a_H half-plane | a/a_H disc | difference | bar | raw | p_max/p_H half-plane | p_max/p_H disc | "
+            "difference | bar | raw | cells hp / disc | time hp / disc [s] |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      for (const auto &r : rows)
+        {
+          const auto &h = r.hp.profile, &c = r.disc.profile;
+          const Diff  da = diff(h.a_over_aH_estimate, c.a_over_aH_estimate);
+          const Diff  dp = diff(h.pmax_over_pH_estimate, c.pmax_over_pH_estimate);
+          md << "| " << fmt(r.t) << " | " << fmt(h.a_over_aH_estimate.value, 7) << " +- "
+             << fmt(h.a_over_aH_estimate.error, 2) << " | " << fmt(c.a_over_aH_estimate.value, 7) << " +- "
+             << fmt(c.a_over_aH_estimate.error, 2) << " | " << fmt(da.d, 3) << (da.resolved() ? "" : " (unresolved)")
+             << " | " << fmt(da.err, 2) << " | " << fmt(da.raw, 3) << " | " << fmt(h.pmax_over_pH_estimate.value, 7)
+             << " +- " << fmt(h.pmax_over_pH_estimate.error, 2) << " | " << fmt(c.pmax_over_pH_estimate.value, 7)
+             << " +- " << fmt(c.pmax_over_pH_estimate.error, 2) << " | " << fmt(dp.d, 3)
+             << (dp.resolved() ? "" : " (unresolved)") << " | " << fmt(dp.err, 2) << " | " << fmt(dp.raw, 3) << " | "
+             << h.extra("n_cells", 0) << " / " << c.extra("n_cells", 0) << " | " << fmt(r.hp.seconds, 3) << " / "
+             << fmt(r.disc.seconds, 3) << " |\n";
+        }
+      md << "\nGrowth law (fitted to the resolved differences):\n\n* " << law(la, "a/a_H") << "\n* "
+         << law(lp, "p_max/p_H") << "\n\n![difference against a/R](converge.png)\n";
+      gp << "set terminal pngcairo size 900,600 font 'Sans,11'\nset output 'converge.png'\nset datafile separator ','\n"
+         << "set logscale xy\nset grid\nset key top left\nset xlabel 'a/R'\nset xrange [5e-4:0.4]\n"
+         << "set ylabel '|disc / half-plane - 1|'\nset format y '%.0e'\n"
+         << "set title \"" << base.name << ": the half-plane roller's error against the disc (b/a = " << fmt(base.b_over_a)
+         << ")\"\n"
+         << "set arrow from 5e-4,1e-3 to 0.4,1e-3 nohead dt 2 lc rgb 'gray'\n"
+         << "set arrow from 5e-4,1e-2 to 0.4,1e-2 nohead dt 2 lc rgb 'gray'\n";
+      std::string fits;
+      if (la.n >= 2)
+        fits += ", " + fmt(la.C, 6) + "*x**" + fmt(la.k, 6) + " lc rgb '#1f77b4' dt 3 title 'fit a/a_H: k = " +
+                fmt(la.k, 3) + "'";
+      if (lp.n >= 2)
+        fits += ", " + fmt(lp.C, 6) + "*x**" + fmt(lp.k, 6) + " lc rgb '#d62728' dt 3 title 'fit p_{max}/p_H: k = " +
+                fmt(lp.k, 3) + "'";
+      gp << "plot 'converge.csv' skip 1 using 1:(abs($8)):9 with yerrorbars pt 7 lc rgb '#1f77b4' title 'a/a_H "
+            "(bar: both error bars)', "
+         << "'' skip 1 using 1:(abs($10)) with points pt 6 lc rgb '#1f77b4' title 'a/a_H, raw (one mesh)', "
+         << "'' skip 1 using 1:(abs($15)):16 with yerrorbars pt 5 lc rgb '#d62728' title 'p_{max}/p_H', "
+         << "'' skip 1 using 1:(abs($17)) with points pt 4 lc rgb '#d62728' title 'p_{max}/p_H, raw'" << fits << "\n";
+      cs.csv      = csv.str();
+      cs.markdown = md.str();
+      cs.plot     = gp.str();
+      return cs;
+    }
   } // namespace
 
   ConvergenceStudy converge(const std::string &scene_file, const std::vector<std::string> &overrides,
@@ -331,6 +505,12 @@ namespace stripcheck::app
     const double load = scene_normal_load(base);
     if (study == "resolution")
       return resolution_study(base, scene_file, overrides, want_bem, want_fem, load);
+    if (study == "roller")
+      {
+        if (!want_fem || want_bem)
+          throw InputError("option --study = roller: needs --solver fem");
+        return roller_study(base, scene_file, overrides, load);
+      }
     auto with = [&](std::vector<std::string> extra) {
       std::vector<std::string> o = overrides;
       o.insert(o.end(), extra.begin(), extra.end());
@@ -383,7 +563,7 @@ namespace stripcheck::app
         reference_rule = study == "domain" ? "the largest domain (factor 4)" : "the augmented-Lagrangian run";
       }
     else
-      throw InputError("option --study = " + study + ": must be resolution, increments, domain or penalty");
+      throw InputError("option --study = " + study + ": must be resolution, increments, domain, penalty or roller");
 
     // The reference.
     double A_ref, p_ref, c_ref;

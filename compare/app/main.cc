@@ -50,7 +50,7 @@ namespace
       exit 0 when all agree, 1 when one disagrees, 4 when none disagrees but one is
       unresolved (its combined error bar exceeds the tolerance).
 )"},
-      {"converge", R"(  stripcheck converge SCENE.prm --solver bem|fem|both [--study resolution|increments|domain|penalty]
+      {"converge", R"(  stripcheck converge SCENE.prm --solver bem|fem|both [--study resolution|increments|domain|penalty|roller]
                      [--out DIR] [--set "path/entry=value"]...
       The speed/accuracy trade: every run timed, its error against a stated reference
       (resolution: each solver's finest level with its own error estimate; the errors

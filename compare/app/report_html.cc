@@ -280,6 +280,7 @@ namespace stripcheck::app
           h << "<li class=\"warn\">" << escape(w) << "</li>\n";
         h << "</ul>\n";
       }
+    h << "<h2>Roller</h2>\n<p>" << escape(roller_attribution(scene, B, F)) << "</p>\n";
     h << "<h2>Verdicts</h2>\n<p>Same physical load P = " << fmt(B.normal_load, 8)
       << " (scene units). Relative quantities: error bars and differences over the BEM value. Traction norms in "
          "p_H.</p>\n<table>\n<tr><th>quantity</th><th>BEM</th><th>FEM</th><th>difference</th><th>combined "

@@ -71,6 +71,7 @@ namespace stripcheck::app
     p.roller_size_factor            = scene.fem_roller_size_factor;
     p.grading_ratio                 = scene.fem_grading_ratio;
     p.roller_model = scene.fem_roller_model == "disc" ? meshes::Roller::disc : meshes::Roller::half_plane;
+    p.hub_radius_factor = scene.fem_hub_radius_factor;
     p.method                        = parse_method(scene.fem_contact_method);
     p.penalty_factor                = scene.fem_penalty_factor;
     p.tolerance                     = scene.fem_tolerance;

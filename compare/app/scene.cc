@@ -84,10 +84,14 @@ namespace stripcheck::app
       prm.declare_entry("roller model", "half-plane", Selection("half-plane|disc"),
                         "half-plane: the roller is the truncated half-plane of the BEM (square of side "
                         "roller size factor a_H, Flamant traction on its far sides, gap x^2/(2R)). disc: "
-                        "the actual cylinder of radius R, pressed by P through a rigid hub of radius R/10 "
-                        "at its centre (the hub translates, does not rotate), free rim, gap R - "
+                        "the actual cylinder of radius R, pressed by P through a rigid hub (hub radius "
+                        "factor) at its centre (the hub translates, does not rotate), free rim, gap R - "
                         "sqrt(R^2 - x^2); cells graded from h at the contact to about R/10. Needs "
                         "a_H <= R/4.");
+      prm.declare_entry("hub radius factor", "0.1", Double(),
+                        "disc: radius of the rigid hub r_h = factor R, 0 < factor <= 0.5. The hub's "
+                        "rigidity stiffens the disc by O(r_h/R) (its core does not compress): the "
+                        "diameter change approaches Johnson's closed form linearly as r_h -> 0.");
       prm.declare_entry("grading ratio", "1.25", Double(),
                         "Growth of the cell size per cell away from the contact zone, 1 < q <= 2.");
       prm.declare_entry("contact method", "augmented lagrangian", Selection("penalty|augmented lagrangian"),
@@ -310,6 +314,7 @@ namespace stripcheck::app
     s.fem_roller_size_factor              = read_double(prm, "roller size factor");
     s.fem_grading_ratio                   = read_double(prm, "grading ratio");
     s.fem_roller_model                    = prm.get("roller model");
+    s.fem_hub_radius_factor               = read_double(prm, "hub radius factor");
     s.fem_contact_method                  = prm.get("contact method");
     s.fem_penalty_factor                  = read_double(prm, "penalty factor");
     s.fem_tolerance                       = read_double(prm, "tolerance");
@@ -407,6 +412,8 @@ namespace stripcheck::app
     require(finite(s.fem_roller_size_factor) && s.fem_roller_size_factor >= 2.0 && s.fem_roller_size_factor <= 1000,
             "fem/roller size factor",
             fmt(s.fem_roller_size_factor), "must satisfy 2 <= factor <= 1000 (must be >= 2)");
+    require(finite(s.fem_hub_radius_factor) && s.fem_hub_radius_factor > 0.0 && s.fem_hub_radius_factor <= 0.5,
+            "fem/hub radius factor", fmt(s.fem_hub_radius_factor), "must satisfy 0 < r_h/R <= 0.5");
     require(finite(s.fem_grading_ratio) && s.fem_grading_ratio > 1.0 && s.fem_grading_ratio <= 2.0,
             "fem/grading ratio", fmt(s.fem_grading_ratio), "must satisfy 1 < q <= 2");
     require(finite(s.fem_penalty_factor) && s.fem_penalty_factor >= 1.0 && s.fem_penalty_factor <= 1e12,
@@ -450,10 +457,19 @@ namespace stripcheck::app
                           ? std::sqrt(4.0 * (1.0 - s.poisson_ratio) * s.normal_load * s.roller_radius /
                                       (M_PI * s.shear_modulus))
                           : s.strip_semi_thickness / s.b_over_a;
-      if (aH > 0.01 * s.roller_radius)
-        s.warnings.push_back("the contact half-width (about " + fmt(aH) + ") is not small against the roller radius " +
-                             fmt(s.roller_radius) + " (a/R about " + fmt(aH / s.roller_radius) +
-                             " > 0.01): both solvers treat the roller as a half-plane, which assumes a << R");
+      // The threshold is measured (scene.h, HalfPlaneErrorLaw: `converge --study roller`):
+      // above a/R = 0.05 the half-plane roller's error in a/a_H exceeds 0.1 %.
+      const double t = aH / s.roller_radius;
+      if (t > half_plane_warning_a_over_R)
+        s.warnings.push_back(
+          "the contact half-width (about " + fmt(aH) + ") is not small against the roller radius " +
+          fmt(s.roller_radius) + " (a/R about " + fmt(t) + " > " + fmt(half_plane_warning_a_over_R) + "): " +
+          (s.fem_roller_model == "disc"
+             ? "the BEM treats the roller as a half-plane (the FEM meshes the disc)"
+             : "both solvers treat the roller as a half-plane (fem/roller model = disc meshes the real one)") +
+          "; measured against the disc, that idealisation's error is about " +
+          fmt(100 * half_plane_error_a.at(t)) + " % in a/a_H and " + fmt(100 * half_plane_error_pmax.at(t)) +
+          " % in p_max/p_H here (0.1 % at a/R = 0.05, 1 % at 0.16; converge --study roller)");
       if (s.fem_roller_model == "disc")
         require(aH <= 0.25 * s.roller_radius, "fem/roller model", s.fem_roller_model,
                 "needs a_H/R <= 0.25 (the scene has a_H/R about " + fmt(aH / s.roller_radius) +
@@ -476,6 +492,9 @@ namespace stripcheck::app
     s.resolved_prm = out.str();
     return s;
   }
+
+  const HalfPlaneErrorLaw half_plane_error_a{0.381, 1.98}, half_plane_error_pmax{0.61, 2.38};
+  double HalfPlaneErrorLaw::at(double a_over_R) const { return C * std::pow(a_over_R, k); }
 
   std::string default_scene_text()
   {

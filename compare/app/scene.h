@@ -47,6 +47,7 @@ namespace stripcheck::app
     double fem_roller_size_factor = 16;                // meshed roller square side = factor a_H
     double fem_grading_ratio = 1.25;                   // cell growth away from the contact
     std::string fem_roller_model = "half-plane";       // | disc (fem/fem.h Problem::roller_model)
+    double fem_hub_radius_factor = 0.1;                // disc: r_h/R
     std::string fem_contact_method = "augmented lagrangian"; // | penalty
     double fem_penalty_factor = 1e3;                   // eps = factor E/h
     double fem_tolerance = 1e-10;                      // max penetration / a_H
@@ -74,6 +75,24 @@ namespace stripcheck::app
     /// start with "FEM: ".
     std::vector<std::string> warnings;
   };
+
+  /// The half-plane roller's error against the real disc, |FEM(disc)/FEM(half-plane) - 1| =
+  /// C (a/R)^k, as measured by `stripcheck converge --study roller` (2026-12-16, frictionless,
+  /// N = 16, the FEM's extrapolated values; fitted to a/R = 0.05, 0.1, 0.2, where the
+  /// difference exceeds both error bars): a/a_H 0.381 (a/R)^1.98 +- 0.006 at b/a = 1 and 3
+  /// (0.416 at b/a = 0.5), p_max/p_H 0.61 (a/R)^2.38 +- 0.26 at b/a = 1 (0.49 at 3, 0.70 at
+  /// 0.5). The half-plane's a/a_H error passes 0.1 % at a/R = 0.048-0.050 and 1 % at
+  /// 0.153-0.159; its p_max/p_H error 0.1 % at 0.064-0.067, 1 % at 0.168-0.180. A measured
+  /// law quoted for warnings and the report's attribution, never applied as a correction.
+  struct HalfPlaneErrorLaw
+  {
+    double C, k;
+    double at(double a_over_R) const;
+  };
+  extern const HalfPlaneErrorLaw half_plane_error_a, half_plane_error_pmax;
+  /// The a/R above which a scene is warned about the half-plane roller: where the measured
+  /// a/a_H error passes 0.1 % (0.38 (a/R)^1.98 = 1e-3 at a/R = 0.050, b/a = 1).
+  inline constexpr double half_plane_warning_a_over_R = 0.05;
 
   /// Parse SCENE.prm, then apply overrides ("path/entry=value"), then check every rule.
   Scene read_scene(const std::string &file, const std::vector<std::string> &overrides);
