@@ -82,7 +82,10 @@ namespace stripcheck::app
   {
     const double t  = F.contact_half_width / scene.roller_radius;
     const double ea = half_plane_error_a.at(t), ep = half_plane_error_pmax.at(t);
-    const double da = F.a_over_aH / B.a_over_aH - 1, dp = F.pmax_over_pH() / B.pmax_over_pH() - 1;
+    // Each solver's best value: the extrapolated one where it has error bars.
+    auto best = [](const compare::Estimate &e, double raw) { return e.estimated() ? e.value : raw; };
+    const double da = best(F.a_over_aH_estimate, F.a_over_aH) / best(B.a_over_aH_estimate, B.a_over_aH) - 1;
+    const double dp = best(F.pmax_over_pH_estimate, F.pmax_over_pH()) / best(B.pmax_over_pH_estimate, B.pmax_over_pH()) - 1;
     std::ostringstream o;
     o << std::setprecision(3) << "a/R = " << t << ". ";
     auto share = [](double law, double d) {

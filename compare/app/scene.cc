@@ -90,8 +90,8 @@ namespace stripcheck::app
                         "a_H <= R/4.");
       prm.declare_entry("hub radius factor", "0.1", Double(),
                         "disc: radius of the rigid hub r_h = factor R, 0 < factor <= 0.5. The hub's "
-                        "rigidity stiffens the disc by O(r_h/R) (its core does not compress): the "
-                        "diameter change approaches Johnson's closed form linearly as r_h -> 0.");
+                        "rigidity stiffens the disc slightly: the diameter change approaches Johnson's "
+                        "closed form as (r_h/R)^2 (measured) as r_h -> 0.");
       prm.declare_entry("grading ratio", "1.25", Double(),
                         "Growth of the cell size per cell away from the contact zone, 1 < q <= 2.");
       prm.declare_entry("contact method", "augmented lagrangian", Selection("penalty|augmented lagrangian"),
