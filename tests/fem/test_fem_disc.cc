@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <regex>
+#include <sstream>
 #include <tuple>
 #include <string>
 
@@ -197,4 +198,40 @@ TEST(FemDisc, SceneEntryIsValidated)
       EXPECT_NE(r.err.find(rule), std::string::npos) << r.err;
       EXPECT_FALSE(fs::exists(out)) << set;
     }
+}
+
+// `converge --study roller` at N = 8 (18 s): five a/R rows, every number finite, the plot
+// made, and the fitted growth of the a/a_H difference second order in a/R (exponent 1.5 ..
+// 2.5; measured 1.96 at N = 8, 1.98 +- 0.006 at N = 16): the disc departs from the
+// half-plane through terms of relative order (a/R)^2 (the circle's gap against the
+// parabola, x^4/(8R^3) over x^2/(2R), and the disc's finite compliance), and the fit is made
+// from the data, not assumed. The 0.1 % crossing lies between a/R = 0.01 and 0.1.
+TEST(FemDisc, RollerStudyFindsSecondOrderGrowth)
+{
+  const fs::path out = scratch("roller-study");
+  fs::remove_all(out);
+  const RunResult r = run("converge " + scene_path("default") + " --solver fem --study roller --out " + out.string() +
+                          " --set \"fem/elements per hertz half-width=8\"");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "converge.png"));
+  const std::string csv = slurp(out / "converge.csv");
+  EXPECT_EQ(csv.find("nan"), std::string::npos);
+  std::istringstream lines(csv);
+  std::string        line;
+  std::getline(lines, line);
+  EXPECT_EQ(line.rfind("a_over_R,R,P,", 0), 0u) << line;
+  unsigned int n_rows = 0;
+  while (std::getline(lines, line))
+    n_rows += !line.empty();
+  EXPECT_EQ(n_rows, 5u);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m,
+                                std::regex("a/a_H: \\|difference\\| = ([0-9.e+-]+) \\(a/R\\)\\^([0-9.e+-]+).*passes "
+                                           "0.1 % at a/R = ([0-9.e+-]+)")))
+    << r.out;
+  const double k = std::stod(m[2]), t1 = std::stod(m[3]);
+  EXPECT_GT(k, 1.5) << r.out;
+  EXPECT_LT(k, 2.5) << r.out;
+  EXPECT_GT(t1, 0.01) << r.out;
+  EXPECT_LT(t1, 0.1) << r.out;
 }
