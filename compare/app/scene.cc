@@ -410,7 +410,7 @@ namespace stripcheck::app
       require(S <= 640, "bem/elements per half-width", std::to_string(S),
               "must be <= 640 in the history regimes (adhesive, frictional, mindlin, fretting): each of "
               "their hundreds of load steps solves a dense system of about 4S unknowns (O(S^2) a solve "
-              "with the reused factorisation, O(S^3) a refactorisation), so S = 320 takes about 10-40 s, "
+              "with the reused factorisation, O(S^3) a refactorisation), so S = 320 takes about 40 s, "
               "S = 640 several minutes and S = 2000 would take hours");
 
     require(fem_order >= 1 && fem_order <= 4, "fem/element order", std::to_string(fem_order),
