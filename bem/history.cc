@@ -310,6 +310,26 @@ namespace stripcheck::bem
       return std::abs(s.Q[i]) > f * std::max(s.P[i], 0.0) * (1.0 + 1e-9) + 1e-12;
     }
 
+    // The stick node of m1..m2 with the largest excess |Q| - f P over the Coulomb bound, and
+    // that excess (0 when none violates it).
+    std::pair<int, double> largest_violation(const State &s, int m1, int m2, double f)
+    {
+      const int S = (static_cast<int>(s.P.size()) - 1) / 2;
+      int       worst = 0;
+      double    excess = 0.0;
+      for (int m = m1; m <= m2; ++m)
+        if (violates(s, m, f))
+          {
+            const double e = std::abs(s.Q[m + S]) - f * s.P[m + S];
+            if (e > excess)
+              {
+                excess = e;
+                worst = m;
+              }
+          }
+      return {worst, excess};
+    }
+
     // The previous step's u~ at x~ (linear between its nodes); nullopt outside its contact.
     std::optional<double> previous_u(const State &prev, double x)
     {
@@ -801,18 +821,7 @@ namespace stripcheck::bem
                   cfg = make(ratio);
                   s = solve_config(t, cfg, f, &solver);
                   ++n_solves;
-                  int worst = 0;
-                  double excess = 0.0;
-                  for (int m = m1; m <= m2; ++m)
-                    if (violates(s, m, f))
-                      {
-                        const double e = std::abs(s.Q[m + Si]) - f * s.P[m + Si];
-                        if (e > excess)
-                          {
-                            excess = e;
-                            worst = m;
-                          }
-                      }
+                  const auto [worst, excess] = largest_violation(s, m1, m2, f);
                   if (excess == 0.0)
                     break;
                   if (m1 == m2)
@@ -1086,18 +1095,7 @@ namespace stripcheck::bem
             cfg = make(ratio);
             s = solve_config(t, cfg, f, &solver);
             ++n_solves;
-            int worst = 0;
-            double excess = 0.0;
-            for (int m = m1; m <= m2; ++m)
-              if (violates(s, m, f))
-                {
-                  const double e = std::abs(s.Q[m + Si]) - f * s.P[m + Si];
-                  if (e > excess)
-                    {
-                      excess = e;
-                      worst = m;
-                    }
-                }
+            const auto [worst, excess] = largest_violation(s, m1, m2, f);
             if (excess == 0.0)
               break;
             if (m1 == m2)
