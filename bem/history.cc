@@ -330,6 +330,59 @@ namespace stripcheck::bem
       return {worst, excess};
     }
 
+    // The tangential configuration of note 9 and of the fretting legs: nodes m1..m2 stick at
+    // u~ = U_m (+ the unknown shift delta), the others slip with q = slip_sign f p.
+    Config tangential_config(int S, int m1, int m2, const std::vector<double> &U, const std::vector<double> &slip_sign,
+                             double ratio)
+    {
+      Config cfg;
+      cfg.load_ratio = ratio;
+      cfg.node.resize(2 * S + 1);
+      for (int m = -(S - 1); m <= S - 1; ++m)
+        {
+          NodeCondition &nc = cfg.node[m + S];
+          if (m >= m1 && m <= m2)
+            {
+              nc.row = Row::stick_known;
+              nc.U = U[m + S];
+            }
+          else
+            {
+              nc.row = Row::slip;
+              nc.slip_sign = slip_sign[m + S];
+            }
+        }
+      return cfg;
+    }
+
+    // One tangential increment to Q/(fP) = ratio: while a stick node exceeds f p, the end of
+    // the stick zone nearer the largest violation recedes by one node, which slips with the
+    // sign of its stick traction (note 9: the stick zone only recedes within a monotone leg).
+    // Returns the accepted state; cfg is its configuration, n_solves the solves it took.
+    State recede_to_coulomb(const InfluenceTable &t, double f, double ratio, const std::vector<double> &U, int &m1,
+                            int &m2, std::vector<double> &slip_sign, Config &cfg, unsigned &n_solves,
+                            internal::ReusedFactorisation &solver)
+    {
+      const int S = static_cast<int>(t.elements_per_half_width());
+      n_solves = 0;
+      for (;;)
+        {
+          cfg = tangential_config(S, m1, m2, U, slip_sign, ratio);
+          State s = solve_config(t, cfg, f, &solver);
+          ++n_solves;
+          const auto [worst, excess] = largest_violation(s, m1, m2, f);
+          if (excess == 0.0)
+            return s;
+          if (m1 == m2)
+            throw NoConvergence("Q/(fP) = " + std::to_string(ratio) + " leaves no stick node at S = " +
+                                  std::to_string(S) + " (the stick zone is narrower than a node spacing: raise S)",
+                                n_solves, excess, 1, 2 * S - 2);
+          const int end = (worst - m1 <= m2 - worst) ? m1 : m2;
+          slip_sign[end + S] = s.Q[end + S] >= 0 ? 1.0 : -1.0;
+          (end == m1 ? m1 : m2) = (end == m1 ? m1 + 1 : m2 - 1);
+        }
+    }
+
     // The previous step's u~ at x~ (linear between its nodes); nullopt outside its contact.
     std::optional<double> previous_u(const State &prev, double x)
     {
@@ -760,26 +813,6 @@ namespace stripcheck::bem
       const double wscale = 1.0 / (4.0 * f * f * L0 * L0);
       int m1 = -last.M, m2 = Si - 1;
       std::vector<double> slip_sign(2 * S + 1, 1.0), U = pre.u;
-      auto make = [&](double ratio) {
-        Config cfg;
-        cfg.load_ratio = ratio;
-        cfg.node.resize(2 * S + 1);
-        for (int m = -(Si - 1); m <= Si - 1; ++m)
-          {
-            NodeCondition &nc = cfg.node[m + Si];
-            if (m >= m1 && m <= m2)
-              {
-                nc.row = Row::stick_known;
-                nc.U = U[m + Si];
-              }
-            else
-              {
-                nc.row = Row::slip;
-                nc.slip_sign = slip_sign[m + Si];
-              }
-          }
-        return cfg;
-      };
       struct Leg
       {
         double from, to;
@@ -795,7 +828,7 @@ namespace stripcheck::bem
       double max_residual = 0, max_coulomb_excess = -1e300, load_min = L0, load_max = L0;
       unsigned against_total = 0;
       State s = pre, s_prev = pre;
-      Config cfg = make(0.0);
+      Config cfg = tangential_config(Si, m1, m2, U, slip_sign, 0.0);
       std::vector<double> u_plus, u_minus, u_minus_prev_plus; // u~ at the last turning points
       std::pair<double, double> zone_plus{-1, 1}, zone_minus{-1, 1};
       State at_minus = pre;
@@ -816,23 +849,7 @@ namespace stripcheck::bem
             {
               const double ratio = leg.from + (leg.to - leg.from) * k / n_inc;
               unsigned n_solves = 0;
-              for (;;)
-                {
-                  cfg = make(ratio);
-                  s = solve_config(t, cfg, f, &solver);
-                  ++n_solves;
-                  const auto [worst, excess] = largest_violation(s, m1, m2, f);
-                  if (excess == 0.0)
-                    break;
-                  if (m1 == m2)
-                    throw NoConvergence("Q/(fP) = " + std::to_string(ratio) + " leaves no stick node at S = " +
-                                          std::to_string(S) +
-                                          " (the stick zone is narrower than a node spacing: raise S)",
-                                        n_solves, excess, 1, 2 * S - 2);
-                  const int end = (worst - m1 <= m2 - worst) ? m1 : m2;
-                  slip_sign[end + Si] = s.Q[end + Si] >= 0 ? 1.0 : -1.0;
-                  (end == m1 ? m1 : m2) = (end == m1 ? m1 + 1 : m2 - 1);
-                }
+              s = recede_to_coulomb(t, f, ratio, U, m1, m2, slip_sign, cfg, n_solves, solver);
               // Energy of the step (trapezoidal in the load parameter): dissipation D = h sum
               // q du~ (the work of the shear tractions on the slip increments; zero at stick
               // nodes, whose u~ is fixed), the normal work h sum p dw_el, the tangential work
@@ -1054,30 +1071,10 @@ namespace stripcheck::bem
     const int M = last.M;
     int m1 = -M, m2 = Si - 1;
     std::vector<double> slip_sign(2 * S + 1, 1.0);
-    auto make = [&](double ratio) {
-      Config cfg;
-      cfg.load_ratio = ratio;
-      cfg.node.resize(2 * S + 1);
-      for (int m = -(Si - 1); m <= Si - 1; ++m)
-        {
-          NodeCondition &nc = cfg.node[m + Si];
-          if (m >= m1 && m <= m2)
-            {
-              nc.row = Row::stick_known;
-              nc.U = pre.u[m + Si];
-            }
-          else
-            {
-              nc.row = Row::slip;
-              nc.slip_sign = slip_sign[m + Si];
-            }
-        }
-      return cfg;
-    };
     const double r_target = p.tangential_load_ratio;
     const int n_inc = std::max(1, static_cast<int>(std::ceil(r_target / p.load_ratio_step - 1e-9)));
     State s = pre;
-    Config cfg = make(0.0);
+    Config cfg = tangential_config(Si, m1, m2, pre.u, slip_sign, 0.0);
     double sumP0 = 0;
     for (double v : pre.P)
       sumP0 += v;
@@ -1090,24 +1087,7 @@ namespace stripcheck::bem
       {
         const double ratio = r_target * k / n_inc;
         unsigned n_solves = 0;
-        for (;;)
-          {
-            cfg = make(ratio);
-            s = solve_config(t, cfg, f, &solver);
-            ++n_solves;
-            const auto [worst, excess] = largest_violation(s, m1, m2, f);
-            if (excess == 0.0)
-              break;
-            if (m1 == m2)
-              throw NoConvergence("Q/(fP) = " + std::to_string(ratio) + " leaves no stick node at S = " +
-                                    std::to_string(S) + " (the stick zone is narrower than a node spacing: raise S)",
-                                  n_solves, excess, 1, 2 * S - 2);
-            // Recede at the end nearer the worst violation; that node slips with the sign of
-            // its stick traction.
-            const int end = (worst - m1 <= m2 - worst) ? m1 : m2;
-            slip_sign[end + Si] = s.Q[end + Si] >= 0 ? 1.0 : -1.0;
-            (end == m1 ? m1 : m2) = (end == m1 ? m1 + 1 : m2 - 1);
-          }
+        s = recede_to_coulomb(t, f, ratio, pre.u, m1, m2, slip_sign, cfg, n_solves, solver);
         double x1, x2;
         report_zone(x1, x2);
         sol.steps.push_back(record(s, x1, x2, ratio, n_solves, slip_against(s, s_prev, cfg)));

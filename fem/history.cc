@@ -692,8 +692,12 @@ namespace stripcheck::fem
       std::vector<std::size_t> mine;
       for (std::size_t k = rank; k < columns.size(); k += n_ranks)
         mine.push_back(k);
-      const std::size_t block = prm.linear_solver == LinearSolver::direct ? 16 : 1;
+      const std::size_t block = 16;
       std::vector<Vector<double>> F, U;
+      std::vector<unsigned int>   constrained; // zeroed in every right-hand side
+      for (unsigned int i = 0; i < n; ++i)
+        if (constraints.is_constrained(i))
+          constrained.push_back(i);
       for (std::size_t start = 0; start < mine.size(); start += block)
         {
           const std::size_t nb = std::min(block, mine.size() - start);
@@ -704,18 +708,10 @@ namespace stripcheck::fem
               const Pair &p = pairs[candidates[j]];
               F[b](tangential ? p.roller_x : p.roller_y) = 1;
               F[b](tangential ? p.strip_x : p.strip_y)   = -1;
-              for (unsigned int i = 0; i < n; ++i)
-                if (constraints.is_constrained(i))
-                  F[b](i) = 0;
+              for (const auto i : constrained)
+                F[b](i) = 0;
             }
-          if (prm.linear_solver == LinearSolver::direct)
-            solve_block(F, U);
-          else
-            {
-              U.assign(nb, Vector<double>(n));
-              for (std::size_t b = 0; b < nb; ++b)
-                solve_again(F[b], U[b]);
-            }
+          solve_block(F, U);
           for (std::size_t b = 0; b < nb; ++b)
             {
               const auto [j, tangential] = columns[mine[start + b]];

@@ -584,21 +584,19 @@ namespace stripcheck::fem
     for (const auto i : locally_owned)
       f[i] = rhs[i];
     f.compress(VectorOperation::insert);
+    SolverControl                           sc(20000, 1e-13 * f.l2_norm());
+    SolverCG<TrilinosWrappers::MPI::Vector> cg(sc);
+    try
       {
-        SolverControl                           sc(20000, 1e-13 * f.l2_norm());
-        SolverCG<TrilinosWrappers::MPI::Vector> cg(sc);
-        try
-          {
-            cg.solve(system_matrix, x, f, *amg);
-          }
-        catch (const SolverControl::NoConvergence &e)
-          {
-            throw NoConvergence("AMG-preconditioned CG did not converge", e.last_step, e.last_residual,
-                                static_cast<unsigned int>(std::count(active.begin(), active.end(), true)),
-                                static_cast<unsigned int>(std::count(active.begin(), active.end(), false)));
-          }
-        linear_iterations += sc.last_step();
+        cg.solve(system_matrix, x, f, *amg);
       }
+    catch (const SolverControl::NoConvergence &e)
+      {
+        throw NoConvergence("AMG-preconditioned CG did not converge", e.last_step, e.last_residual,
+                            static_cast<unsigned int>(std::count(active.begin(), active.end(), true)),
+                            static_cast<unsigned int>(std::count(active.begin(), active.end(), false)));
+      }
+    linear_iterations += sc.last_step();
     u = 0;
     for (const auto i : locally_owned)
       u[i] = x[i];
@@ -606,6 +604,13 @@ namespace stripcheck::fem
 
   void StripRollerModel::Impl::solve_block(const std::vector<Vector<double>> &rhs, std::vector<Vector<double>> &u)
   {
+    if (prm.linear_solver != LinearSolver::direct) // AMG-CG: one right-hand side at a time
+      {
+        u.assign(rhs.size(), Vector<double>(rhs.front().size()));
+        for (std::size_t j = 0; j < rhs.size(); ++j)
+          solve_again(rhs[j], u[j]);
+        return;
+      }
     const int          k   = static_cast<int>(rhs.size());
     const Epetra_Map  &map = system_matrix.trilinos_matrix().DomainMap();
     Epetra_MultiVector X(map, k), B(map, k);

@@ -136,8 +136,8 @@ namespace stripcheck::fem
     void factorize(); // of system_matrix (direct) or its AMG preconditioner
     std::vector<Point<2>> all_support_points() const;
     void solve_again(const Vector<double> &rhs, Vector<double> &u); // same matrix, new rhs
-    /// Several right-hand sides against the same factorisation at once (direct solver only):
-    /// KLU's triangular solves take them in groups, reading the factors once per group.
+    /// Several right-hand sides against the same factorisation at once: KLU's triangular
+    /// solves take them in groups, reading the factors once per group (AMG-CG: one by one).
     void solve_block(const std::vector<Vector<double>> &rhs, std::vector<Vector<double>> &u);
     void contact_state(std::vector<double> &lambda, std::vector<double> &gap) const;
     double initial_gap(double x) const
