@@ -157,7 +157,8 @@ namespace stripcheck::bem
       stick_known,    // u~_m = U
       stick_new,      // u~_m = constant + alpha U_side (U_side an unknown edge value)
       slip,           // Q_m = s f P_m
-      stick_new_limit // stick_new and slip at once: the advancing stick boundary
+      stick_new_limit, // stick_new and slip at once: the advancing stick boundary
+      stick_material   // u~_m + alpha e = U: stuck at a material point while the contact moves
     };
 
     struct NodeCondition
@@ -240,9 +241,11 @@ namespace stripcheck::bem
       for (int m = -S; m <= S; ++m)
         {
           const NodeCondition &nc = c.node[m + S];
-          if (nc.row == Row::stick_known)
+          if (nc.row == Row::stick_known || nc.row == Row::stick_material)
             {
               u_row(m);
+              if (nc.row == Row::stick_material)
+                K(row, ie) = nc.alpha;
               rhs(row++) = nc.U;
             }
           if (nc.row == Row::stick_new || nc.row == Row::stick_new_limit)
@@ -383,6 +386,159 @@ namespace stripcheck::bem
         }
     }
 
+    // One tangential increment to Q/(fP) = ratio under the general Coulomb law, node by node
+    // (the fretting legs): a stick node keeps its u~ of the previous step (u~_m = u_prev,m),
+    // a slip node carries q = s f p and must slip with s (s du~ >= 0). Starting from the
+    // given pattern, the stick node with the largest excess over f p slips (with the sign of
+    // its stick traction); when none exceeds it, the slip node whose increment most opposes
+    // its traction re-sticks; one change a solve, until neither exists. Unlike
+    // recede_to_coulomb it lets any node slip, not only the ends of one stick zone: in a thin
+    // strip the normal-tangential coupling moves p under Q, and at the turning points of a
+    // cycle the Coulomb bound is first exceeded inside the stick zone (b/a = 0.5, r = 0.6:
+    // receding the ends instead slipped 0.47 a of the contact in one increment). `stick`
+    // and `slip_sign` (index m + S) are updated to the accepted pattern.
+    // The slope du~/dx~ of a state at node m (central; one-sided at the edges).
+    double u_slope(const State &s, int m)
+    {
+      const int S = (static_cast<int>(s.u.size()) - 1) / 2;
+      const int lo = std::max(-S, m - 1), hi = std::min(S, m + 1);
+      return (s.u[hi + S] - s.u[lo + S]) / ((hi - lo) * s.h);
+    }
+
+    // The previous state's u~ at the material point now under node m. The contact's centre
+    // sits at x~ = -e from the roller's apex (w = D' + 2 x e - x^2 = D' + e^2 - (x - e)^2), and
+    // the apex is fixed to the roller's axis, which moves only by the elastic shift delta
+    // (orders of magnitude below e): so when e changes the contact, and its nodes, move by
+    // -(e - e_prev) over both bodies' material, and a stuck point is one fixed in the material
+    // (u~_prev at x_m - (e - e_prev), linearised). The fixed-contact reading (the paper's,
+    // note 9, item 4) keeps the contact on the same material points and moves the apex by e
+    // instead: a rigid translation of the roller's profile, 60x its elastic shift at b/a = 0.5.
+    double u_at_material(const State &prev, int m, double e, bool moving)
+    {
+      const int S = (static_cast<int>(prev.u.size()) - 1) / 2;
+      return prev.u[m + S] - (moving ? u_slope(prev, m) * (e - prev.e) : 0.0);
+    }
+
+    State coulomb_increment(const InfluenceTable &t, double f, double ratio, const State &prev,
+                            std::vector<char> &stick, std::vector<double> &slip_sign, Config &cfg, unsigned &n_solves,
+                            internal::ReusedFactorisation &solver, bool moving)
+    {
+      const int S = static_cast<int>(t.elements_per_half_width());
+      double uscale = 0;
+      for (double v : prev.u)
+        uscale = std::max(uscale, std::abs(v));
+      const double du_tol = 1e-10 * std::max(uscale, 1e-300); // round-off of u~, as slip_against
+      n_solves = 0;
+      const unsigned max_solves = 8 * static_cast<unsigned>(S) + 16;
+      for (;;)
+        {
+          cfg = Config{};
+          cfg.load_ratio = ratio;
+          cfg.node.resize(2 * S + 1);
+          for (int m = -(S - 1); m <= S - 1; ++m)
+            {
+              NodeCondition &nc = cfg.node[m + S];
+              if (stick[m + S])
+                {
+                  // u~_m = u_prev,m - slope (e - e_prev): u~_m + slope e = u_prev,m + slope e_prev.
+                  nc.row = moving ? Row::stick_material : Row::stick_known;
+                  nc.alpha = moving ? u_slope(prev, m) : 0.0;
+                  nc.U = prev.u[m + S] + nc.alpha * prev.e;
+                }
+              else
+                {
+                  nc.row = Row::slip;
+                  nc.slip_sign = slip_sign[m + S];
+                }
+            }
+          const State s = solve_config(t, cfg, f, &solver);
+          ++n_solves;
+          int worst = 0, n_stick = 0;
+          double excess = 0;
+          for (int m = -(S - 1); m <= S - 1; ++m)
+            if (stick[m + S])
+              {
+                ++n_stick;
+                if (violates(s, m, f) && std::abs(s.Q[m + S]) - f * s.P[m + S] > excess)
+                  {
+                    excess = std::abs(s.Q[m + S]) - f * s.P[m + S];
+                    worst = m;
+                  }
+              }
+          if (excess > 0)
+            {
+              if (n_stick == 1)
+                throw NoConvergence("Q/(fP) = " + std::to_string(ratio) + " leaves no stick node at S = " +
+                                      std::to_string(S) + " (the stick zone is narrower than a node spacing: raise S)",
+                                    n_solves, excess, 1, 2 * S - 2);
+              stick[worst + S] = 0;
+              slip_sign[worst + S] = s.Q[worst + S] >= 0 ? 1.0 : -1.0;
+            }
+          else
+            {
+              double against = 0;
+              for (int m = -(S - 1); m <= S - 1; ++m)
+                if (!stick[m + S])
+                  {
+                    const double back = -slip_sign[m + S] * (s.u[m + S] - u_at_material(prev, m, s.e, moving));
+                    if (back > du_tol && back > against)
+                      {
+                        against = back;
+                        worst = m;
+                      }
+                  }
+              if (!(against > 0))
+                return s;
+              stick[worst + S] = 1;
+            }
+          if (n_solves >= max_solves)
+            throw NoConvergence("the stick/slip pattern at Q/(fP) = " + std::to_string(ratio) +
+                                  " did not settle (a node switching back and forth)",
+                                n_solves, excess, static_cast<unsigned>(n_stick),
+                                static_cast<unsigned>(2 * S - 1 - n_stick));
+        }
+    }
+
+    // The longest run of stick nodes of a pattern (index m + S), as [m1, m2]; {1, 0} when none.
+    std::pair<int, int> main_stick_run(const std::vector<char> &stick, int S)
+    {
+      std::pair<int, int> best{1, 0};
+      for (int m = -(S - 1); m <= S - 1; ++m)
+        if (stick[m + S] && (m == -(S - 1) || !stick[m - 1 + S]))
+          {
+            int e = m;
+            while (e + 1 <= S - 1 && stick[e + 1 + S])
+              ++e;
+            if (e - m > best.second - best.first)
+              best = {m, e};
+          }
+      return best;
+    }
+
+    // Every stick run [m1, m2] of a pattern, left to right.
+    std::vector<std::pair<int, int>> stick_runs(const std::vector<char> &stick, int S)
+    {
+      std::vector<std::pair<int, int>> runs;
+      for (int m = -(S - 1); m <= S - 1; ++m)
+        if (stick[m + S] && (m == -(S - 1) || !stick[m - 1 + S]))
+          {
+            int e = m;
+            while (e + 1 <= S - 1 && stick[e + 1 + S])
+              ++e;
+            runs.emplace_back(m, e);
+          }
+      return runs;
+    }
+
+    // Stick runs of a pattern (the zones), for the record.
+    unsigned n_stick_runs(const std::vector<char> &stick, int S)
+    {
+      unsigned n = 0;
+      for (int m = -(S - 1); m <= S - 1; ++m)
+        n += stick[m + S] && (m == -(S - 1) || !stick[m - 1 + S]);
+      return n;
+    }
+
     // The previous step's u~ at x~ (linear between its nodes); nullopt outside its contact.
     std::optional<double> previous_u(const State &prev, double x)
     {
@@ -397,7 +553,9 @@ namespace stripcheck::bem
 
     // Slip nodes whose slip increment since the previous step opposes their traction
     // (q = s f p needs s du_rel >= 0). Tolerance: round-off of u~ (kernel-sized values).
-    std::vector<double> slip_against(const State &now, const State &prev, const Config &c)
+    // moving: the fretting legs' moving contact (u_at_material); the march and Mindlin keep
+    // the contact on its material points.
+    std::vector<double> slip_against(const State &now, const State &prev, const Config &c, bool moving = false)
     {
       const int S = (static_cast<int>(now.u.size()) - 1) / 2;
       std::vector<double> x; // x/a of the offending nodes
@@ -409,7 +567,7 @@ namespace stripcheck::bem
           const NodeCondition &nc = c.node[m + S];
           if (nc.row != Row::slip)
             continue;
-          const auto up = previous_u(prev, m * now.h);
+          const auto up = moving ? std::optional<double>(u_at_material(prev, m, now.e, true)) : previous_u(prev, m * now.h);
           if (!up)
             continue;
           const double du = now.u[m + S] - *up;
@@ -751,16 +909,16 @@ namespace stripcheck::bem
       auto margin = [&](int m) { return std::max(0.0, f * s.P[m + S] - std::abs(s.Q[m + S])); };
       const int out = right ? m2 + 1 : m1 - 1;
       const double fallback = std::max(-1.0, std::min(1.0, (right ? m2 + 0.5 : m1 - 0.5) / S));
-      std::vector<int> pos;
-      for (int k = right ? m2 : m1;; k += right ? -1 : 1)
-        {
-          if (margin(k) > tiny)
-            pos.push_back(k);
-          if (pos.size() == 2 || k == (right ? m1 : m2))
-            break;
-        }
-      if (pos.size() < 2)
+      // The end node and its inner neighbour only: an end node held exactly at the Coulomb
+      // limit (a node that re-stuck at the limit, as at the turning points of a cycle in a
+      // thin strip) is where the zone ends; scanning further in for positive margins would
+      // report a boundary deep inside the stick zone (b/a = 1: 0.17 a for a zone to 0.60 a).
+      const int k0 = right ? m2 : m1, k1 = right ? m2 - 1 : m1 + 1;
+      if (!(margin(k0) > tiny))
+        return static_cast<double>(k0) / S;
+      if (m1 == m2 || !(margin(k1) > tiny))
         return fallback;
+      const std::vector<int> pos = {k0, k1};
       const double g0 = margin(pos[0]) * margin(pos[0]), g1 = margin(pos[1]) * margin(pos[1]);
       const double d = g1 - g0;
       if (!(d > 0))
@@ -805,19 +963,28 @@ namespace stripcheck::bem
       const int Si = static_cast<int>(S);
       const double f = p.friction_coefficient;
       const double r = p.tangential_load_ratio;
+      // The contact moves over the material as e changes, the apex fixed to the roller's axis
+      // (u_at_material): the kinematics of the FEM and of the physical roller.
+      const bool moving = true;
       const InfluenceTable t(S, last.state.B, p.quadrature);
       internal::ReusedFactorisation solver; // the same table throughout: systems differ in rows
       const State pre = last.state;
       const double L0 = pre.load();
       // W/(4 f^2 L^2) is W pi mu/(4 (1-nu) f^2 P^2) for W in p* b^3/(2R) and L = P/(p* b).
+      // With L0 here; rescaled at the end to the load the cycles run at (below).
       const double wscale = 1.0 / (4.0 * f * f * L0 * L0);
-      int m1 = -last.M, m2 = Si - 1;
-      std::vector<double> slip_sign(2 * S + 1, 1.0), U = pre.u;
+      // The first leg starts as the Mindlin loading does (note 9): the stick zone and the
+      // right-hand slip zone, whose inward slip Q > 0 opposes, stuck; the left one slipping.
+      std::vector<char> stick(2 * S + 1, 0);
+      for (int m = -last.M; m <= Si - 1; ++m)
+        stick[m + S] = 1;
+      std::vector<double> slip_sign(2 * S + 1, 1.0);
       struct Leg
       {
         double from, to;
         int    cycle;
       };
+      const std::size_t n_indentation_steps = steps.size();
       std::vector<Leg> legs = {{0.0, r, 0}};
       for (unsigned k = 1; k <= p.n_cycles; ++k)
         {
@@ -828,7 +995,20 @@ namespace stripcheck::bem
       double max_residual = 0, max_coulomb_excess = -1e300, load_min = L0, load_max = L0;
       unsigned against_total = 0;
       State s = pre, s_prev = pre;
-      Config cfg = tangential_config(Si, m1, m2, U, slip_sign, 0.0);
+      Config cfg;
+      unsigned runs_plus = 1, runs_minus = 1;
+      // Every stick zone of the pattern, [start, end] pairs in x/a with sub-node boundaries:
+      // at the turning points of a thin strip an interior slip zone leaves a stick island.
+      std::vector<double> zones_plus, zones_minus;
+      auto all_zones = [&](const State &st) {
+        std::vector<double> z;
+        for (const auto &[m1, m2] : stick_runs(stick, Si))
+          {
+            z.push_back(sub_node_boundary(st, m1, m2, false, f));
+            z.push_back(sub_node_boundary(st, m1, m2, true, f));
+          }
+        return z;
+      };
       std::vector<double> u_plus, u_minus, u_minus_prev_plus; // u~ at the last turning points
       std::pair<double, double> zone_plus{-1, 1}, zone_minus{-1, 1};
       State at_minus = pre;
@@ -839,9 +1019,8 @@ namespace stripcheck::bem
           if (l > 0)
             {
               // Reversal: the whole contact re-sticks at the turning point.
-              m1 = -(Si - 1);
-              m2 = Si - 1;
-              U = s.u;
+              for (int m = -(Si - 1); m <= Si - 1; ++m)
+                stick[m + S] = 1;
             }
           const int n_inc =
             std::max(1, static_cast<int>(std::ceil(std::abs(leg.to - leg.from) / p.load_ratio_step - 1e-9)));
@@ -849,7 +1028,7 @@ namespace stripcheck::bem
             {
               const double ratio = leg.from + (leg.to - leg.from) * k / n_inc;
               unsigned n_solves = 0;
-              s = recede_to_coulomb(t, f, ratio, U, m1, m2, slip_sign, cfg, n_solves, solver);
+              s = coulomb_increment(t, f, ratio, s_prev, stick, slip_sign, cfg, n_solves, solver, moving);
               // Energy of the step (trapezoidal in the load parameter): dissipation D = h sum
               // q du~ (the work of the shear tractions on the slip increments; zero at stick
               // nodes, whose u~ is fixed), the normal work h sum p dw_el, the tangential work
@@ -861,9 +1040,13 @@ namespace stripcheck::bem
                 {
                   const std::size_t i = static_cast<std::size_t>(m + Si);
                   const double x = m * s.h;
-                  D += 0.5 * (s.Q[i] + s_prev.Q[i]) * (s.u[i] - s_prev.u[i]);
+                  if (std::abs(m) < Si)
+                    D += 0.5 * (s.Q[i] + s_prev.Q[i]) * (s.u[i] - u_at_material(s_prev, m, s.e, moving));
                   const double w = s.Dp + 2 * x * s.e - x * x, wp = s_prev.Dp + 2 * x * s_prev.e - x * x;
-                  N += 0.5 * (s.P[i] + s_prev.P[i]) * (w - wp);
+                  // Moving contact: the roller's rigid approach at a material point is
+                  // D' = D + e^2 (w = D' - (x - e)^2), and the apex does no work.
+                  N += 0.5 * (s.P[i] + s_prev.P[i]) *
+                       (moving ? (s.Dp + s.e * s.e) - (s_prev.Dp + s_prev.e * s_prev.e) : w - wp);
                   Qt += s.Q[i];
                   Qtp += s_prev.Q[i];
                   if (s.P[i] > 0)
@@ -873,8 +1056,9 @@ namespace stripcheck::bem
               N *= s.h;
               const double T = -0.5 * s.h * (Qt + Qtp) * (s.delta - s_prev.delta);
               const double residual = std::abs(N + T - (stored_energy(s) - stored_energy(s_prev)) - D);
-              const std::vector<double> against = slip_against(s, s_prev, cfg);
+              const std::vector<double> against = slip_against(s, s_prev, cfg, moving);
               against_total += static_cast<unsigned>(against.size());
+              const auto [m1, m2] = main_stick_run(stick, Si);
               const double x1 = sub_node_boundary(s, m1, m2, false, f);
               const double x2 = sub_node_boundary(s, m1, m2, true, f);
               StepRecord rec = record(s, x1, x2, ratio, n_solves, against);
@@ -899,15 +1083,35 @@ namespace stripcheck::bem
           if (dir > 0)
             {
               zone_plus = {steps.back().stick_start, steps.back().stick_end};
+              runs_plus = n_stick_runs(stick, Si);
+              zones_plus = all_zones(s);
               u_minus_prev_plus = u_plus;
               u_plus = s.u;
             }
           else
             {
               zone_minus = {steps.back().stick_start, steps.back().stick_end};
+              runs_minus = n_stick_runs(stick, Si);
+              zones_minus = all_zones(s);
               u_minus = s.u;
             }
         }
+      // Normalise by the load the cycles run at. At fixed a, P changes while Q is first raised
+      // (b/a = 0.5: -2.4 %; the strip's normal-tangential coupling) and then stays within
+      // 2e-5 over the cycles, with Q* = r f P of that load; W* = W pi mu/(4 (1-nu) f^2 P^2)
+      // is the energy of that cycle at that P. (By L0, the load at Q = 0, it read 5 % low at
+      // b/a = 0.5; the FEM holds P, which the front end sets to this final load.)
+      const double renorm = (L0 / s.load()) * (L0 / s.load());
+      for (std::size_t i = n_indentation_steps; i < steps.size(); ++i)
+        {
+          steps[i].dissipation *= renorm;
+          steps[i].loop_work *= renorm;
+          steps[i].balance_residual *= renorm;
+        }
+      for (auto *v : {&W_slip, &W_loop, &W_normal})
+        for (double &w : *v)
+          w *= renorm;
+      max_residual *= renorm;
       Solution out = make_solution(p, s, cfg, 4 * S + 1);
       out.steps = std::move(steps);
       out.size_residual = size_residual;
@@ -926,6 +1130,8 @@ namespace stripcheck::bem
       out.extra_lists.emplace_back("energy_per_cycle_by_cycle", W_slip);
       out.extra_lists.emplace_back("energy_per_cycle_loop_by_cycle", W_loop);
       out.extra_lists.emplace_back("normal_work_per_cycle_by_cycle", W_normal);
+      out.extra_lists.emplace_back("stick_zones_at_plus_Q", zones_plus);
+      out.extra_lists.emplace_back("stick_zones_at_minus_Q", zones_minus);
       double sumP = 0, sumQ = 0;
       for (double v : s.P)
         sumP += v;
@@ -945,6 +1151,8 @@ namespace stripcheck::bem
         {"stick_at_plus_Q_end", zone_plus.second},
         {"stick_at_minus_Q_start", zone_minus.first},
         {"stick_at_minus_Q_end", zone_minus.second},
+        {"n_stick_zones_at_plus_Q", static_cast<double>(runs_plus)},
+        {"n_stick_zones_at_minus_Q", static_cast<double>(runs_minus)},
         {"tangential_equilibrium_residual", std::abs(sumQ - r * f * sumP) / std::max(1e-300, f * sumP)},
         {"load_change_during_Q", sumP * s.h / L0 - 1.0},
         {"load_range_during_Q", (load_max - load_min) / L0},

@@ -60,11 +60,14 @@ TEST(Fretting, HalfPlaneEnergyMatchesMindlinDeresiewiczAndConverges)
   EXPECT_LT(e40, 4e-3) << "W* = " << number(s40, "energy_per_cycle_normalised") << " exact " << exact;
   // Second order: the error falls by about 4 per halving of 1/S (measured 3.7); at least 2.5.
   EXPECT_LT(e40, e20 / 2.5) << "S = 20: " << e20 << ", S = 40: " << e40;
-  // The two ways agree (the loop area of Q against the shift equals the slip work): to 1e-6
-  // relative in the half-plane limit (the normal work over the cycle, from the slight change of
-  // P at fixed a, is what separates them at finite b/a).
+  // The two ways agree (the loop area of Q against the shift equals the slip work): to 1e-5
+  // relative in the half-plane limit. Not to round-off: the contact moves over the material
+  // as e changes (bem/history.cc, u_at_material), and the history is carried to the moved
+  // nodes by a linearised shift, whose error leaves the normal load a little work per cycle
+  // (measured 2.8e-6 of W at b/a = 50, S = 40; 1e-12 when the contact was held on its
+  // material points, the paper's reading, which the FEM does not share).
   EXPECT_NEAR(number(s40, "energy_per_cycle_loop_normalised"), number(s40, "energy_per_cycle_normalised"),
-              1e-6 * exact);
+              1e-5 * exact);
 }
 
 TEST(Fretting, CoulombBoundSlipDirectionAndEnergyBalanceOnEveryStep)
@@ -88,11 +91,16 @@ TEST(Fretting, CoulombBoundSlipDirectionAndEnergyBalanceOnEveryStep)
       for (const auto &r : s.steps)
         {
           // Dissipation never negative (slip increments agree with q's sign); the balance
-          // external work = stored-energy change + dissipation holds to round-off (1e-10 of W).
+          // external work = stored-energy change + dissipation holds to the linearised
+          // material shift of the moving contact (u_at_material), second order in the step's
+          // change of e: measured at most 2.7e-8 W (b/a = 50) and 4.7e-5 W (b/a = 1) a step at
+          // S = 20, r = 0.5; bounds 4x those (round-off, 1e-10 W, when the contact stays on its
+          // material points).
+          const double bound = (B > 10 ? 1e-7 : 2e-4) * W;
           EXPECT_GE(r.dissipation, -1e-12 * W) << "b/a = " << B << " Q/fP = " << r.load_ratio;
-          EXPECT_LT(r.balance_residual, 1e-10 * W) << "b/a = " << B << " Q/fP = " << r.load_ratio;
+          EXPECT_LT(r.balance_residual, bound) << "b/a = " << B << " Q/fP = " << r.load_ratio;
         }
-      EXPECT_LT(number(s, "energy_balance_residual_max_normalised"), 1e-10 * W);
+      EXPECT_LT(number(s, "energy_balance_residual_max_normalised"), (B > 10 ? 1e-7 : 2e-4) * W);
     }
 }
 
@@ -101,8 +109,10 @@ TEST(Fretting, LoopRepeatsFromTheSecondCycleAndStickZonesMatchCattaneo)
   const Solution s = solve(fretting(20, 50.0, 0.5, 3));
   const auto     W = list(s, "energy_per_cycle_by_cycle");
   ASSERT_EQ(W.size(), 3u);
-  // From the second cycle on the state at +Q* repeats: the loop repeats to round-off (1e-9).
-  EXPECT_NEAR(W[2], W[1], 1e-9 * W[1]);
+  // From the second cycle on the loop repeats: to 3e-5 (measured 7e-6 at b/a = 50, S = 20;
+  // the linearised material shift of the moving contact drifts a little each cycle, as the
+  // balance below; round-off when the contact stays on its material points).
+  EXPECT_NEAR(W[2], W[1], 3e-5 * W[1]);
   // In the half-plane the first cycle is already the steady loop (Masing), up to the edge
   // slip locked in by the indentation (measured 4.8e-4 relative at b/a = 50, S = 20, r = 0.5).
   EXPECT_NEAR(W[0], W[1], 2e-3 * W[1]);
