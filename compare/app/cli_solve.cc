@@ -32,8 +32,9 @@ namespace stripcheck::app::cli
       if (bem)
         g << "set multiplot layout 1,2 title '" << name << " (" << p.solver << "): fretting'\n";
       g << "set title 'hysteresis loop (W* = " << compare::json_number(p.extra("energy_per_cycle_normalised"))
-        << ")'\nset xlabel 'tangential shift 2R/a_H^2 (arbitrary origin)'\nset ylabel 'Q/(fP)'\nset key top left\n"
-        << "plot 'steps.csv' every ::1 using " << (bem ? "11:8" : "7:4") << " with linespoints pt 7 ps 0.4 title '"
+        << ")'\nset xlabel 'roller translation 2R/a_H^2 (arbitrary origin" << (bem ? "; BEM: -delta_t" : "")
+        << ")'\nset ylabel 'Q/(fP)'\nset key top left\n"
+        << "plot 'steps.csv' every ::1 using " << (bem ? "(-$11):8" : "7:4") << " with linespoints pt 7 ps 0.4 title '"
         << p.solver << "'\n";
       if (bem)
         g << "set title 'slip over the last half cycles'\nset xlabel 'x/a'\nset ylabel 'slip u_{rel} 2R/a_H^2'\n"

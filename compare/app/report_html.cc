@@ -149,7 +149,23 @@ namespace stripcheck::app
           << "'fem-steps.csv' skip 1 using 2:($4 == 0 && $10 > 0 ? $5 : 1/0) with linespoints pt 6 ps 0.6 lc rgb '"
           << fem_colour << "' title 'FEM start', '' skip 1 using 2:($4 == 0 && $10 > 0 ? $6 : 1/0) with linespoints "
           << "pt 4 ps 0.6 lc rgb '" << fem_colour << "' title 'FEM end'\n";
-        if (mindlin)
+        if (scene.regime == "fretting")
+          // The two hysteresis loops overlaid: Q/fP against the roller's translation (BEM -delta_t,
+          // minus column 11, note 1; FEM column 7; 2R/a_H^2 with the same a_H, the load being the same), each centred on the
+          // middle of its own range because the 2D shift's origin is arbitrary (README,
+          // Fretting); the area of each loop is its solver's loop energy per cycle.
+          g << "unset logscale x\nset xrange [*:*] noreverse\nset yrange [*:*]\nset key top left\n"
+            << "set xlabel 'roller translation 2R/a_H^2 less its linear fit in Q'\nset ylabel 'Q/(fP)'\n"
+            << "set title 'last cycle (W*: BEM " << fmt(B.extra("energy_per_cycle_normalised", 0), 4)
+            << ", FEM " << fmt(F.extra("energy_per_cycle_normalised", 0), 4) << ")'\n"
+            << "stats 'bem-steps.csv' skip 1 using ($15 == " << scene.n_cycles << " ? $8 : 1/0):(-$11) nooutput name 'B'\n"
+            << "stats 'fem-steps.csv' skip 1 using ($21 == " << scene.n_cycles << " ? $4 : 1/0):7 nooutput name 'F'\n"
+            << "plot 'bem-steps.csv' skip 1 using ($15 == " << scene.n_cycles
+            << " ? -$11 - (B_slope * $8 + B_intercept) : 1/0):8 with lines lw 2 lc rgb '" << bem_colour
+            << "' title 'BEM', 'fem-steps.csv' skip 1 using ($21 == " << scene.n_cycles
+            << " ? $7 - (F_slope * $4 + F_intercept) : 1/0):4 with linespoints pt 6 ps 0.6 lc rgb '" << fem_colour
+            << "' title 'FEM'\nunset multiplot\n";
+        else if (mindlin)
           g << "unset logscale x\nset xrange [0:*] noreverse\nset xlabel 'Q/fP'\nset title 'tangential loading'\n"
             << "plot 'bem-steps.csv' skip 1 using 8:($8 > 0 ? $9 : 1/0) with lines lw 2 lc rgb '" << bem_colour
             << "' title 'BEM start', '' skip 1 using 8:($8 > 0 ? $10 : 1/0) with lines lw 2 dt 2 lc rgb '"
@@ -161,7 +177,16 @@ namespace stripcheck::app
         files.figures.push_back(
           {"stick_history.png", g.str(),
            std::string("The stick zone's boundaries through the load history, both solvers, each in its own x/a") +
-             (mindlin ? ": against b/a during the normal loading, then against Q/fP." : ", against b/a.") +
+             (scene.regime == "fretting"
+                ? ": against b/a during the normal loading; then the hysteresis loops of both solvers, Q/fP "
+                  "against the roller's translation (BEM: -delta_t) over the last cycle, each less its own straight-line fit in Q over the "
+                  "cycle: the 2D shift has no origin and its part linear in Q depends on the reference point "
+                  "(README, Fretting), so what is left is the loop's nonlinear part, whose area is the loop "
+                  "energy. The headline W* is the slip work, not this area: the BEM's loop area equals it up to the "
+                  "normal load's small work; the FEM's leaves out the work of the strip's end tractions, so its "
+                  "loop is narrower at finite b/a (README, Fretting). (The translation also walks a little from "
+                  "cycle to cycle in both solvers at finite b/a.)"
+                : mindlin ? ": against b/a during the normal loading, then against Q/fP." : ", against b/a.") +
              " Per step each solver's own rule (BEM: its nodes' states; FEM: its stick nodes, from steps.csv); the "
              "final boundaries in the table are located between nodes."});
 

@@ -119,9 +119,23 @@ namespace stripcheck::app
       o.precision(10);
       o << "step,b_over_a,a_over_aH,load_ratio,stick_start,stick_end,tangential_shift_2R_over_aH2,normal_load,"
            "e_over_a,n_stick,n_slip,n_open,n_iterations,n_cutbacks,n_cycle_breaks,coulomb_violation,complementarity,"
-           "normal_equilibrium,tangential_equilibrium,seconds\n";
+           "normal_equilibrium,tangential_equilibrium,seconds,cycle\n";
+      // cycle, as the BEM's: 0 through the normal loading and the first rise of Q (to Q* in
+      // fretting), then k for the k-th Q* -> -Q* -> Q*: a new leg at each reversal of dQ.
+      int    leg = 0, dir = 0;
+      double prev_ratio = 0;
       for (const auto &st : r.steps)
         {
+          const double ratio = friction_coefficient * st.normal_load > 0
+                                 ? st.tangential_load / (friction_coefficient * st.normal_load)
+                                 : 0.0;
+          const int d = ratio > prev_ratio + 1e-12 ? 1 : ratio < prev_ratio - 1e-12 ? -1 : 0;
+          if (d != 0 && dir != 0 && d != dir)
+            ++leg;
+          if (d != 0)
+            dir = d;
+          prev_ratio = ratio;
+          const int cycle = (leg + 1) / 2;
           const double a = st.contact_half_width, c0 = -st.eccentricity;
           std::vector<double>      x;
           std::vector<std::string> w;
@@ -147,7 +161,7 @@ namespace stripcheck::app
             << ',' << st.normal_load << ',' << st.eccentricity / a << ',' << st.n_stick << ',' << st.n_slip << ','
             << st.n_open << ',' << st.n_iterations << ',' << st.n_cutbacks << ',' << st.n_cycle_breaks << ','
             << st.coulomb_violation << ',' << st.complementarity << ',' << st.normal_equilibrium << ','
-            << st.tangential_equilibrium << ',' << st.seconds << '\n';
+            << st.tangential_equilibrium << ',' << st.seconds << ',' << cycle << '\n';
         }
       return o.str();
     }
