@@ -60,6 +60,15 @@ namespace stripcheck::app
     {
       return p.stick_zones.empty() ? std::nan("") : p.stick_zones.front().second;
     }
+
+    /// The resolution study's third quantity: the stick zone's end, or in fretting the energy
+    /// per cycle W* (the raw value at the run's own resolution).
+    double third(const compare::TractionProfile &p)
+    {
+      if (p.regime == "fretting")
+        return p.extra("energy_per_cycle_normalised", std::nan(""));
+      return stick_end(p);
+    }
   } // namespace
 
   namespace
@@ -160,7 +169,17 @@ namespace stripcheck::app
         const Run &f = sr.runs.back();
         sr.a         = reference_from(f, f.profile.a_over_aH_estimate, "a/a_H");
         sr.p         = reference_from(f, f.profile.pmax_over_pH_estimate, "p_max/p_H");
-        if (!f.profile.stick_zones.empty() && !f.profile.stick_zones_error.empty())
+        if (base.regime == "fretting")
+          {
+            // W*: the BEM's extrapolated value (second-order Richardson) or the FEM's raw one,
+            // each with its own energy_per_cycle_normalised_error.
+            const double x = f.profile.extra("energy_per_cycle_normalised_extrapolated",
+                                             f.profile.extra("energy_per_cycle_normalised", std::nan("")));
+            sr.c = {x, f.profile.extra("energy_per_cycle_normalised_error", std::nan("")),
+                    solver + " W* at " + parameter + " = " + fmt(f.value) +
+                      (solver == "bem" ? " (extrapolated" : " (raw") + ", with its own error)"};
+          }
+        else if (!f.profile.stick_zones.empty() && !f.profile.stick_zones_error.empty())
           sr.c = {f.profile.stick_zones.front().second, f.profile.stick_zones_error.front().second,
                   solver + " stick end at " + parameter + " = " + fmt(f.value) + " (raw, with its own error)"};
         all.push_back(std::move(sr));
@@ -168,7 +187,9 @@ namespace stripcheck::app
       if (want_bem)
         {
           std::vector<unsigned> S;
-          for (unsigned s = 5; s <= (history(base) ? 320u : 640u); s *= 2)
+          // Fretting to S = 160: each cycle costs what a Mindlin history does, so S = 320 takes
+          // minutes.
+          for (unsigned s = 5; s <= (base.regime == "fretting" ? 160u : history(base) ? 320u : 640u); s *= 2)
             S.push_back(s);
           series("bem", "S", "bem/elements per half-width", S);
         }
@@ -189,11 +210,14 @@ namespace stripcheck::app
       ConvergenceStudy cs;
       std::ostringstream csv, md;
       csv << std::setprecision(10);
-      csv << "solver,parameter,value,n_unknowns,wall_seconds,a_over_aH,pmax_over_pH,stick_end,"
-             "error_a_vs_own,error_a_vs_other,error_a,order_a,"
+      const bool        fretting = base.regime == "fretting";
+      const std::string q3       = fretting ? "energy_per_cycle_normalised" : "stick_end";
+      const std::string q3_name  = fretting ? "W* (energy per cycle)" : "stick end c/a";
+      csv << "solver,parameter,value,n_unknowns,wall_seconds,a_over_aH,pmax_over_pH," << q3 << ","
+          << "error_a_vs_own,error_a_vs_other,error_a,order_a,"
              "error_pmax_vs_own,error_pmax_vs_other,error_pmax,order_pmax,"
-             "error_stick_end_vs_own,error_stick_end_vs_other,error_stick_end,order_stick_end,"
-             "traction_l2_vs_reference\n";
+          << "error_" << q3 << "_vs_own,error_" << q3 << "_vs_other,error_" << q3 << ",order_" << q3 << ","
+          << "traction_l2_vs_reference\n";
       md << "# stripcheck converge: " << base.name << " (" << base.regime << "), study: resolution\n\n"
          << "Each row is one solve at its own resolution (raw values, no extrapolation), timed on the solve "
             "alone after an untimed warm-up solve. Errors are absolute, in the quantity's unit (a/a_H, "
@@ -208,9 +232,9 @@ namespace stripcheck::app
       for (const auto &sr : all)
         (sr.solver == "bem" ? bem_s : fem_s) = &sr;
       for (auto [name, q, b] : {std::tuple{"a/a_H", &Series::a, &best_a}, std::tuple{"p_max/p_H", &Series::p, &best_p},
-                                 std::tuple{"stick end c/a", &Series::c, &best_c}})
+                                 std::tuple{q3_name.c_str(), &Series::c, &best_c}})
         {
-          if (!b->usable() && name == std::string("stick end c/a"))
+          if (!b->usable() && name == q3_name)
             continue;
           md << "| " << name << " | " << ref_cell(bem_s ? &(bem_s->*q) : nullptr) << " | "
              << ref_cell(fem_s ? &(fem_s->*q) : nullptr) << " | " << (b->usable() ? b->source : "none") << " |\n";
@@ -218,13 +242,15 @@ namespace stripcheck::app
       md << "\nOrders: log2 of the error ratio between successive rows (the resolution doubles), against the "
             "reference used, printed only where that reference's error bar is at least 10x smaller than both "
             "errors. Expected: first order in a/a_H and the stick end for both solvers, second in p_max/p_H at a "
-            "fixed load. The FEM's raw order in a/a_H jumps between rows because the contact edge moves within its element as N doubles (its own estimate uses levels with the edge at the same element fraction instead). `vs own` / `vs other`: against the row's own solver's reference and the other solver's. "
+            "fixed load" << (fretting ? "; in W*, second order for the BEM (README, Fretting) and first for the FEM" : "")
+         << ". The FEM's raw order in a/a_H jumps between rows because the contact edge moves within its element as N doubles (its own estimate uses levels with the edge at the same element fraction instead). `vs own` / `vs other`: against the row's own solver's reference and the other solver's. "
             "p L2: RMS difference of p/p_H from the finest run of the "
          << shape_ref.solver << ".\n\n";
       const bool stick = best_c.usable();
       md << "| solver | resolution | unknowns | time [s] | a/a_H | error (own / other / used) | order | p_max/p_H | "
             "error (own / other / used) | order |"
-         << (stick ? " stick end | error (own / other / used) | order |" : "") << " p L2 |\n"
+         << (stick ? " " + std::string(fretting ? "W*" : "stick end") + " | error (own / other / used) | order |" : "")
+         << " p L2 |\n"
          << "|---|---|---|---|---|---|---|---|---|---|" << (stick ? "---|---|---|" : "") << "---|\n";
       for (std::size_t si = 0; si < all.size(); ++si)
         {
@@ -234,7 +260,7 @@ namespace stripcheck::app
           for (std::size_t i = 0; i < sr.runs.size(); ++i)
             {
               const Run &r     = sr.runs[i];
-              const double v[3] = {raw_a(r), raw_p(r), stick_end(r.profile)};
+              const double v[3] = {raw_a(r), raw_p(r), third(r.profile)};
               const Reference *own[3] = {&sr.a, &sr.p, &sr.c};
               const Reference *oth[3] = {ot ? &ot->a : &none, ot ? &ot->p : &none, ot ? &ot->c : &none};
               const Reference *use[3] = {&best_a, &best_p, &best_c};

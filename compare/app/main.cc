@@ -54,7 +54,8 @@ namespace
                      [--out DIR] [--set "path/entry=value"]...
       The speed/accuracy trade: every run timed, its error against a stated reference
       (resolution: each solver's finest level with its own error estimate; the errors
-      against both and the more accurate, orders where that reference is resolved); resolution = BEM S = 5 .. 640 (.. 320 for history regimes) and FEM 2 .. 32
+      against both and the more accurate, orders where that reference is resolved); resolution = BEM S = 5 .. 640 (.. 320 for history regimes, .. 160 in fretting,
+      where W* takes the stick end's place) and FEM 2 .. 32
       elements per a_H; increments = BEM b/a step 0.04 .. 0.0025; domain = FEM domain
       factors x 0.5 .. 4; penalty = FEM penalty factor 1e1 .. 1e6 against augmented
       Lagrangian. Writes DIR/converge.csv, converge.md, converge.png, parameters.prm;

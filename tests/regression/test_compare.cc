@@ -386,3 +386,54 @@ TEST(Compare, FemStickBoundariesAtN16WithinOneHundredthOfAHeavy)
       EXPECT_EQ(n, 2) << scene;
     }
 }
+
+// Issue 13: the resolution study of a fretting scene has W* in the stick end's place: the
+// BEM to S = 160, the FEM to N = 32, each W* raw per row; both solvers' references (the BEM's
+// extrapolated W*, the FEM's raw N = 32 value, each with its own bar) agree within their
+// combined bars (measured 0.0519997 +- 1.7e-5 and 0.0519813 +- 3.9e-4); the raw errors fall
+// from the coarsest rows (BEM S = 5: 7.2e-3, FEM N = 2: 1.1e-2) by at least 20x at the finest.
+TEST(Converge, FrettingStudyCarriesTheEnergyPerCycleHeavy)
+{
+  const fs::path out = fs::temp_directory_path() / ("stripcheck-converge-fret-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string cmd = std::string(STRIPCHECK_EXE) + " converge " + STRIPCHECK_SOURCE_DIR +
+                          "/compare/scenes/fretting-b1-q06.prm --solver both --out " + out.string() +
+                          " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::istringstream csv(slurp(out / "converge.csv"));
+  std::string        line;
+  std::getline(csv, line);
+  const std::vector<std::string> header = stripcheck::testing::csv_fields(line);
+  std::size_t col = header.size(), col_e = header.size();
+  for (std::size_t i = 0; i < header.size(); ++i)
+    {
+      if (header[i] == "energy_per_cycle_normalised")
+        col = i;
+      if (header[i] == "error_energy_per_cycle_normalised")
+        col_e = i;
+    }
+  ASSERT_LT(col, header.size()) << line;
+  ASSERT_LT(col_e, header.size()) << line;
+  std::vector<double> bem_e, fem_e;
+  while (std::getline(csv, line))
+    {
+      std::vector<std::string> c = stripcheck::testing::csv_fields(line);
+      c.resize(header.size());
+      ASSERT_FALSE(c[col].empty()) << line;
+      (c[0] == "bem" ? bem_e : fem_e).push_back(std::abs(std::stod(c[col_e])));
+    }
+  ASSERT_EQ(bem_e.size(), 6u); // S = 5 .. 160
+  ASSERT_EQ(fem_e.size(), 5u); // N = 2 .. 32
+  EXPECT_LT(bem_e.back(), bem_e.front() / 20);
+  EXPECT_LT(fem_e.back(), fem_e.front() / 20);
+  const std::string md = slurp(out / "converge.md");
+  const std::size_t at = md.find("| W* (energy per cycle) | ");
+  ASSERT_NE(at, std::string::npos) << md.substr(0, 800);
+  double bem_v, bem_b, fem_v, fem_b;
+  ASSERT_EQ(std::sscanf(md.c_str() + at, "| W* (energy per cycle) | %lf ± %lf | %lf ± %lf", &bem_v, &bem_b, &fem_v,
+                        &fem_b),
+            4)
+    << md.substr(at, 120);
+  EXPECT_LE(std::abs(bem_v - fem_v), bem_b + fem_b);
+  fs::remove_all(out);
+}
