@@ -193,9 +193,10 @@ namespace stripcheck::bem
     double x_of_max_q_over_p;   // x/a of that node
     double load_ratio;          // Q/(fP) (mindlin, fretting: signed; 0 otherwise)
     double stick_start, stick_end; // stick zone [x1/a, x2/a] (rule: see Solution); fretting:
-                                   // the nodes that have not slipped since the last reversal,
-                                   // boundaries between nodes (margin rule, see history.cc);
-                                   // the reverse-slip zones are [-1, x1] and [x2, 1]
+                                   // the longest stick zone, boundaries between nodes (margin
+                                   // rule, see history.cc); every zone in stick_zones
+    std::vector<double> stick_zones; // fretting: every stick zone, [start, end] pairs in x/a,
+                                     // left to right; the slip zones are the rest of [-1, 1]
     double tangential_shift;    // delta_t 2R/a_H^2 (mindlin; convention in the note of Solution)
     unsigned int n_solves;      // linear solves spent on this step's stick/slip search
     unsigned int n_slip_against_traction; // slip nodes whose slip increment opposes q

@@ -1064,6 +1064,7 @@ namespace stripcheck::bem
               StepRecord rec = record(s, x1, x2, ratio, n_solves, against);
               rec.slip_direction = dir;
               rec.cycle = leg.cycle;
+              rec.stick_zones = all_zones(s);
               rec.dissipation = D * wscale;
               rec.loop_work = T * wscale;
               rec.balance_residual = residual * wscale;

@@ -32,7 +32,7 @@ namespace stripcheck::app
       fretting = fretting || r.slip_direction != 0;
     if (fretting)
       c << ",cycle,slip_direction,reverse_slip_left,reverse_slip_right,dissipation_normalised,loop_work_normalised,"
-           "balance_residual_normalised";
+           "balance_residual_normalised,stick_zones,slip_zones";
     c << "\n";
     c.precision(10);
     for (std::size_t i = 0; i < steps.size(); ++i)
@@ -45,7 +45,28 @@ namespace stripcheck::app
           c << (k ? ";" : "") << r.x_slip_against_traction[k]; // x/a of each, ';'-separated
         if (fretting)
           c << "," << r.cycle << "," << r.slip_direction << ",[-1;" << r.stick_start << "],[" << r.stick_end << ";1],"
-            << r.dissipation << "," << r.loop_work << "," << r.balance_residual;
+            << r.dissipation << "," << r.loop_work << "," << r.balance_residual << ",";
+        if (fretting)
+          {
+            // Every stick zone, then every slip zone (the rest of [-1, 1]), as
+            // space-separated [start;end] pairs in x/a.
+            const auto &z = r.stick_zones;
+            for (std::size_t k = 0; k + 1 < z.size(); k += 2)
+              c << (k ? " " : "") << "[" << z[k] << ";" << z[k + 1] << "]";
+            c << ",";
+            std::vector<std::pair<double, double>> slip;
+            double from = -1.0;
+            for (std::size_t k = 0; k + 1 < z.size(); k += 2)
+              {
+                if (z[k] > from)
+                  slip.emplace_back(from, z[k]);
+                from = z[k + 1];
+              }
+            if (from < 1.0)
+              slip.emplace_back(from, 1.0);
+            for (std::size_t k = 0; k < slip.size(); ++k)
+              c << (k ? " " : "") << "[" << slip[k].first << ";" << slip[k].second << "]";
+          }
         c << "\n";
       }
     return c.str();
