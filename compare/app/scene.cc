@@ -59,9 +59,13 @@ namespace stripcheck::app
                         "1 <= cycles <= 1000 (from the second on the loop repeats).");
       prm.leave_subsection();
       prm.enter_subsection("bem");
-      prm.declare_entry("elements per half-width", "20", Integer(),
+      prm.declare_entry("elements per half-width", "0", Integer(),
                         "S: the BEM uses 2S-1 nodal tractions over -a < x < a, 2 <= S <= 2000 "
-                        "(<= 640 in the history regimes adhesive, frictional, mindlin).");
+                        "(<= 640 in the history regimes adhesive, frictional, mindlin, fretting). "
+                        "0: automatic, 20, raised in strips thinner than b/a = 0.4 to 8 a/b (a "
+                        "multiple of 4; a from b/a, or a_H when the scene gives the load) so that the "
+                        "error estimate's coarsest level S/4 has a node spacing of at most b/2; at most "
+                        "640, 160 in the history regimes. The echo shows the S used.");
       prm.declare_entry("error estimate", "true", Bool(),
                         "Estimate the error of a/a_H, p_max/p_H, e/a and the stick-zone boundaries "
                         "from the same problem at S/2 and S/4 (first-order Richardson; adds about "
@@ -391,7 +395,8 @@ namespace stripcheck::app
     if (s.regime == "frictional" || s.regime == "mindlin" || s.regime == "fretting")
       require(s.friction_coefficient > 0.0, "load/friction coefficient", fmt(s.friction_coefficient),
               "must be > 0 for regime " + s.regime + " (f = 0 is the frictionless regime)");
-    require(S >= 2 && S <= 2000, "bem/elements per half-width", std::to_string(S), "must satisfy 2 <= S <= 2000");
+    require(S == 0 || (S >= 2 && S <= 2000), "bem/elements per half-width", std::to_string(S),
+            "must satisfy 2 <= S <= 2000 (or 0: automatic)");
     s.elements_per_half_width = static_cast<unsigned int>(S);
     require(finite(s.b_over_a_step) && s.b_over_a_step > 0.0 && s.b_over_a_step <= 0.2,
             "bem/b over a step", fmt(s.b_over_a_step), "must satisfy 0 < step <= 0.2");
@@ -513,6 +518,30 @@ namespace stripcheck::app
                              "which can split a stick zone; set fem/load increments = 0 (automatic)");
     }
 
+    if (S == 0)
+      {
+        // Automatic S: at S = 20 the error estimate's coarsest level (S/4 = 5) has a node
+        // spacing a/5, larger than b below b/a = 0.2, where the triangle scheme is not yet
+        // asymptotic and the bar is the whole correction (a/a_H bars 4.3e-3 at b/a = 0.2, S =
+        // 20; 3.2e-3 at 0.05). 8 a/b elements give S/4 a spacing of b/2, where the three
+        // levels are asymptotic (measured bars: b/a = 0.2, S = 40: 1.1e-4; 0.1, S = 80: 9e-5;
+        // 0.05, S = 160: 5.2e-5; README, Error bars). The half-width comes from
+        // b/a, or is bounded by a_H when the scene gives the load (a <= a_H: more elements,
+        // never fewer).
+        double a_over_b = 0;
+        if (s.b_over_a > 0)
+          a_over_b = 1.0 / s.b_over_a;
+        else if (s.normal_load > 0)
+          a_over_b = std::sqrt(4.0 * (1.0 - s.poisson_ratio) * s.normal_load * s.roller_radius /
+                               (M_PI * s.shear_modulus)) /
+                     s.strip_semi_thickness;
+        const double cap = history ? 160.0 : 640.0;
+        const double want = 4.0 * std::ceil(2.0 * a_over_b - 1e-9);
+        s.elements_per_half_width = static_cast<unsigned int>(std::max(20.0, std::min(cap, want)));
+        prm.enter_subsection("bem");
+        prm.set("elements per half-width", static_cast<long int>(s.elements_per_half_width));
+        prm.leave_subsection();
+      }
     std::ostringstream out;
     prm.print_parameters(out, ParameterHandler::PRM);
     s.resolved_prm = out.str();
