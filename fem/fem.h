@@ -160,6 +160,13 @@ namespace stripcheck::fem
       flamant,
       uniform_pressure
     } loading = Loading::flamant;
+    /// Under mpirun -np N > 1: true (default), the model is replicated on all N ranks and the
+    /// condensation's back-substitutions are split between them (every rank must construct
+    /// and run it; output_results writes on rank 0); false, this rank alone solves it (the
+    /// model lives on MPI_COMM_SELF and computes exactly what a serial run computes; its
+    /// output_results writes from this rank): for independent solves spread over the ranks,
+    /// as `converge` does. In a serial run the two are the same.
+    bool use_all_ranks = true;
   };
 
   enum class NodeState
@@ -318,7 +325,8 @@ namespace stripcheck::fem
 
   /// The MPI world of the FEM (initialised on first use): this process's rank and the number
   /// of processes. Under `mpirun -np N` the model runs on all N ranks (each must construct and
-  /// run it, and call output_results, which writes on rank 0 only).
+  /// run it, and call output_results, which writes on rank 0 only), unless
+  /// Problem::use_all_ranks is false (this rank alone).
   unsigned int mpi_rank();
   unsigned int mpi_size();
 

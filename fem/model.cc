@@ -140,6 +140,7 @@ namespace stripcheck::fem
   StripRollerModel::Impl::Impl(const Problem &p)
     : prm(p), fe(FE_Q<2>(std::max(1u, std::min(p.element_order, 4u))), 2)
   {
+    comm    = p.use_all_ranks ? MPI_COMM_WORLD : MPI_COMM_SELF; // see Problem::use_all_ranks
     n_ranks = Utilities::MPI::n_mpi_processes(comm);
     rank    = Utilities::MPI::this_mpi_process(comm);
     check_material(p.strip, "strip");

@@ -168,6 +168,8 @@ namespace stripcheck::fem
     // and solves the condensed contact problem; only the condensation's back-substitutions
     // are split between the ranks and summed (run_history), so every rank holds the serial
     // run's numbers. Every run under mpirun takes the history path for that reason.
+    // Problem::use_all_ranks = false puts the model on MPI_COMM_SELF instead: one rank, the
+    // serial run exactly (the frictionless path included).
     std::unique_ptr<Triangulation<2>> tria;
     MPI_Comm     comm = MPI_COMM_WORLD;
     unsigned int n_ranks = 1, rank = 0;

@@ -5,6 +5,7 @@
 #include "compare/app/compare_command.h"
 #include "compare/app/converge_command.h"
 #include "compare/app/paper.h"
+#include "compare/app/ranks.h"
 #include "compare/app/run_bem.h"
 #include "compare/app/run_fem.h"
 #include "fem/fem.h"
@@ -23,10 +24,15 @@ namespace stripcheck::app::cli
       throw InputError("converge: needs a scene file (stripcheck converge SCENE.prm --solver bem|fem|both)");
     if (!args.solver_given)
       throw InputError("converge: needs --solver bem|fem|both");
-    const Scene            scene = read_scene(args.scene, args.overrides);
-    const std::string           out   = output_folder(args, "out/" + scene.name + "-converge");
-    const ConvergenceStudy cs    = app::converge(args.scene, args.overrides, args.solver, args.study);
-    compare::OutputFolder       folder(out, ctx.command_line);
+    const Scene scene = read_scene(args.scene, args.overrides);
+    std::string out;
+    ranks::on_root([&] { out = output_folder(args, "out/" + scene.name + "-converge"); });
+    // Under mpirun the solves are spread over the ranks and every rank ends with the whole
+    // study; rank 0 alone writes and prints.
+    const ConvergenceStudy cs = app::converge(args.scene, args.overrides, args.solver, args.study);
+    if (ctx.quiet_rank)
+      return 0;
+    compare::OutputFolder folder(out, ctx.command_line);
     folder.write("converge.csv", cs.csv);
     folder.write("converge.md", cs.markdown);
     folder.write("parameters.prm", scene.resolved_prm);

@@ -3,6 +3,7 @@
 // timed, and compared with a reference (stated in the table).
 #include "compare/app/converge_command.h"
 
+#include "compare/app/ranks.h"
 #include "compare/app/run_bem.h"
 #include "compare/app/run_fem.h"
 
@@ -43,7 +44,9 @@ namespace stripcheck::app
                 const std::string &parameter, double value, double load, bool estimate = false)
     {
       overrides.push_back(solver + "/error estimate=" + std::string(estimate ? "true" : "false"));
-      const Scene scene = read_scene(scene_file, overrides);
+      Scene scene = read_scene(scene_file, overrides);
+      // Each solve on its own rank (under mpirun the study's solves are spread over the ranks).
+      scene.fem_on_all_ranks = false;
       Run r{solver, parameter, value, {}, 0};
       const auto t0 = std::chrono::steady_clock::now();
       if (solver == "bem")
@@ -59,6 +62,78 @@ namespace stripcheck::app
     double stick_end(const compare::TractionProfile &p)
     {
       return p.stick_zones.empty() ? std::nan("") : p.stick_zones.front().second;
+    }
+
+    /// One solve of a study, described before any is run, so that a study's solves can be
+    /// spread over MPI ranks (ranks.h): serially they run in the order given, as before.
+    struct Job
+    {
+      std::string              solver;
+      std::vector<std::string> overrides;
+      std::string              parameter;
+      double                   value = 0, load = 0;
+      bool                     estimate = false;
+      /// The relative cost, for the deal over ranks only (it changes no result): see cost().
+      double cost = 1;
+      /// The untimed warm-up solve (an index into the warm-ups) that a rank runs before its
+      /// first job of this kind, so that the process's start-up stays out of the timing.
+      int warm_up = -1;
+    };
+
+    /// A rough relative cost of a solve, for the deal over ranks: the dense BEM's work grows
+    /// as S^3 (its LU; history regimes one per step, with as many steps per unit b/a), the
+    /// FEM's sparse direct solve about as its unknowns, N^2, with a history regime's
+    /// condensation one back-substitution per candidate pair (about N more); the finest
+    /// level's error estimate solves coarser levels too (a factor 2 is generous). Only the
+    /// balance depends on it, never a number in a table.
+    double cost(const std::string &solver, double level, bool history_regime, bool estimate)
+    {
+      const double c = solver == "bem" ? std::pow(level / 20.0, 3) : std::pow(level / 4.0, history_regime ? 3 : 2);
+      return c * (estimate ? 2.0 : 1.0);
+    }
+
+    void pack_run(ranks::Packer &p, const Run &r)
+    {
+      p.put(r.solver);
+      p.put(r.parameter);
+      p.put(r.value);
+      p.put(r.seconds);
+      ranks::pack(p, r.profile);
+    }
+    Run unpack_run(ranks::Unpacker &u)
+    {
+      Run r;
+      r.solver    = u.text();
+      r.parameter = u.text();
+      r.value     = u.real();
+      r.seconds   = u.real();
+      r.profile   = ranks::unpack_profile(u);
+      return r;
+    }
+
+    /// Every job's Run, in job order, the jobs spread over the ranks under mpirun.
+    std::vector<Run> run_jobs(const std::string &scene_file, const std::vector<Job> &jobs,
+                              const std::vector<Job> &warm_ups = {})
+    {
+      std::vector<double> costs;
+      for (const auto &j : jobs)
+        costs.push_back(j.cost);
+      std::vector<bool> warmed(warm_ups.size(), false); // on this rank
+      auto run = [&](const Job &j) {
+        return run_one(j.solver, scene_file, j.overrides, j.parameter, j.value, j.load, j.estimate);
+      };
+      return ranks::spread<Run>(
+        costs,
+        [&](std::size_t i) {
+          const Job &j = jobs[i];
+          if (j.warm_up >= 0 && !warmed[j.warm_up])
+            {
+              run(warm_ups[j.warm_up]); // untimed
+              warmed[j.warm_up] = true;
+            }
+          return run(j);
+        },
+        pack_run, unpack_run);
     }
   } // namespace
 
@@ -142,9 +217,10 @@ namespace stripcheck::app
         Reference          a, p, c;
       };
       std::vector<Series> all;
+      std::vector<Job>    jobs, warm_ups;
       auto series = [&](const std::string &solver, const std::string &parameter, const std::string &entry,
                         std::vector<unsigned> levels) {
-        Series sr{solver, parameter, {}, {}, {}, {}};
+        all.push_back(Series{solver, parameter, {}, {}, {}, {}});
         // Every level at the one physical load (the BEM too: at a fixed b/a its load would move
         // with S, and p_max/p_H with it).
         auto o = [&](unsigned n) {
@@ -153,17 +229,15 @@ namespace stripcheck::app
             e.insert(e.end(), {"load/b over a=0", "load/normal load=" + fmt(load, 17)});
           return with(e);
         };
-        run_one(solver, scene_file, o(levels.front()), parameter, levels.front(), load); // warm-up, untimed
+        // One untimed warm-up solve at the coarsest level before the series (on each rank
+        // that runs some of it).
+        warm_ups.push_back(Job{solver, o(levels.front()), parameter, double(levels.front()), load, false, 0, -1});
         for (std::size_t i = 0; i < levels.size(); ++i)
-          sr.runs.push_back(
-            run_one(solver, scene_file, o(levels[i]), parameter, levels[i], load, i + 1 == levels.size()));
-        const Run &f = sr.runs.back();
-        sr.a         = reference_from(f, f.profile.a_over_aH_estimate, "a/a_H");
-        sr.p         = reference_from(f, f.profile.pmax_over_pH_estimate, "p_max/p_H");
-        if (!f.profile.stick_zones.empty() && !f.profile.stick_zones_error.empty())
-          sr.c = {f.profile.stick_zones.front().second, f.profile.stick_zones_error.front().second,
-                  solver + " stick end at " + parameter + " = " + fmt(f.value) + " (raw, with its own error)"};
-        all.push_back(std::move(sr));
+          {
+            const bool estimate = i + 1 == levels.size();
+            jobs.push_back(Job{solver, o(levels[i]), parameter, double(levels[i]), load, estimate,
+                               cost(solver, levels[i], history(base), estimate), int(warm_ups.size()) - 1});
+          }
       };
       if (want_bem)
         {
@@ -174,6 +248,22 @@ namespace stripcheck::app
         }
       if (want_fem)
         series("fem", "N", "fem/elements per hertz half-width", {2, 4, 8, 16, 32});
+      {
+        const std::vector<Run> done = run_jobs(scene_file, jobs, warm_ups);
+        std::size_t            next = 0;
+        for (auto &sr : all)
+          {
+            while (next < done.size() && jobs[next].solver == sr.solver)
+              sr.runs.push_back(done[next++]);
+            const Run &f = sr.runs.back();
+            sr.a         = reference_from(f, f.profile.a_over_aH_estimate, "a/a_H");
+            sr.p         = reference_from(f, f.profile.pmax_over_pH_estimate, "p_max/p_H");
+            if (!f.profile.stick_zones.empty() && !f.profile.stick_zones_error.empty())
+              sr.c = {f.profile.stick_zones.front().second, f.profile.stick_zones_error.front().second,
+                      sr.solver + " stick end at " + sr.parameter + " = " + fmt(f.value) +
+                        " (raw, with its own error)"};
+          }
+      }
 
       const Reference none;
       auto other = [&](std::size_t i) -> const Series * { return all.size() == 2 ? &all[1 - i] : nullptr; };
@@ -378,6 +468,7 @@ namespace stripcheck::app
         Run    hp, disc;
       };
       std::vector<Row> rows;
+      std::vector<Job> jobs;
       for (double t : {1e-3, 1e-2, 0.05, 0.1, 0.2})
         {
           const double R = a / t, P = load * base.roller_radius / R;
@@ -388,10 +479,19 @@ namespace stripcheck::app
             v.push_back("fem/roller model=" + m);
             return v;
           };
-          Row r{t, R, P, run_one("fem", scene_file, with_model("half-plane"), "a/R", t, P, true),
-                run_one("fem", scene_file, with_model("disc"), "a/R", t, P, true)};
-          rows.push_back(std::move(r));
+          rows.push_back(Row{t, R, P, {}, {}});
+          // The disc meshes the whole cylinder besides the strip: count it twice the cost.
+          jobs.push_back(Job{"fem", with_model("half-plane"), "a/R", t, P, true, 1.0, -1});
+          jobs.push_back(Job{"fem", with_model("disc"), "a/R", t, P, true, 2.0, -1});
         }
+      {
+        const std::vector<Run> done = run_jobs(scene_file, jobs);
+        for (std::size_t k = 0; k < rows.size(); ++k)
+          {
+            rows[k].hp   = done[2 * k];
+            rows[k].disc = done[2 * k + 1];
+          }
+      }
       // Relative difference of two estimates and its error bar (the two bars added: the
       // levels share the strip mesh, so this is conservative).
       struct Diff
@@ -520,7 +620,7 @@ namespace stripcheck::app
       return o;
     };
     ConvergenceStudy cs;
-    std::vector<Run> runs;
+    std::vector<Job> jobs;
     std::string reference_rule;
     if (study == "increments")
       {
@@ -530,17 +630,19 @@ namespace stripcheck::app
         if (want_bem)
           {
             for (double step : {0.04, 0.02, 0.01, 0.005, 0.0025})
-              runs.push_back(run_one("bem", scene_file, with({"bem/b over a step=" + fmt(step)}), "b/a step", step, load));
+              // The work grows as the number of steps, 1/step.
+              jobs.push_back(Job{"bem", with({"bem/b over a step=" + fmt(step)}), "b/a step", step, load, false,
+                                 1.0 / step, -1});
             reference_rule = "the finest increment (0.0025)";
           }
         else
           {
             // The FEM's normal-load steps (and, mindlin, its Q steps in proportion).
             for (unsigned n : {10u, 20u, 40u, 80u, 160u})
-              runs.push_back(run_one("fem", scene_file,
-                                     with({"fem/load increments=" + std::to_string(n),
-                                           "fem/tangential increments=" + std::to_string(std::max(1u, n / 2))}),
-                                     "load increments", n, load));
+              jobs.push_back(Job{"fem",
+                                 with({"fem/load increments=" + std::to_string(n),
+                                       "fem/tangential increments=" + std::to_string(std::max(1u, n / 2))}),
+                                 "load increments", double(n), load, false, double(n), -1});
             reference_rule = "the finest increments (160 normal-load steps, 80 tangential)";
           }
       }
@@ -550,23 +652,23 @@ namespace stripcheck::app
           throw InputError("option --study = " + study + ": needs --solver fem");
         if (study == "domain")
           for (double k : {0.5, 1.0, 2.0, 4.0})
-            runs.push_back(run_one("fem", scene_file,
-                                   with({"fem/strip length factor=" + fmt(k * base.fem_strip_length_factor),
-                                         "fem/roller size factor=" + fmt(k * base.fem_roller_size_factor)}),
-                                   "domain factor", k, load));
+            jobs.push_back(Job{"fem",
+                               with({"fem/strip length factor=" + fmt(k * base.fem_strip_length_factor),
+                                     "fem/roller size factor=" + fmt(k * base.fem_roller_size_factor)}),
+                               "domain factor", k, load, false, 1.0 + std::log2(k + 1.0), -1}); // graded: cells grow as log(size)
         else
           {
             for (double eps : {1e1, 1e2, 1e3, 1e4, 1e5, 1e6})
-              runs.push_back(run_one("fem", scene_file,
-                                     with({"fem/contact method=penalty", "fem/penalty factor=" + fmt(eps)}),
-                                     "penalty factor", eps, load));
-            runs.push_back(run_one("fem", scene_file, with({"fem/contact method=augmented lagrangian"}),
-                                   "augmented lagrangian", 0, load));
+              jobs.push_back(Job{"fem", with({"fem/contact method=penalty", "fem/penalty factor=" + fmt(eps)}),
+                                 "penalty factor", eps, load, false, 1.0, -1});
+            jobs.push_back(Job{"fem", with({"fem/contact method=augmented lagrangian"}), "augmented lagrangian", 0,
+                               load, false, 1.0, -1});
           }
         reference_rule = study == "domain" ? "the largest domain (factor 4)" : "the augmented-Lagrangian run";
       }
     else
       throw InputError("option --study = " + study + ": must be resolution, increments, domain, penalty or roller");
+    const std::vector<Run> runs = run_jobs(scene_file, jobs);
 
     // The reference.
     double A_ref, p_ref, c_ref;

@@ -170,8 +170,9 @@ In every failing case nothing is written: no output folder appears or changes.
     return a;
   }
 
-  // Under mpirun -np N > 1 (only `solve --solver fem` runs in parallel): every rank runs the
-  // FEM; rank 0 alone writes and prints.
+  // Under mpirun -np N > 1: `solve --solver fem` runs its one FEM model on every rank (the
+  // condensation's columns split between them); `converge` and `paper` spread their
+  // independent solves over the ranks (compare/app/ranks.h). Rank 0 alone writes and prints.
   unsigned int launched_ranks()
   {
     for (const char *v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
@@ -211,9 +212,13 @@ int main(int argc, char **argv)
       if (launched_ranks() > 1)
         {
           ctx.quiet_rank = fem::mpi_rank() != 0;
-          if (args.command != "solve" || args.solver != "fem")
-            throw app::InputError("command '" + args.command + "' under mpirun -np " + std::to_string(fem::mpi_size()) +
-                                  ": only 'solve --solver fem' runs in parallel");
+          const bool parallel = (args.command == "solve" && args.solver == "fem") || args.command == "converge" ||
+                                args.command == "paper";
+          if (!parallel)
+            throw app::InputError("command '" + args.command + "'" +
+                                  (args.command == "solve" ? " --solver " + args.solver : std::string()) +
+                                  " under mpirun -np " + std::to_string(fem::mpi_size()) +
+                                  ": only 'solve --solver fem', 'converge' and 'paper' run in parallel");
         }
       if (args.command == "solve")
         return app::cli::solve(args, ctx);

@@ -99,6 +99,7 @@ namespace stripcheck::app
           << "; the FEM needs 0.01 <= b/a_H <= 1000";
         throw InputError(m.str());
       }
+    p.use_all_ranks = scene.fem_on_all_ranks;
     return p;
   }
 

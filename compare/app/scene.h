@@ -73,6 +73,10 @@ namespace stripcheck::app
     double tolerance_energy = 0.05; // fretting: energy per cycle, relative
 
     std::string resolved_prm; // the fully resolved parameters, as a .prm file
+    /// Not a scene entry: the front end's choice under mpirun -np N > 1 (fem::Problem::
+    /// use_all_ranks). true: every FEM solve of the scene runs on all ranks together (solve,
+    /// compare); false: on the calling rank alone (converge spreads its solves over ranks).
+    bool fem_on_all_ranks = true;
     /// Where the scene leaves the model's assumptions or its resolution (stderr, and the
     /// `warnings` of summary.json / comparison.json). Entries that concern only the FEM
     /// start with "FEM: ".
