@@ -80,16 +80,19 @@ namespace stripcheck::app
       int warm_up = -1;
     };
 
-    /// A rough relative cost of a solve, for the deal over ranks: the dense BEM's work grows
-    /// as S^3 (its LU; history regimes one per step, with as many steps per unit b/a), the
-    /// FEM's sparse direct solve about as its unknowns, N^2, with a history regime's
-    /// condensation one back-substitution per candidate pair (about N more); the finest
-    /// level's error estimate solves coarser levels too (a factor 2 is generous). Only the
-    /// balance depends on it, never a number in a table.
+    /// A rough cost of a solve in seconds, for the deal over ranks only (it changes no number
+    /// in a table, only which rank runs what). From this study's own timings on the 2-core
+    /// machine of the README (2026-12-16): the BEM about 1 s at S = 640 frictionless and 45 s
+    /// at S = 320 in a history regime, the FEM about 6 s (frictionless) and 9 s (history) at
+    /// N = 32, each growing about as S^3 (dense LU) and N^2.7 (sparse direct); the finest
+    /// level's error estimate adds its coarser solves: about +15 % for the BEM (S/2, S/4),
+    /// about x 2.2 for the FEM (matched levels just below N).
     double cost(const std::string &solver, double level, bool history_regime, bool estimate)
     {
-      const double c = solver == "bem" ? std::pow(level / 20.0, 3) : std::pow(level / 4.0, history_regime ? 3 : 2);
-      return c * (estimate ? 2.0 : 1.0);
+      if (solver == "bem")
+        return (history_regime ? 45.0 * std::pow(level / 320.0, 3) : std::pow(level / 640.0, 3)) *
+               (estimate ? 1.15 : 1.0);
+      return (history_regime ? 9.0 : 6.0) * std::pow(level / 32.0, 2.7) * (estimate ? 2.2 : 1.0);
     }
 
     void pack_run(ranks::Packer &p, const Run &r)

@@ -5,13 +5,17 @@
 
 #include "bem/bem.h"
 #include "compare/app/paper_figures.h"
+#include "compare/app/ranks.h"
 #include "compare/compare.h"
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <iomanip>
 #include <map>
 #include <sstream>
+#include <unistd.h>
 
 namespace stripcheck::app
 {
@@ -292,13 +296,19 @@ namespace stripcheck::app
           names.push_back("W_error_b_over_a_" + num(B));
         }
       double worst_half_plane = 0, thin_ratio_min = 1e300, thin_ratio_max = -1e300;
+      // The 16 (amplitude, b/a) pairs are independent: spread over the MPI ranks (ranks.h),
+      // each pair's S = 40 and S = 20 runs on one rank.
+      // The cost, for the deal only: the march's steps, ln(b/a_0 / b/a)/0.01 for the indentation
+      // (1 % growth of a per step) and 9 r/0.02 for Q (to Q*, then two cycles of 4 Q*).
+      std::vector<double> cost;
       for (double r : rs)
-        {
-          const double exact = compare::mindlin_deresiewicz_line_energy(r);
-          cols[0].push_back(r);
-          cols[1].push_back(exact);
-          for (std::size_t k = 0; k < Bs.size(); ++k)
-            {
+        for (double B : Bs)
+          cost.push_back(100 * std::log(std::max(20.0, 2.0 * B) / B) + 450 * r);
+      const std::vector<std::vector<double>> energies = ranks::spread<std::vector<double>>(
+        cost,
+        [&](std::size_t job) {
+          const double      r = rs[job / Bs.size()];
+          const std::size_t k = job % Bs.size();
               auto W = [&](unsigned S) {
                 bem::Problem p;
                 p.regime = bem::Regime::fretting;
@@ -314,7 +324,19 @@ namespace stripcheck::app
                     return v;
                 return 0.0;
               };
-              const double w20 = W(40), w10 = W(20);
+              return std::vector<double>{W(40), W(20)};
+        },
+        [](ranks::Packer &p, const std::vector<double> &v) { p.put(v); },
+        [](ranks::Unpacker &u) { return u.reals(); });
+      for (std::size_t ri = 0; ri < rs.size(); ++ri)
+        {
+          const double r     = rs[ri];
+          const double exact = compare::mindlin_deresiewicz_line_energy(r);
+          cols[0].push_back(r);
+          cols[1].push_back(exact);
+          for (std::size_t k = 0; k < Bs.size(); ++k)
+            {
+              const double w20 = energies[ri * Bs.size() + k][0], w10 = energies[ri * Bs.size() + k][1];
               cols[2 + 2 * k].push_back(w20);
               cols[3 + 2 * k].push_back(std::abs(w20 - w10) / 3.0);
               if (Bs[k] == 50.0)
@@ -380,6 +402,94 @@ namespace stripcheck::app
       s << "\n\n**The paper:** " << r.paper_says << "\n\n**This run:** " << r.we_find << "\n\n";
       return s.str();
     }
+
+    /// Figures that spread their own solves over the ranks (ranks::spread inside): under
+    /// mpirun they run on every rank together; the others each on one rank.
+    bool spreads_its_solves(int figure) { return figure == 11; }
+
+    /// A private scratch folder of this rank (the system's temp folder), removed with it: the
+    /// figures are made into it on ranks other than 0, or by one rank for rank 0 to write.
+    struct Scratch
+    {
+      std::filesystem::path base;
+      compare::OutputFolder folder;
+      explicit Scratch(int figure)
+        : base(make_base(figure)), folder(base / "fig", "stripcheck paper (scratch of rank " +
+                                                           std::to_string(ranks::this_rank()) + ")")
+      {}
+      ~Scratch()
+      {
+        std::error_code ec;
+        std::filesystem::remove_all(base, ec); // our own, fresh folder only
+      }
+      static std::filesystem::path make_base(int figure)
+      {
+        const auto b = std::filesystem::temp_directory_path() /
+                       ("stripcheck-paper-" + std::to_string(::getpid()) + "-rank-" +
+                        std::to_string(ranks::this_rank()) + "-fig-" + std::to_string(figure));
+        std::filesystem::remove_all(b);
+        std::filesystem::create_directories(b);
+        return b;
+      }
+      /// Every file the figure wrote (name, bytes).
+      std::vector<std::pair<std::string, std::string>> files() const
+      {
+        std::vector<std::pair<std::string, std::string>> v;
+        for (const auto &e : std::filesystem::directory_iterator(folder.path()))
+          if (e.is_regular_file())
+            {
+              std::ifstream      f(e.path(), std::ios::binary);
+              std::ostringstream c;
+              c << f.rdbuf();
+              v.emplace_back(e.path().filename().string(), c.str());
+            }
+        std::sort(v.begin(), v.end());
+        return v;
+      }
+    };
+
+    /// A figure made on one rank: its report and its files, for rank 0 to write.
+    struct MadeFigure
+    {
+      FigureReport                                     report;
+      std::vector<std::pair<std::string, std::string>> files;
+    };
+    void pack_figure(ranks::Packer &p, const MadeFigure &m)
+    {
+      for (const auto *t : {&m.report.title, &m.report.paper_says, &m.report.we_find})
+        p.put(*t);
+      for (const auto *l : {&m.report.plots, &m.report.data})
+        {
+          p.put(static_cast<std::uint64_t>(l->size()));
+          for (const auto &x : *l)
+            p.put(x);
+        }
+      p.put(static_cast<std::uint64_t>(m.files.size()));
+      for (const auto &[name, content] : m.files)
+        {
+          p.put(name);
+          p.put(content);
+        }
+    }
+    MadeFigure unpack_figure(ranks::Unpacker &u)
+    {
+      MadeFigure m;
+      for (auto *t : {&m.report.title, &m.report.paper_says, &m.report.we_find})
+        *t = u.text();
+      for (auto *l : {&m.report.plots, &m.report.data})
+        {
+          l->resize(u.count());
+          for (auto &x : *l)
+            x = u.text();
+        }
+      m.files.resize(u.count());
+      for (auto &[name, content] : m.files)
+        {
+          name    = u.text();
+          content = u.text();
+        }
+      return m;
+    }
   } // namespace
 
   std::vector<int> paper_figures()
@@ -392,6 +502,30 @@ namespace stripcheck::app
 
   std::string write_paper_figure(int figure, const std::filesystem::path &out, const std::string &command)
   {
+    if (ranks::n_ranks() > 1 && spreads_its_solves(figure))
+      {
+        // Under mpirun a figure that spreads its solves needs every rank: each makes it into
+        // its scratch folder; rank 0 then writes its copy (the output folder made only after
+        // the last exchange, so that a failure there leaves no rank waiting).
+        MadeFigure m;
+        {
+          Scratch scratch(figure);
+          Runs    runs;
+          m.report = makers().at(figure)(scratch.folder, runs);
+          m.files  = scratch.files();
+        }
+        if (ranks::this_rank() != 0)
+          return m.report.title;
+        compare::OutputFolder folder(out, command);
+        for (const auto &[name, content] : m.files)
+          folder.write(name, content);
+        folder.write("fig-" + std::to_string(figure) + ".md",
+                     "# stripcheck: the paper's figures\n\n" + figure_markdown(figure, m.report));
+        folder.commit();
+        return m.report.title;
+      }
+    if (ranks::n_ranks() > 1 && ranks::this_rank() != 0)
+      return ""; // any other figure: rank 0 alone
     compare::OutputFolder folder(out, command);
     Runs runs;
     const FigureReport r = makers().at(figure)(folder, runs);
@@ -402,6 +536,64 @@ namespace stripcheck::app
 
   void write_all_paper_figures(const std::filesystem::path &out, const std::string &command)
   {
+    if (ranks::n_ranks() > 1)
+      {
+        // Under mpirun: the figures that do not spread their own solves are dealt out whole
+        // (each made by one rank into its scratch folder, its files sent to rank 0); then
+        // those that do run on every rank together. Costs: each figure's serial time on the
+        // README's machine (2026-12-16, seconds less the process's start-up), for the deal only.
+        const std::map<int, double> seconds = {{3, 0.35}, {4, 0.1}, {5, 0.6}, {6, 0.6},
+                                               {7, 0.35}, {8, 0.25}, {9, 0.15}, {10, 0.8}};
+        std::vector<int>    dealt, together;
+        std::vector<double> cost;
+        for (int k : paper_figures())
+          if (spreads_its_solves(k))
+            together.push_back(k);
+          else
+            {
+              dealt.push_back(k);
+              cost.push_back(seconds.count(k) ? seconds.at(k) : 1.0);
+            }
+        Runs runs; // this rank's, shared by the figures it makes
+        const std::vector<MadeFigure> made = ranks::spread<MadeFigure>(
+          cost,
+          [&](std::size_t i) {
+            Scratch scratch(dealt[i]);
+            MadeFigure m;
+            m.report = makers().at(dealt[i])(scratch.folder, runs);
+            m.files  = scratch.files();
+            return m;
+          },
+          pack_figure, unpack_figure);
+        std::map<int, MadeFigure> all;
+        for (std::size_t i = 0; i < dealt.size(); ++i)
+          all[dealt[i]] = made[i];
+        for (int k : together)
+          {
+            Scratch    scratch(k);
+            MadeFigure m;
+            m.report = makers().at(k)(scratch.folder, runs);
+            m.files  = scratch.files();
+            all[k]   = std::move(m);
+          }
+        if (ranks::this_rank() != 0)
+          return;
+        // The output folder only after the last exchange: a failure to write it leaves no
+        // rank waiting.
+        compare::OutputFolder folder(out, command);
+        for (const auto &[k, m] : all)
+          for (const auto &[name, content] : m.files)
+            folder.write(name, content);
+        std::ostringstream index;
+        index << "# stripcheck: the source paper's figures, regenerated\n\n"
+              << "Each plot is computed by the BEM of this build with the paper's S and parameters; beside it, "
+                 "what the paper says of it and what this run measures.\n\n";
+        for (const auto &[k, m] : all)
+          index << figure_markdown(k, m.report);
+        folder.write("index.md", index.str());
+        folder.commit();
+        return;
+      }
     compare::OutputFolder folder(out, command);
     std::ostringstream index;
     index << "# stripcheck: the source paper's figures, regenerated\n\n"

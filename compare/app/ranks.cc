@@ -8,6 +8,8 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 #include <limits>
 #include <new>
 #include <numeric>
@@ -17,6 +19,12 @@ namespace stripcheck::app::ranks
 {
   unsigned int n_ranks() { return fem::mpi_size(); }
   unsigned int this_rank() { return fem::mpi_rank(); }
+
+  namespace
+  {
+    unsigned int job_depth = 0; // spread() jobs running on this rank (0 or 1; nested: more)
+  }
+  bool in_job() { return job_depth > 0; }
 
   void Unpacker::need(std::size_t n) const
   {
@@ -216,8 +224,14 @@ namespace stripcheck::app::ranks
     /// of the exchange: the others would wait for it forever).
     std::string outcome(const std::function<std::string(std::size_t)> &job, std::size_t i)
     {
+      struct InJob
+      {
+        InJob() { ++job_depth; }
+        ~InJob() { --job_depth; }
+      };
       try
         {
+          const InJob in;
           return std::string(1, ok) + job(i);
         }
       catch (const InputError &e)
@@ -266,6 +280,20 @@ namespace stripcheck::app::ranks
         }
     }
 
+    /// Wait for a non-blocking exchange, sleeping between tests: a rank that has finished its
+    /// share early then leaves its core to the ranks still working (a blocking collective
+    /// of Open MPI polls at full speed, which on an oversubscribed node slows the others).
+    void wait_idle(MPI_Request &request)
+    {
+      for (int done = 0;;)
+        {
+          MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+          if (done)
+            return;
+          std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        }
+    }
+
     [[noreturn]] void rethrow(const std::string &bytes, std::size_t job, unsigned int rank)
     {
       const std::string rest = bytes.substr(1);
@@ -301,7 +329,7 @@ namespace stripcheck::app::ranks
 
   void on_root(const std::function<void()> &f)
   {
-    if (n_ranks() == 1)
+    if (n_ranks() == 1 || in_job())
       return f();
     std::string bytes;
     if (this_rank() == 0)
@@ -312,9 +340,12 @@ namespace stripcheck::app::ranks
         },
         0);
     unsigned long long size = bytes.size();
-    MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+    MPI_Request        request;
+    MPI_Ibcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD, &request);
+    wait_idle(request);
     bytes.resize(size);
-    MPI_Bcast(bytes.data(), static_cast<int>(size), MPI_CHAR, 0, MPI_COMM_WORLD);
+    MPI_Ibcast(bytes.data(), static_cast<int>(size), MPI_CHAR, 0, MPI_COMM_WORLD, &request);
+    wait_idle(request);
     if (bytes[0] != ok)
       rethrow(bytes, 0, 0);
   }
@@ -323,6 +354,13 @@ namespace stripcheck::app::ranks
                                         const std::function<std::string(std::size_t)> &job)
   {
     const std::size_t  n_jobs = cost.size();
+    if (n_ranks() == 1 || in_job())
+      {
+        std::vector<std::string> results;
+        for (std::size_t i = 0; i < n_jobs; ++i)
+          results.push_back(job(i));
+        return results;
+      }
     const unsigned int n = n_ranks(), me = this_rank();
     // The deal (longest processing time first; ties by index, so every rank agrees).
     std::vector<std::size_t> order(n_jobs);
@@ -352,7 +390,9 @@ namespace stripcheck::app::ranks
       throw std::runtime_error("ranks: this rank's results exceed 2 GB (" + std::to_string(bytes.size()) + " bytes)");
     int              my_size = static_cast<int>(bytes.size());
     std::vector<int> sizes(n), offsets(n, 0);
-    MPI_Allgather(&my_size, 1, MPI_INT, sizes.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    MPI_Request request;
+    MPI_Iallgather(&my_size, 1, MPI_INT, sizes.data(), 1, MPI_INT, MPI_COMM_WORLD, &request);
+    wait_idle(request);
     long long total = 0;
     for (unsigned int r = 0; r < n; ++r)
       {
@@ -362,8 +402,9 @@ namespace stripcheck::app::ranks
         total += sizes[r];
       }
     std::string all(static_cast<std::size_t>(total), '\0');
-    MPI_Allgatherv(bytes.data(), my_size, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR,
-                   MPI_COMM_WORLD);
+    MPI_Iallgatherv(bytes.data(), my_size, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR,
+                    MPI_COMM_WORLD, &request);
+    wait_idle(request);
     std::vector<std::string> results(n_jobs);
     for (unsigned int r = 0; r < n; ++r)
       {

@@ -20,6 +20,9 @@ namespace stripcheck::app::ranks
   /// The MPI world (initialised on first use, by the FEM's session): size and this rank.
   unsigned int n_ranks();
   unsigned int this_rank();
+  /// True while this rank runs a job of spread(): a spread() inside a job runs its jobs on
+  /// this rank alone, in order (the other ranks are busy with their own jobs).
+  bool in_job();
 
   /// A byte buffer written field by field (doubles as their 8 bytes: exact).
   class Packer
@@ -77,7 +80,7 @@ namespace stripcheck::app::ranks
   compare::TractionProfile unpack_profile(Unpacker &u);
 
   /// Run job(i) for i = 0 .. cost.size()-1 and return every result on every rank, in job
-  /// order. Serial: in index order. Under mpirun -np N > 1: the jobs dealt out by the
+  /// order. Serial (or inside another spread's job): in index order. Under mpirun -np N > 1: the jobs dealt out by the
   /// longest-processing-time rule (largest cost first, each to the rank with the least cost
   /// so far: every rank computes the same deal from the same costs), each rank running its
   /// own largest first; the results exchanged as bytes (job returns them packed). A job
@@ -99,7 +102,7 @@ namespace stripcheck::app::ranks
                         const std::function<T(Unpacker &)>             &unpack_one)
   {
     std::vector<T> out;
-    if (n_ranks() == 1)
+    if (n_ranks() == 1 || in_job())
       {
         for (std::size_t i = 0; i < cost.size(); ++i)
           out.push_back(job(i));

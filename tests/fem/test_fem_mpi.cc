@@ -78,6 +78,6 @@ TEST(FemMpi, OtherCommandsRefuseToRunInParallel)
   fs::remove_all(out);
   const auto r = run_parallel(2, "solve " + scene_path("default") + " --out " + out.string());
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find("only 'solve --solver fem' runs in parallel"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("only 'solve --solver fem', 'converge' and 'paper' run in parallel"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
