@@ -55,6 +55,18 @@ namespace stripcheck::testing
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
   }
 
+  /// Run `mpirun -np N stripcheck ARGS` (as root in CI, oversubscribed on a small machine).
+  inline RunResult run_parallel(unsigned n, const std::string &args)
+  {
+    ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1); // CI runs as root
+    ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+    const fs::path    o = scratch("mpi-stdout.txt"), e = scratch("mpi-stderr.txt");
+    const std::string cmd = "mpirun -np " + std::to_string(n) + " --oversubscribe " + std::string(STRIPCHECK_EXE) + " " +
+                            args + " >" + o.string() + " 2>" + e.string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
+  }
+
   inline std::string scene_path(const std::string &name)
   {
     return std::string(STRIPCHECK_SOURCE_DIR) + "/compare/scenes/" + name + ".prm";

@@ -25,16 +25,6 @@ namespace
     return m;
   }
 
-  RunResult run_parallel(unsigned n, const std::string &args)
-  {
-    ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1); // CI runs as root
-    ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-    const fs::path    o = scratch("mpi-stdout.txt"), e = scratch("mpi-stderr.txt");
-    const std::string cmd = "mpirun -np " + std::to_string(n) + " --oversubscribe " + std::string(STRIPCHECK_EXE) + " " +
-                            args + " >" + o.string() + " 2>" + e.string();
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
-  }
 } // namespace
 
 TEST(FemMpi, TwoRanksGiveTheSerialSummaryHeavy)
