@@ -94,7 +94,7 @@ namespace
 // The BEM resolution study (S = 5 .. 640, the warm-up and the finest level's error
 // estimate), and a FEM study in a history regime (the condensation's columns, which under
 // `solve` are split over the ranks, here all on the one rank of each solve).
-TEST(StudiesMpi, ConvergeOnTwoRanksGivesTheSerialTable)
+TEST(StudiesMpi, ConvergeOnTwoRanksGivesTheSerialTableHeavy)
 {
   expect_same_converge("bem-resolution", scene_path("default") + " --solver bem");
   expect_same_converge("fem-domain", scene_path("frictional-f02-b06") +
