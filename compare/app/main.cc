@@ -58,13 +58,15 @@ namespace
       elements per a_H; increments = BEM b/a step 0.04 .. 0.0025; domain = FEM domain
       factors x 0.5 .. 4; penalty = FEM penalty factor 1e1 .. 1e6 against augmented
       Lagrangian. Writes DIR/converge.csv, converge.md, converge.png, parameters.prm;
-      DIR defaults to ./out/<scene name>-converge/.
+      DIR defaults to ./out/<scene name>-converge/. Under mpirun -np N the solves are
+      spread over the ranks (the same table; rank 0 writes).
 )"},
       {"paper", R"(  stripcheck paper [--figure N] [--out DIR]      (N = 3 .. 10; 11: fretting, beyond the paper)
       Regenerate figure N of the source paper (data CSV and PNG plot) with the paper's S
       and parameters; without --figure, every figure this build has, with an index page.
       DIR defaults to ./out/paper/ (./out/paper/fig-N/ for one figure); a later run of all
-      figures leaves the fig-N folders alone.
+      figures leaves the fig-N folders alone. Under mpirun -np N the figures (and Fig. 11's
+      fretting runs) are spread over the ranks (the same files; rank 0 writes).
 )"},
       {"mesh", R"(  stripcheck mesh SCENE.prm [--out DIR] [--set "path/entry=value"]...
       Write the finite-element mesh of the scene (subsection fem; sized from b and the

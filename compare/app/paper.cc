@@ -297,9 +297,9 @@ namespace stripcheck::app
         }
       double worst_half_plane = 0, thin_ratio_min = 1e300, thin_ratio_max = -1e300;
       // The 16 (amplitude, b/a) pairs are independent: spread over the MPI ranks (ranks.h),
-      // each pair's S = 40 and S = 20 runs on one rank.
-      // The cost, for the deal only: the march's steps, ln(b/a_0 / b/a)/0.01 for the indentation
-      // (1 % growth of a per step) and 9 r/0.02 for Q (to Q*, then two cycles of 4 Q*).
+      // each pair's S = 40 and S = 20 runs on one rank. The cost, for the deal only: the
+      // march's steps, ln(b/a_0 / b/a)/0.01 for the indentation (1 % growth of a per step)
+      // and 9 r/0.02 for Q (to Q*, then two cycles of 4 Q*).
       std::vector<double> cost;
       for (double r : rs)
         for (double B : Bs)
@@ -309,22 +309,22 @@ namespace stripcheck::app
         [&](std::size_t job) {
           const double      r = rs[job / Bs.size()];
           const std::size_t k = job % Bs.size();
-              auto W = [&](unsigned S) {
-                bem::Problem p;
-                p.regime = bem::Regime::fretting;
-                p.elements_per_half_width = S;
-                p.size = {bem::ContactSize::Kind::b_over_a, Bs[k]};
-                p.friction_coefficient = 0.2;
-                p.tangential_load_ratio = r;
-                p.n_cycles = 2;
-                p.initial_b_over_a = std::max(20.0, 2.0 * Bs[k]);
-                const bem::Solution s = bem::solve(p);
-                for (const auto &[key, v] : s.extra_numbers)
-                  if (key == "energy_per_cycle_normalised")
-                    return v;
-                return 0.0;
-              };
-              return std::vector<double>{W(40), W(20)};
+          auto W = [&](unsigned S) {
+            bem::Problem p;
+            p.regime = bem::Regime::fretting;
+            p.elements_per_half_width = S;
+            p.size = {bem::ContactSize::Kind::b_over_a, Bs[k]};
+            p.friction_coefficient = 0.2;
+            p.tangential_load_ratio = r;
+            p.n_cycles = 2;
+            p.initial_b_over_a = std::max(20.0, 2.0 * Bs[k]);
+            const bem::Solution s = bem::solve(p);
+            for (const auto &[key, v] : s.extra_numbers)
+              if (key == "energy_per_cycle_normalised")
+                return v;
+            return 0.0;
+          };
+          return std::vector<double>{W(40), W(20)};
         },
         [](ranks::Packer &p, const std::vector<double> &v) { p.put(v); },
         [](ranks::Unpacker &u) { return u.reals(); });

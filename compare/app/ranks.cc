@@ -383,24 +383,30 @@ namespace stripcheck::app::ranks
     for (std::size_t i = 0; i < n_jobs; ++i)
       if (owner[i] == me)
         send.put(mine[i]);
-    const std::string bytes = send.take();
-    // The exchange: every rank gets every rank's results (MPI counts are ints: a result
-    // set of 2 GB or more is refused rather than cut).
-    if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-      throw std::runtime_error("ranks: this rank's results exceed 2 GB (" + std::to_string(bytes.size()) + " bytes)");
-    int              my_size = static_cast<int>(bytes.size());
+    std::string bytes = send.take();
+    // The exchange: every rank gets every rank's results. MPI counts are ints: a rank whose
+    // results reach 2 GB sends -1 instead, and every rank then refuses the exchange alike
+    // (none is left waiting).
+    const bool too_big = bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max());
+    if (too_big)
+      bytes.clear();
+    int              my_size = too_big ? -1 : static_cast<int>(bytes.size());
     std::vector<int> sizes(n), offsets(n, 0);
-    MPI_Request request;
+    MPI_Request      request;
     MPI_Iallgather(&my_size, 1, MPI_INT, sizes.data(), 1, MPI_INT, MPI_COMM_WORLD, &request);
     wait_idle(request);
     long long total = 0;
     for (unsigned int r = 0; r < n; ++r)
       {
-        if (total > std::numeric_limits<int>::max())
-          throw std::runtime_error("ranks: the results of all ranks exceed 2 GB");
-        offsets[r] = static_cast<int>(total);
+        if (sizes[r] < 0)
+          throw std::runtime_error("ranks: the results of rank " + std::to_string(r) +
+                                   " reach 2 GB, more than one MPI message carries");
+        offsets[r] = static_cast<int>(std::min<long long>(total, std::numeric_limits<int>::max()));
         total += sizes[r];
       }
+    if (total > std::numeric_limits<int>::max())
+      throw std::runtime_error("ranks: the results of all ranks reach 2 GB (" + std::to_string(total) +
+                               " bytes), more than one MPI exchange carries");
     std::string all(static_cast<std::size_t>(total), '\0');
     MPI_Iallgatherv(bytes.data(), my_size, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR,
                     MPI_COMM_WORLD, &request);
