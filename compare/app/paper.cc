@@ -539,35 +539,67 @@ namespace stripcheck::app
     if (ranks::n_ranks() > 1)
       {
         // Under mpirun: the figures that do not spread their own solves are dealt out whole
-        // (each made by one rank into its scratch folder, its files sent to rank 0); then
-        // those that do run on every rank together. Costs: each figure's serial time on the
-        // README's machine (2026-12-16, seconds less the process's start-up), for the deal only.
+        // (each made by one rank into its scratch folder, its files sent to rank 0), those
+        // that share one of the paper's incremental runs (Runs) in one deal, so that no run is
+        // made twice; then the figures that spread their solves run on every rank together.
+        // Costs: each figure's serial time on the README's machine (2026-12-16, seconds less
+        // the process's start-up), for the deal only.
         const std::map<int, double> seconds = {{3, 0.35}, {4, 0.1}, {5, 0.6}, {6, 0.6},
                                                {7, 0.35}, {8, 0.25}, {9, 0.15}, {10, 0.8}};
-        std::vector<int>    dealt, together;
-        std::vector<double> cost;
+        // The adhesive run is Figs. 5 and 10's, the frictional 6 and 7's, the Mindlin 8 and 9's.
+        const std::map<int, int> shares_runs_with = {{10, 5}, {7, 6}, {9, 8}};
+        std::vector<std::vector<int>> dealt;
+        std::vector<int>              together;
+        std::vector<double>           cost;
+        std::map<int, std::size_t>    deal_of;
         for (int k : paper_figures())
           if (spreads_its_solves(k))
             together.push_back(k);
           else
             {
-              dealt.push_back(k);
-              cost.push_back(seconds.count(k) ? seconds.at(k) : 1.0);
+              const double c  = seconds.count(k) ? seconds.at(k) : 1.0;
+              const auto   it = shares_runs_with.find(k);
+              if (it != shares_runs_with.end() && deal_of.count(it->second))
+                {
+                  dealt[deal_of.at(it->second)].push_back(k);
+                  cost[deal_of.at(it->second)] += c;
+                  continue;
+                }
+              deal_of[k] = dealt.size();
+              dealt.push_back({k});
+              cost.push_back(c);
             }
         Runs runs; // this rank's, shared by the figures it makes
-        const std::vector<MadeFigure> made = ranks::spread<MadeFigure>(
+        using Made = std::vector<MadeFigure>;
+        const std::vector<Made> made = ranks::spread<Made>(
           cost,
           [&](std::size_t i) {
-            Scratch scratch(dealt[i]);
-            MadeFigure m;
-            m.report = makers().at(dealt[i])(scratch.folder, runs);
-            m.files  = scratch.files();
-            return m;
+            Made v;
+            for (int k : dealt[i])
+              {
+                Scratch    scratch(k);
+                MadeFigure m;
+                m.report = makers().at(k)(scratch.folder, runs);
+                m.files  = scratch.files();
+                v.push_back(std::move(m));
+              }
+            return v;
           },
-          pack_figure, unpack_figure);
+          [](ranks::Packer &p, const Made &v) {
+            p.put(static_cast<std::uint64_t>(v.size()));
+            for (const auto &m : v)
+              pack_figure(p, m);
+          },
+          [](ranks::Unpacker &u) {
+            Made v(u.count());
+            for (auto &m : v)
+              m = unpack_figure(u);
+            return v;
+          });
         std::map<int, MadeFigure> all;
         for (std::size_t i = 0; i < dealt.size(); ++i)
-          all[dealt[i]] = made[i];
+          for (std::size_t f = 0; f < dealt[i].size(); ++f)
+            all[dealt[i][f]] = made[i][f];
         for (int k : together)
           {
             Scratch    scratch(k);
