@@ -59,13 +59,15 @@ namespace
       elements per a_H; increments = BEM b/a step 0.04 .. 0.0025; domain = FEM domain
       factors x 0.5 .. 4; penalty = FEM penalty factor 1e1 .. 1e6 against augmented
       Lagrangian. Writes DIR/converge.csv, converge.md, converge.png, parameters.prm;
-      DIR defaults to ./out/<scene name>-converge/.
+      DIR defaults to ./out/<scene name>-converge/. Under mpirun -np N the solves are
+      spread over the ranks (the same table; rank 0 writes).
 )"},
       {"paper", R"(  stripcheck paper [--figure N] [--out DIR]      (N = 3 .. 10; 11: fretting, beyond the paper)
       Regenerate figure N of the source paper (data CSV and PNG plot) with the paper's S
       and parameters; without --figure, every figure this build has, with an index page.
       DIR defaults to ./out/paper/ (./out/paper/fig-N/ for one figure); a later run of all
-      figures leaves the fig-N folders alone.
+      figures leaves the fig-N folders alone. Under mpirun -np N the figures (and Fig. 11's
+      fretting runs) are spread over the ranks (the same files; rank 0 writes).
 )"},
       {"mesh", R"(  stripcheck mesh SCENE.prm [--out DIR] [--set "path/entry=value"]...
       Write the finite-element mesh of the scene (subsection fem; sized from b and the
@@ -171,8 +173,9 @@ In every failing case nothing is written: no output folder appears or changes.
     return a;
   }
 
-  // Under mpirun -np N > 1 (only `solve --solver fem` runs in parallel): every rank runs the
-  // FEM; rank 0 alone writes and prints.
+  // Under mpirun -np N > 1: `solve --solver fem` runs its one FEM model on every rank (the
+  // condensation's columns split between them); `converge` and `paper` spread their
+  // independent solves over the ranks (compare/app/ranks.h). Rank 0 alone writes and prints.
   unsigned int launched_ranks()
   {
     for (const char *v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
@@ -212,9 +215,13 @@ int main(int argc, char **argv)
       if (launched_ranks() > 1)
         {
           ctx.quiet_rank = fem::mpi_rank() != 0;
-          if (args.command != "solve" || args.solver != "fem")
-            throw app::InputError("command '" + args.command + "' under mpirun -np " + std::to_string(fem::mpi_size()) +
-                                  ": only 'solve --solver fem' runs in parallel");
+          const bool parallel = (args.command == "solve" && args.solver == "fem") || args.command == "converge" ||
+                                args.command == "paper";
+          if (!parallel)
+            throw app::InputError("command '" + args.command + "'" +
+                                  (args.command == "solve" ? " --solver " + args.solver : std::string()) +
+                                  " under mpirun -np " + std::to_string(fem::mpi_size()) +
+                                  ": only 'solve --solver fem', 'converge' and 'paper' run in parallel");
         }
       if (args.command == "solve")
         return app::cli::solve(args, ctx);

@@ -25,16 +25,6 @@ namespace
     return m;
   }
 
-  RunResult run_parallel(unsigned n, const std::string &args)
-  {
-    ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1); // CI runs as root
-    ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-    const fs::path    o = scratch("mpi-stdout.txt"), e = scratch("mpi-stderr.txt");
-    const std::string cmd = "mpirun -np " + std::to_string(n) + " --oversubscribe " + std::string(STRIPCHECK_EXE) + " " +
-                            args + " >" + o.string() + " 2>" + e.string();
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
-  }
 } // namespace
 
 TEST(FemMpi, TwoRanksGiveTheSerialSummaryHeavy)
@@ -78,6 +68,6 @@ TEST(FemMpi, OtherCommandsRefuseToRunInParallel)
   fs::remove_all(out);
   const auto r = run_parallel(2, "solve " + scene_path("default") + " --out " + out.string());
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find("only 'solve --solver fem' runs in parallel"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("only 'solve --solver fem', 'converge' and 'paper' run in parallel"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
