@@ -472,6 +472,7 @@ namespace stripcheck::bem
       Config config;
       int    M = 0;
       bool   advancing = false;
+      int    M0 = 0;        // nodes of this step's grid inside the previous boundary c_prev
       double c = 0;         // new stick boundary, x~ (history)
       double c_report = 0;  // stick zone half-width, x/a
       unsigned n_solves = 0;
@@ -534,6 +535,7 @@ namespace stripcheck::bem
           best.config = make(S, true);
           best.state = solve_config(t, best.config, f, &solver);
           best.M = S;
+          best.M0 = M0;
           best.advancing = true;
           best.n_solves = 1;
         }
@@ -542,13 +544,14 @@ namespace stripcheck::bem
           // The stable reading of note 8: take the largest stick zone with no stick node
           // above f p. A stick zone that holds also holds when smaller (the reading the
           // node-by-node search of the paper makes too), so the largest valid advance is found
-          // by a search from the last step's advance `advance_hint` (1 % in a moves the
-          // boundary by about S c/a / 100 nodes): that advance, then up in doubling strides to
-          // the first invalid one, then bisection. Measured: the same zones as the node-by-node
-          // search on every regression scene, in about two solves a step instead of
-          // advance + 2 (and 9 instead of S + 1 on the first step, which sticks fully).
-          // Only when no advance holds is the static zone solved, and receded from if it
-          // fails.
+          // by a search from a predicted advance `advance_hint` (nodes of this step's grid
+          // beyond the frozen zone M0; see solve_history for the prediction): that advance,
+          // then up or down in doubling strides to the first change of validity, then
+          // bisection. Under that monotonicity any start finds the same zone; measured: the
+          // same zones as the node-by-node search on every regression scene, and the same
+          // summaries as the search from the last step's advance (issue 15), in 1 solve a
+          // step while the contact sticks fully and 2-4 while the boundary moves. Only when
+          // no advance holds is the static zone solved, and receded from if it fails.
           unsigned n_solves = 0;
           std::map<int, std::pair<bool, NormalStep>> advanced; // trials by M
           auto advance_to = [&](int M) {
@@ -559,55 +562,70 @@ namespace stripcheck::bem
                 State s = solve_config(t, c, f, &solver);
                 ++n_solves;
                 const bool ok = valid(s, M);
-                it = advanced.emplace(M, std::make_pair(ok, NormalStep{s, c, M, true, 0, 0, 0})).first;
+                it = advanced.emplace(M, std::make_pair(ok, NormalStep{s, c, M, true, M0, 0, 0, 0})).first;
               }
             return it->second.first;
           };
-          const int start = M0 + std::max(1, advance_hint);
           bool found = false;
-          if (start <= S && advance_to(start))
+          if (M0 < S)
             {
-              int lo = start, hi = S + 1, stride = 1;
-              while (lo < S)
+              // Largest valid advance in (M0, S]: from the predicted one `start`, up in
+              // doubling strides to the first invalid one, or down in doubling strides to the
+              // first valid one (none: no advance holds), then bisection between the two.
+              const int start = std::min(S, M0 + std::max(1, advance_hint));
+              int lo = M0, hi = S + 1; // valid (or M0) and invalid (or S + 1)
+              if (advance_to(start))
                 {
-                  const int M = std::min(S, lo + stride);
-                  if (!advance_to(M))
+                  lo = start;
+                  for (int stride = 1; lo < S; stride *= 2)
                     {
-                      hi = M;
-                      break;
+                      const int M = std::min(S, lo + stride);
+                      if (!advance_to(M))
+                        {
+                          hi = M;
+                          break;
+                        }
+                      lo = M;
                     }
-                  lo = M;
-                  stride *= 2;
+                }
+              else
+                {
+                  hi = start;
+                  for (int stride = 1; hi > M0 + 1; stride *= 2)
+                    {
+                      const int M = std::max(M0 + 1, hi - stride);
+                      if (advance_to(M))
+                        {
+                          lo = M;
+                          break;
+                        }
+                      hi = M;
+                    }
                 }
               while (hi - lo > 1)
                 {
                   const int M = (lo + hi) / 2;
                   (advance_to(M) ? lo : hi) = M;
                 }
-              best = advanced.at(lo).second;
-              found = true;
+              if (lo > M0)
+                {
+                  best = advanced.at(lo).second;
+                  found = true;
+                }
             }
-          else
-            for (int M = M0 + 1; M < start && M <= S; ++M)
-              {
-                if (!advance_to(M))
-                  break;
-                best = advanced.at(M).second;
-                found = true;
-              }
           if (!found)
             {
               Config c0 = make(M0, false);
               State s0 = solve_config(t, c0, f, &solver);
               ++n_solves;
               found = valid(s0, M0);
-              best = {s0, c0, M0, false, 0, 0, 0};
+              best = {s0, c0, M0, false, M0, 0, 0, 0};
               for (int M = M0 - 1; M >= 0 && !found; --M)
                 {
                   Config c = make(M, false);
                   State s = solve_config(t, c, f, &solver);
                   ++n_solves;
-                  best = {s, c, M, false, 0, 0, 0};
+                  best = {s, c, M, false, M0, 0, 0, 0};
                   found = valid(s, M);
                 }
             }
@@ -994,12 +1012,20 @@ namespace stripcheck::bem
     double c = 0.0; // stick boundary, x~
     std::optional<State> prev;
     NormalStep last;
-    int last_advance = 0; // nodes the stick boundary advanced in the last step (search hint)
+    // Search hint (normal_step): the advance d = M - M0 (nodes of a step's own grid beyond
+    // its frozen zone; <= 0 when the zone stayed or receded) two steps back. Not M - M_prev:
+    // the grid widens by the step (h = 1/(S b/a)) while c_prev stays, so a boundary fixed in
+    // x~ loses about M x step nodes of index per step (1.6 at M = 160), and counting from
+    // M_prev started the search short and cost a second solve on every step. Two steps back,
+    // not one: once the edges slip the boundary alternates between advancing (d = 1..3) and
+    // receding (d = -1) from step to step (measured on the Mindlin and frictional scenes,
+    // S = 20..160). The first step starts from full stick (d = S).
+    int advance_two_back = static_cast<int>(S), advance_last = static_cast<int>(S);
     Solution sol;
     const std::vector<double> Bs = march(B0, B_end, p.b_over_a_step, p.waypoints);
     auto take_step = [&](double B) {
       const InfluenceTable t(S, B, p.quadrature);
-      NormalStep st = normal_step(t, hist, c, f, full_stick, solver, last_advance);
+      NormalStep st = normal_step(t, hist, c, f, full_stick, solver, advance_two_back);
       const std::vector<double> against = prev ? slip_against(st.state, *prev, st.config) : std::vector<double>();
       return std::make_pair(st, against);
     };
@@ -1007,7 +1033,8 @@ namespace stripcheck::bem
       append_to_history(hist, st);
       c = st.c;
       prev = st.state;
-      last_advance = st.advancing ? st.M - last.M : 0;
+      advance_two_back = advance_last;
+      advance_last = st.M - st.M0;
       last = st;
       sol.steps.push_back(record(st.state, -st.c_report, st.c_report, 0.0, st.n_solves, against));
       observe(p, st.state, st.config, 0.0);
