@@ -302,6 +302,120 @@ namespace stripcheck::bem
       return s;
     }
 
+    // The normal loading's configurations are symmetric (note 8): node m and -m have the same
+    // row type, stick values U(-x) = -U(x) (the branches are mirror images) and slip signs
+    // -sgn(m), and the load ratio is 0. The kernels have kp, ku even and kq odd in m - k, so
+    // P even, Q odd, e = delta = 0 and U_neg = -U_pos satisfy the rows at -m whenever they
+    // satisfy those at m; the system being nonsingular, that is its solution. Solving only
+    // the unknowns of x >= 0 (P_0..P_{S-1}, Q_1..Q_{S-1}, D', U_pos) on the rows m = 0..S
+    // (normal) and 1..S (tangential) gives it from about half the unknowns: a quarter of the
+    // work per iteration and an eighth per factorisation (issue 15). The node m = 0 sticks
+    // with U(0) = 0 (every zone contains it), which Q odd and delta = 0 satisfy.
+    State solve_symmetric_config(const InfluenceTable &t, const Config &c, double f,
+                                 internal::ReusedFactorisation &solver)
+    {
+      const int S = static_cast<int>(t.elements_per_half_width());
+      bool use_pos = false;
+      int  n_rows_t = 0;
+      for (int m = 1; m <= S; ++m)
+        {
+          const NodeCondition &nc = c.node[m + S];
+          if (nc.row == Row::stick_new || nc.row == Row::stick_new_limit)
+            use_pos = true;
+          n_rows_t += (nc.row == Row::none) ? 0 : (nc.row == Row::stick_new_limit ? 2 : 1);
+        }
+      const int iP = 0, iQ = S - 1, iD = 2 * S - 1, iUp = 2 * S; // P_k at iP + k, Q_k at iQ + k
+      const int n = iUp + (use_pos ? 1 : 0);
+      const int n_rows = (S + 1) + n_rows_t;
+      if (n_rows != n || c.node[S].row != Row::stick_known || c.load_ratio != 0.0)
+        throw NoConvergence("internal: symmetric configuration gives " + std::to_string(n_rows) + " equations for " +
+                              std::to_string(n) + " unknowns",
+                            0, 0.0);
+      const double h = 1.0 / (S * t.b_over_a());
+      Eigen::MatrixXd K(n, n);
+      K.setZero();
+      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+      // Row m of sum_k h [P_k a(m - k) + Q_k b(m - k)] over k = -(S-1)..S-1, folded:
+      // P_{-k} = P_k, Q_{-k} = -Q_k.
+      auto folded_row = [&](int row, int m, auto a, auto b) {
+        K(row, iP) = h * a(m);
+        for (int k = 1; k <= S - 1; ++k)
+          {
+            K(row, iP + k) = h * (a(m - k) + a(m + k));
+            K(row, iQ + k) = h * (b(m - k) - b(m + k));
+          }
+      };
+      const auto kp = [&](long j) { return t.kp(j); };
+      const auto kq = [&](long j) { return t.kq(j); };
+      const auto ku = [&](long j) { return t.ku(j); };
+      int row = 0;
+      for (int m = 0; m <= S; ++m, ++row)
+        {
+          folded_row(row, m, kp, kq);
+          const double x = m * h;
+          K(row, iD) = -1.0;
+          rhs(row) = -x * x;
+        }
+      for (int m = 1; m <= S; ++m)
+        {
+          const NodeCondition &nc = c.node[m + S];
+          if (nc.row == Row::stick_known)
+            {
+              folded_row(row, m, kq, ku);
+              rhs(row++) = nc.U;
+            }
+          if (nc.row == Row::stick_new || nc.row == Row::stick_new_limit)
+            {
+              folded_row(row, m, kq, ku);
+              K(row, iUp) = -nc.alpha;
+              rhs(row++) = nc.U;
+            }
+          if (nc.row == Row::slip || nc.row == Row::stick_new_limit)
+            {
+              if (m == S)
+                throw NoConvergence("internal: slip condition at an edge node", 0, 0.0);
+              K(row, iQ + m) = 1.0;
+              K(row, iP + m) = -nc.slip_sign * f;
+              ++row;
+            }
+        }
+
+      const Eigen::VectorXd x = solver.solve(K, rhs);
+      const double residual = (K * x - rhs).norm() / std::max(1.0, rhs.norm());
+      if (!x.allFinite() || residual > 1e-8)
+        throw NoConvergence("stick/slip collocation system is singular at b/a = " + std::to_string(t.b_over_a()),
+                            1, residual);
+      State s;
+      s.B = t.b_over_a();
+      s.h = h;
+      s.P.assign(2 * S + 1, 0.0);
+      s.Q.assign(2 * S + 1, 0.0);
+      s.P[S] = x(iP);
+      for (int k = 1; k <= S - 1; ++k)
+        {
+          s.P[S + k] = s.P[S - k] = x(iP + k);
+          s.Q[S + k] = x(iQ + k);
+          s.Q[S - k] = -x(iQ + k);
+        }
+      s.Dp = x(iD);
+      s.has_U_pos = s.has_U_neg = use_pos;
+      if (use_pos)
+        {
+          s.U_pos = x(iUp);
+          s.U_neg = -x(iUp);
+        }
+      s.u.assign(2 * S + 1, 0.0);
+      for (int m = 1; m <= S; ++m)
+        {
+          double v = h * s.P[S] * t.kq(m);
+          for (int k = 1; k <= S - 1; ++k)
+            v += h * (s.P[S + k] * (t.kq(m - k) + t.kq(m + k)) + s.Q[S + k] * (t.ku(m - k) - t.ku(m + k)));
+          s.u[S + m] = v;
+          s.u[S - m] = -v;
+        }
+      return s;
+    }
+
     // ------------------------------------------------------------------ checks and records
     // Coulomb bound at the stick nodes: |Q| <= f P, with a round-off allowance.
     bool violates(const State &s, int m, double f)
@@ -533,7 +647,7 @@ namespace stripcheck::bem
       if (full_stick)
         {
           best.config = make(S, true);
-          best.state = solve_config(t, best.config, f, &solver);
+          best.state = solve_symmetric_config(t, best.config, f, solver);
           best.M = S;
           best.M0 = M0;
           best.advancing = true;
@@ -559,7 +673,7 @@ namespace stripcheck::bem
             if (it == advanced.end())
               {
                 Config c = make(M, true);
-                State s = solve_config(t, c, f, &solver);
+                State s = solve_symmetric_config(t, c, f, solver);
                 ++n_solves;
                 const bool ok = valid(s, M);
                 it = advanced.emplace(M, std::make_pair(ok, NormalStep{s, c, M, true, M0, 0, 0, 0})).first;
@@ -616,14 +730,14 @@ namespace stripcheck::bem
           if (!found)
             {
               Config c0 = make(M0, false);
-              State s0 = solve_config(t, c0, f, &solver);
+              State s0 = solve_symmetric_config(t, c0, f, solver);
               ++n_solves;
               found = valid(s0, M0);
               best = {s0, c0, M0, false, M0, 0, 0, 0};
               for (int M = M0 - 1; M >= 0 && !found; --M)
                 {
                   Config c = make(M, false);
-                  State s = solve_config(t, c, f, &solver);
+                  State s = solve_symmetric_config(t, c, f, solver);
                   ++n_solves;
                   best = {s, c, M, false, M0, 0, 0, 0};
                   found = valid(s, M);
