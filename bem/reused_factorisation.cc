@@ -10,6 +10,7 @@ namespace stripcheck::bem::internal
     auto [it, inserted] = reference_.insert_or_assign(K.rows(), Eigen::PartialPivLU<Eigen::MatrixXd>(K));
     (void)inserted;
     ++n_factorisations_;
+    since_[K.rows()] = Since{};
     return it->second.solve(rhs);
   }
 
@@ -98,10 +99,15 @@ namespace stripcheck::bem::internal
     n_iterations_ += n_it;
     if (!ok || !((K * x - rhs).norm() <= options_.relative_tolerance * rhs.norm()))
       return last_solution_[K.rows()] = direct(K, rhs);
-    if (n_it > refresh_after(K.rows()))
+    Since &w = since_[K.rows()];
+    ++w.n_solves;
+    w.n_iterations += n_it;
+    const double lu_cost = options_.factorisation_cost_per_unknown * static_cast<double>(K.rows());
+    if (n_it * static_cast<double>(w.n_solves) > lu_cost + w.n_iterations)
       {
         it->second.compute(K);
         ++n_factorisations_;
+        w = Since{};
       }
     return last_solution_[K.rows()] = x;
   }

@@ -14,7 +14,8 @@
 // is accepted only when the true residual |K x - r| <= tolerance |r| (computed, not the
 // GMRES estimate); otherwise, or when the iteration count passes a limit, K itself is
 // factorised and solved directly, so no result is less accurate than the direct solve's
-// tolerance. A matrix that needed many iterations becomes the new reference.
+// tolerance. A matrix becomes the new reference when its iterations pass the average cost per
+// solve since the last factorisation (see Options).
 #pragma once
 
 #include <Eigen/Dense>
@@ -33,14 +34,19 @@ namespace stripcheck::bem::internal
       /// entries (O(1) kernel values), so the iterative result equals the direct one to
       /// the digits the outputs carry (checked on the regression golds).
       double       relative_tolerance = 1e-13;
-      /// Iterations before falling back to a new factorisation, and after which the
-      /// matrix becomes the new reference. An LU of n unknowns costs about n/6 iterations
-      /// ((2/3) n^3 against 4 n^2 flops: one product with K and two triangular solves), so
-      /// both limits grow with n; the fractions were chosen by timing the Mindlin history at
-      /// S = 40, 80, 160 (bench_bem BM_history), not by its results, which do not depend on
-      /// them beyond the tolerance.
-      double       max_iterations_per_unknown = 1.0 / 8.0, refresh_after_per_unknown = 1.0 / 40.0;
-      unsigned int min_max_iterations = 20, min_refresh_after = 6;
+      /// Iterations before falling back to a new factorisation: an LU of n unknowns costs
+      /// about n/6 iterations ((2/3) n^3 against 4 n^2 flops: one product with K and two
+      /// triangular solves), so the limit grows with n (chosen by timing the Mindlin history
+      /// at S = 40, 80, 160, bench_bem BM_history; the results do not depend on it beyond
+      /// the tolerance).
+      double       max_iterations_per_unknown = 1.0 / 8.0;
+      unsigned int min_max_iterations = 20;
+      /// The reference is refreshed (K factorised after its solve) when this solve's
+      /// iterations exceed the average cost per solve since the last factorisation, the
+      /// factorisation counted as factorisation_cost_per_unknown * n iterations: the
+      /// replacement rule that minimises the average cost per solve when the iterations
+      /// grow as the reference ages (the matrices drift with b/a). 1/6: the flop ratio above.
+      double       factorisation_cost_per_unknown = 1.0 / 6.0;
     };
 
     ReusedFactorisation() = default;
@@ -60,10 +66,6 @@ namespace stripcheck::bem::internal
     {
       return std::max(options_.min_max_iterations, static_cast<unsigned int>(options_.max_iterations_per_unknown * n));
     }
-    unsigned int refresh_after(Eigen::Index n) const
-    {
-      return std::max(options_.min_refresh_after, static_cast<unsigned int>(options_.refresh_after_per_unknown * n));
-    }
     Eigen::VectorXd direct(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs);
     // GMRES without restart on K dx = rhs, to relative_tolerance * rhs_scale; false if the
     // result is not finite.
@@ -74,6 +76,11 @@ namespace stripcheck::bem::internal
     Options options_;
     std::map<Eigen::Index, Eigen::PartialPivLU<Eigen::MatrixXd>> reference_; // by system size
     std::map<Eigen::Index, Eigen::VectorXd> last_solution_;                  // by system size
+    struct Since // work since the reference of a size was factorised
+    {
+      unsigned int n_solves = 0, n_iterations = 0;
+    };
+    std::map<Eigen::Index, Since> since_;                                    // by system size
     unsigned int n_factorisations_ = 0, n_iterations_ = 0, n_solves_ = 0;
   };
 } // namespace stripcheck::bem::internal

@@ -146,22 +146,49 @@ namespace stripcheck::bem
     r.gc.assign(n_j, 0.0);
     r.gq.assign(n_j, 0.0);
     r.n_quadrature_points = n_points;
+    // The sums in `lanes` interleaved partial sums: a single running sum is a chain of
+    // dependent additions the compiler may not reorder (no -ffast-math), so the loop ran at
+    // one point per add latency; independent lanes let it vectorise (issue 15: the table
+    // was half of the S = 80 history's solver time once its solves were halved). The order
+    // of addition changes the sums by round-off only (a few ulp of sum |terms|).
+    constexpr unsigned int lanes = 8; // divides n_points (a multiple of points_per_panel)
+    const bool             by_lanes = n_points % lanes == 0;
     for (unsigned int j = 0; j < n_j; ++j)
       {
-        double sp = 0.0, sq = 0.0, sc = 0.0;
-        for (unsigned int k = 0; k < n_points; ++k)
+        double sp[lanes] = {}, sq[lanes] = {}, sc[lanes] = {};
+        const unsigned int n_blocked = by_lanes ? n_points : 0;
+        for (unsigned int k0 = 0; k0 < n_blocked; k0 += lanes)
+          for (unsigned int l = 0; l < lanes; ++l)
+            {
+              const unsigned int k  = k0 + l;
+              const double       s2 = s[k] * s[k];
+              sp[l] += fp[k] * s2;
+              sq[l] += fq[k] * s2;
+              sc[l] += fc[k] * s[k] * c[k];
+              const double cn = c[k] * rot_c[k] - s[k] * rot_s[k];
+              s[k]            = s[k] * rot_c[k] + c[k] * rot_s[k];
+              c[k]            = cn;
+            }
+        for (unsigned int k = n_blocked; k < n_points; ++k)
           {
             const double s2 = s[k] * s[k];
-            sp += fp[k] * s2;
-            sq += fq[k] * s2;
-            sc += fc[k] * s[k] * c[k];
+            sp[0] += fp[k] * s2;
+            sq[0] += fq[k] * s2;
+            sc[0] += fc[k] * s[k] * c[k];
             const double cn = c[k] * rot_c[k] - s[k] * rot_s[k];
             s[k]            = s[k] * rot_c[k] + c[k] * rot_s[k];
             c[k]            = cn;
           }
-        r.delta_gp[j] = sp;
-        r.gq[j]       = sq;
-        r.gc[j]       = sc;
+        double tp = 0.0, tq = 0.0, tc = 0.0;
+        for (unsigned int l = 0; l < lanes; ++l)
+          {
+            tp += sp[l];
+            tq += sq[l];
+            tc += sc[l];
+          }
+        r.delta_gp[j] = tp;
+        r.gq[j]       = tq;
+        r.gc[j]       = tc;
       }
     return r;
   }
