@@ -267,8 +267,11 @@ namespace stripcheck::bem
         }
       ++row;
 
-      const Eigen::VectorXd x = solver ? solver->solve(K, rhs) : Eigen::PartialPivLU<Eigen::MatrixXd>(K).solve(rhs);
-      const double residual = (K * x - rhs).norm() / std::max(1.0, rhs.norm());
+      double r_norm = 0.0;
+      const Eigen::VectorXd x = solver ? solver->solve(K, rhs, &r_norm) : Eigen::PartialPivLU<Eigen::MatrixXd>(K).solve(rhs);
+      if (!solver)
+        r_norm = (K * x - rhs).norm();
+      const double residual = r_norm / std::max(1.0, rhs.norm());
       if (!x.allFinite() || residual > 1e-8)
         throw NoConvergence("stick/slip collocation system is singular at b/a = " + std::to_string(t.b_over_a()),
                             1, residual);
@@ -380,8 +383,9 @@ namespace stripcheck::bem
             }
         }
 
-      const Eigen::VectorXd x = solver.solve(K, rhs);
-      const double residual = (K * x - rhs).norm() / std::max(1.0, rhs.norm());
+      double r_norm = 0.0;
+      const Eigen::VectorXd x = solver.solve(K, rhs, &r_norm);
+      const double residual = r_norm / std::max(1.0, rhs.norm());
       if (!x.allFinite() || residual > 1e-8)
         throw NoConvergence("stick/slip collocation system is singular at b/a = " + std::to_string(t.b_over_a()),
                             1, residual);

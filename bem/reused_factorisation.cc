@@ -74,12 +74,19 @@ namespace stripcheck::bem::internal
     return x.allFinite();
   }
 
-  Eigen::VectorXd ReusedFactorisation::solve(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs)
+  Eigen::VectorXd ReusedFactorisation::solve(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs,
+                                             double *residual_norm)
   {
     ++n_solves_;
+    auto direct_solve = [&] {
+      Eigen::VectorXd x = direct(K, rhs);
+      if (residual_norm)
+        *residual_norm = (K * x - rhs).norm();
+      return last_solution_[K.rows()] = x;
+    };
     const auto it = reference_.find(K.rows());
     if (it == reference_.end())
-      return last_solution_[K.rows()] = direct(K, rhs);
+      return direct_solve();
     // Start from the last solution of the same size (the previous trial zone or step): the
     // residual starts about as small as the change between them.
     Eigen::VectorXd x0 = Eigen::VectorXd::Zero(rhs.size());
@@ -97,8 +104,11 @@ namespace stripcheck::bem::internal
     const bool      ok = gmres(it->second, K, r0, rhs.norm(), dx, n_it);
     Eigen::VectorXd x = x0 + dx;
     n_iterations_ += n_it;
-    if (!ok || !((K * x - rhs).norm() <= options_.relative_tolerance * rhs.norm()))
-      return last_solution_[K.rows()] = direct(K, rhs);
+    const double true_residual = ok ? (K * x - rhs).norm() : 0.0;
+    if (!ok || !(true_residual <= options_.relative_tolerance * rhs.norm()))
+      return direct_solve();
+    if (residual_norm)
+      *residual_norm = true_residual;
     Since &w = since_[K.rows()];
     ++w.n_solves;
     w.n_iterations += n_it;

@@ -55,7 +55,9 @@ namespace stripcheck::bem::internal
     {}
 
     /// x with K x = rhs, to the relative tolerance (the direct LU's accuracy at worst).
-    Eigen::VectorXd solve(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs);
+    /// residual_norm, if given, receives |K x - rhs| (computed once here, so that the caller's
+    /// check of the solve costs no further product with K).
+    Eigen::VectorXd solve(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs, double *residual_norm = nullptr);
 
     unsigned int n_factorisations() const { return n_factorisations_; }
     unsigned int n_iterations() const { return n_iterations_; }
