@@ -191,6 +191,24 @@ namespace stripcheck::bem
       }
     };
 
+    // The solve's check (a singular or non-finite system is an error, not a state) and the
+    // state it fills: b/a, h and zero tractions at the 2S + 1 nodes.
+    State checked_empty_state(const InfluenceTable &t, const Eigen::VectorXd &x, double r_norm,
+                              const Eigen::VectorXd &rhs, double h)
+    {
+      const double residual = r_norm / std::max(1.0, rhs.norm());
+      if (!x.allFinite() || residual > 1e-8)
+        throw NoConvergence("stick/slip collocation system is singular at b/a = " + std::to_string(t.b_over_a()),
+                            1, residual);
+      const int S = static_cast<int>(t.elements_per_half_width());
+      State s;
+      s.B = t.b_over_a();
+      s.h = h;
+      s.P.assign(2 * S + 1, 0.0);
+      s.Q.assign(2 * S + 1, 0.0);
+      return s;
+    }
+
     // `solver`: the march's reused factorisation (bem/reused_factorisation.h); without one, a
     // direct LU.
     State solve_config(const InfluenceTable &t, const Config &c, double f,
@@ -274,15 +292,7 @@ namespace stripcheck::bem
       const Eigen::VectorXd x = solver ? solver->solve(K, rhs, &r_norm) : Eigen::PartialPivLU<Eigen::MatrixXd>(K).solve(rhs);
       if (!solver)
         r_norm = (K * x - rhs).norm();
-      const double residual = r_norm / std::max(1.0, rhs.norm());
-      if (!x.allFinite() || residual > 1e-8)
-        throw NoConvergence("stick/slip collocation system is singular at b/a = " + std::to_string(t.b_over_a()),
-                            1, residual);
-      State s;
-      s.B = t.b_over_a();
-      s.h = h;
-      s.P.assign(2 * S + 1, 0.0);
-      s.Q.assign(2 * S + 1, 0.0);
+      State s = checked_empty_state(t, x, r_norm, rhs, h);
       for (int k = -(S - 1); k <= S - 1; ++k)
         {
           s.P[k + S] = x(iP + k + S - 1);
@@ -388,15 +398,7 @@ namespace stripcheck::bem
 
       double r_norm = 0.0;
       const Eigen::VectorXd x = solver.solve(K, rhs, &r_norm);
-      const double residual = r_norm / std::max(1.0, rhs.norm());
-      if (!x.allFinite() || residual > 1e-8)
-        throw NoConvergence("stick/slip collocation system is singular at b/a = " + std::to_string(t.b_over_a()),
-                            1, residual);
-      State s;
-      s.B = t.b_over_a();
-      s.h = h;
-      s.P.assign(2 * S + 1, 0.0);
-      s.Q.assign(2 * S + 1, 0.0);
+      State s = checked_empty_state(t, x, r_norm, rhs, h);
       s.P[S] = x(iP);
       for (int k = 1; k <= S - 1; ++k)
         {
