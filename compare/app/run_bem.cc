@@ -284,9 +284,16 @@ namespace stripcheck::app
         pl.size                    = {bem::ContactSize::Kind::b_over_hertz_half_width, s.b_over_a * s.a_over_aH};
         pl.load_ratio_step         = std::min(0.5, 2.0 * p.load_ratio_step);
         const double step_error    = std::abs(W(bem::solve(pl)) - W(coarse[coarse.size() - 2])) / 3.0;
-        t.extra_numbers.emplace_back("energy_per_cycle_normalised_extrapolated", e.value);
-        t.extra_numbers.emplace_back("energy_per_cycle_normalised_error",
-                                     std::abs(e.value - e.raw) + std::max(0.0, e.error) + step_error);
+        // With fewer than 4 nodes across the reverse-slip zones (about a (1 - sqrt(1 - r))
+        // wide) the levels are not asymptotic and no bar is honest: none is given, so compare
+        // calls W* unresolved (the scene's warning says what S would resolve it).
+        const double nodes = S * (1.0 - std::sqrt(1.0 - scene.tangential_load_ratio));
+        if (nodes >= 4.0)
+          {
+            t.extra_numbers.emplace_back("energy_per_cycle_normalised_extrapolated", e.value);
+            t.extra_numbers.emplace_back("energy_per_cycle_normalised_error",
+                                         std::abs(e.value - e.raw) + std::max(0.0, e.error) + step_error);
+          }
         t.extra_numbers.emplace_back("energy_per_cycle_normalised_step_error", step_error);
       }
     if (!t.stick_zones.empty())

@@ -536,11 +536,35 @@ namespace stripcheck::app
                                (M_PI * s.shear_modulus)) /
                      s.strip_semi_thickness;
         const double cap = history ? 160.0 : 640.0;
-        const double want = 4.0 * std::ceil(2.0 * a_over_b - 1e-9);
+        double want = 4.0 * std::ceil(2.0 * a_over_b - 1e-9);
+        // Fretting: the reverse-slip zones, about a (1 - sqrt(1 - r)) wide (Cattaneo), get 8
+        // nodes (r = 0.05, b/a = 50: W* is 23 % low with 2 nodes there, 5 % with 4).
+        if (s.regime == "fretting")
+          want = std::max(want, 4.0 * std::ceil(2.0 / (1.0 - std::sqrt(1.0 - s.tangential_load_ratio)) - 1e-9));
         s.elements_per_half_width = static_cast<unsigned int>(std::max(20.0, std::min(cap, want)));
         prm.enter_subsection("bem");
         prm.set("elements per half-width", static_cast<long int>(s.elements_per_half_width));
         prm.leave_subsection();
+      }
+    if (s.regime == "fretting")
+      {
+        // The reverse-slip zones start at the edges and reach about a (1 - sqrt(1 - r))
+        // (Cattaneo's c/a = sqrt(1 - r)); with fewer than 4 nodes across them W* is not
+        // resolved (measured at r = 0.05, b/a = 50: 2 nodes -23 %, 4 nodes -5 %).
+        const double width = 1.0 - std::sqrt(1.0 - s.tangential_load_ratio);
+        const double n_bem = s.elements_per_half_width * width;
+        const double n_fem = s.fem_elements_per_hertz_half_width * s.fem_element_order * width;
+        if (n_bem < 4.0)
+          s.warnings.push_back("BEM: the reverse-slip zones at Q*/(fP) = " + fmt(s.tangential_load_ratio) +
+                               " are about " + fmt(width) + " a wide, " + fmt(n_bem) +
+                               " node spacings at S = " + std::to_string(s.elements_per_half_width) +
+                               ": W* is not resolved (its error bar is left out); raise bem/elements per "
+                               "half-width to at least " + fmt(std::ceil(4.0 / width)));
+        if (n_fem < 4.0)
+          s.warnings.push_back("FEM: the reverse-slip zones at Q*/(fP) = " + fmt(s.tangential_load_ratio) +
+                               " are about " + fmt(width) + " a wide, " + fmt(n_fem) +
+                               " node spacings: W* is not resolved; raise fem/elements per hertz half-width to "
+                               "at least " + fmt(std::ceil(4.0 / (width * s.fem_element_order))));
       }
     std::ostringstream out;
     prm.print_parameters(out, ParameterHandler::PRM);

@@ -74,6 +74,32 @@ TEST(Cli, FrettingEntries)
   EXPECT_FALSE(fs::exists(out));
 }
 
+// A fretting amplitude whose reverse-slip zones (about a (1 - sqrt(1 - r)) wide) span fewer
+// than 4 BEM nodes: the run says so, names the S that would resolve it, and gives no error
+// bar for W* (r = 0.05 at S = 20: 0.5 node spacings; measured W* 4.5e-6 against about 2.1e-5).
+// The automatic S (0) gives them 8 nodes (r = 0.3: S = 52).
+TEST(Cli, UnresolvedFrettingAmplitudeIsSaid)
+{
+  const fs::path out = scratch("fretting-small-r");
+  fs::remove_all(out);
+  const RunResult r = run("solve " + default_scene + " --out " + out.string() +
+                          " --set regime=fretting --set \"load/tangential load ratio=0.05\""
+                          " --set \"bem/elements per half-width=20\" --set \"bem/error estimate=true\"");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("reverse-slip zones"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("at least 158"), std::string::npos) << r.err;
+  const std::string summary = slurp(out / "summary.json");
+  EXPECT_EQ(summary.find("energy_per_cycle_normalised_error"), std::string::npos);
+  EXPECT_NE(summary.find("\"energy_per_cycle_normalised\""), std::string::npos);
+  fs::remove_all(out);
+  const RunResult a = run("solve " + default_scene + " --out " + out.string() +
+                          " --set regime=fretting --set \"load/tangential load ratio=0.3\""
+                          " --set \"bem/elements per half-width=0\" --set \"bem/error estimate=false\"");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_NE(slurp(out / "parameters.prm").find("elements per half-width = 52"), std::string::npos);
+  fs::remove_all(out);
+}
+
 TEST(Cli, BothLoadEntriesSet)
 {
   expect_rejected("load/normal load=2", "load/normal load", "2", "give one of the two");
