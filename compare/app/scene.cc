@@ -64,8 +64,9 @@ namespace stripcheck::app
                         "(<= 640 in the history regimes adhesive, frictional, mindlin, fretting). "
                         "0: automatic, 20, raised in strips thinner than b/a = 0.4 to 8 a/b (a "
                         "multiple of 4; a from b/a, or a_H when the scene gives the load) so that the "
-                        "error estimate's coarsest level S/4 has a node spacing of at most b/2; at most "
-                        "640, 160 in the history regimes. The echo shows the S used.");
+                        "error estimate's coarsest level S/4 has a node spacing of at most b/2, and in "
+                        "fretting with at least 8 nodes across the reverse-slip zones (about a (1 - sqrt(1 - "
+                        "r)) wide); at most 640, 160 in the history regimes. The echo shows the S used.");
       prm.declare_entry("error estimate", "true", Bool(),
                         "Estimate the error of a/a_H, p_max/p_H, e/a and the stick-zone boundaries "
                         "from the same problem at S/2 and S/4 (first-order Richardson; adds about "
