@@ -19,10 +19,9 @@ namespace stripcheck::app::cli
 {
   namespace
   {
-    // Fretting: the hysteresis loop Q/(fP) against the tangential shift of steps.csv (2R/a_H^2
-    // units, arbitrary origin: BEM delta_t of note 1, FEM the roller's translation), whose area
-    // is the energy per cycle; and, BEM, the slip over the last half cycles at the turning
-    // points (tractions.csv).
+    // Fretting: the hysteresis loops, Q/(fP) against the roller's translation of steps.csv
+    // (2R/a_H^2 units: BEM -delta_t of note 1, FEM the roller's translation) less its linear fit
+    // in Q; and, BEM, the slip over the last half cycles at the turning points (tractions.csv).
     std::string fretting_plot_script(const compare::TractionProfile &p, const std::string &name)
     {
       const bool bem = p.solver == "bem";
@@ -31,11 +30,20 @@ namespace stripcheck::app::cli
         << "set datafile separator ','\nset grid\n";
       if (bem)
         g << "set multiplot layout 1,2 title '" << name << " (" << p.solver << "): fretting'\n";
-      g << "set title 'hysteresis loop (W* = " << compare::json_number(p.extra("energy_per_cycle_normalised"))
-        << ")'\nset xlabel 'roller translation 2R/a_H^2 (arbitrary origin" << (bem ? "; BEM: -delta_t" : "")
-        << ")'\nset ylabel 'Q/(fP)'\nset key top left\n"
-        << "plot 'steps.csv' every ::1 using " << (bem ? "(-$11):8" : "7:4") << " with linespoints pt 7 ps 0.4 title '"
-        << p.solver << "'\n";
+      // Every cycle (cycle >= 1: BEM column 15, FEM 21), Q/fP (8 or 4) against the roller's
+      // translation (-delta_t, column 11, or 7) less its straight-line fit in Q over them: the
+      // 2D shift's origin and its part linear in Q are arbitrary (README, Fretting), so what
+      // is drawn is the loop's nonlinear part, whose area is the loop energy.
+      const std::string cyc = bem ? "$15" : "$21", q = bem ? "($8)" : "($4)", x = bem ? "(-$11)" : "($7)";
+      std::ostringstream w;
+      w.precision(4);
+      w << p.extra("energy_per_cycle_normalised");
+      g << "set title 'hysteresis loops, every cycle (W* of the last = " << w.str() << ")'\n"
+        << "set xlabel 'roller translation 2R/a_H^2" << (bem ? " (BEM: -delta_t)" : "")
+        << " less its linear fit in Q'\nset ylabel 'Q/(fP)'\nset key top left\n"
+        << "stats 'steps.csv' skip 1 using (" << cyc << " >= 1 ? " << q << " : 1/0):" << x << " nooutput name 'L'\n"
+        << "plot 'steps.csv' skip 1 using (" << cyc << " >= 1 ? " << x << " - (L_slope * " << q
+        << " + L_intercept) : 1/0):" << q << " with linespoints pt 7 ps 0.4 title '" << p.solver << "'\n";
       if (bem)
         g << "set title 'slip over the last half cycles'\nset xlabel 'x/a'\nset ylabel 'slip u_{rel} 2R/a_H^2'\n"
           << "set key bottom center\nplot 'tractions.csv' every ::1 using 1:6 with linespoints pt 7 ps 0.4 title "
