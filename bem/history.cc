@@ -533,15 +533,15 @@ namespace stripcheck::bem
     // (u~_prev at x_m - (e - e_prev), linearised). The fixed-contact reading (the paper's,
     // note 9, item 4) keeps the contact on the same material points and moves the apex by e
     // instead: a rigid translation of the roller's profile, 60x its elastic shift at b/a = 0.5.
-    double u_at_material(const State &prev, int m, double e, bool moving)
+    double u_at_material(const State &prev, int m, double e)
     {
       const int S = (static_cast<int>(prev.u.size()) - 1) / 2;
-      return prev.u[m + S] - (moving ? u_slope(prev, m) * (e - prev.e) : 0.0);
+      return prev.u[m + S] - u_slope(prev, m) * (e - prev.e);
     }
 
     State coulomb_increment(const InfluenceTable &t, double f, double ratio, const State &prev,
                             std::vector<char> &stick, std::vector<double> &slip_sign, Config &cfg, unsigned &n_solves,
-                            internal::ReusedFactorisation &solver, bool moving)
+                            internal::ReusedFactorisation &solver)
     {
       const int S = static_cast<int>(t.elements_per_half_width());
       double uscale = 0;
@@ -561,8 +561,8 @@ namespace stripcheck::bem
               if (stick[m + S])
                 {
                   // u~_m = u_prev,m - slope (e - e_prev): u~_m + slope e = u_prev,m + slope e_prev.
-                  nc.row = moving ? Row::stick_material : Row::stick_known;
-                  nc.alpha = moving ? u_slope(prev, m) : 0.0;
+                  nc.row = Row::stick_material;
+                  nc.alpha = u_slope(prev, m);
                   nc.U = prev.u[m + S] + nc.alpha * prev.e;
                 }
               else
@@ -600,7 +600,7 @@ namespace stripcheck::bem
               for (int m = -(S - 1); m <= S - 1; ++m)
                 if (!stick[m + S])
                   {
-                    const double back = -slip_sign[m + S] * (s.u[m + S] - u_at_material(prev, m, s.e, moving));
+                    const double back = -slip_sign[m + S] * (s.u[m + S] - u_at_material(prev, m, s.e));
                     if (back > du_tol && back > against)
                       {
                         against = back;
@@ -619,22 +619,6 @@ namespace stripcheck::bem
         }
     }
 
-    // The longest run of stick nodes of a pattern (index m + S), as [m1, m2]; {1, 0} when none.
-    std::pair<int, int> main_stick_run(const std::vector<char> &stick, int S)
-    {
-      std::pair<int, int> best{1, 0};
-      for (int m = -(S - 1); m <= S - 1; ++m)
-        if (stick[m + S] && (m == -(S - 1) || !stick[m - 1 + S]))
-          {
-            int e = m;
-            while (e + 1 <= S - 1 && stick[e + 1 + S])
-              ++e;
-            if (e - m > best.second - best.first)
-              best = {m, e};
-          }
-      return best;
-    }
-
     // Every stick run [m1, m2] of a pattern, left to right.
     std::vector<std::pair<int, int>> stick_runs(const std::vector<char> &stick, int S)
     {
@@ -650,13 +634,14 @@ namespace stripcheck::bem
       return runs;
     }
 
-    // Stick runs of a pattern (the zones), for the record.
-    unsigned n_stick_runs(const std::vector<char> &stick, int S)
+    // The longest stick run of a pattern (index m + S), as [m1, m2]; {1, 0} when none.
+    std::pair<int, int> main_stick_run(const std::vector<char> &stick, int S)
     {
-      unsigned n = 0;
-      for (int m = -(S - 1); m <= S - 1; ++m)
-        n += stick[m + S] && (m == -(S - 1) || !stick[m - 1 + S]);
-      return n;
+      std::pair<int, int> best{1, 0};
+      for (const auto &r : stick_runs(stick, S))
+        if (r.second - r.first > best.second - best.first)
+          best = r;
+      return best;
     }
 
     // The previous step's u~ at x~ (linear between its nodes); nullopt outside its contact.
@@ -687,7 +672,7 @@ namespace stripcheck::bem
           const NodeCondition &nc = c.node[m + S];
           if (nc.row != Row::slip)
             continue;
-          const auto up = moving ? std::optional<double>(u_at_material(prev, m, now.e, true)) : previous_u(prev, m * now.h);
+          const auto up = moving ? std::optional<double>(u_at_material(prev, m, now.e)) : previous_u(prev, m * now.h);
           if (!up)
             continue;
           const double du = now.u[m + S] - *up;
@@ -1101,9 +1086,6 @@ namespace stripcheck::bem
       const int Si = static_cast<int>(S);
       const double f = p.friction_coefficient;
       const double r = p.tangential_load_ratio;
-      // The contact moves over the material as e changes, the apex fixed to the roller's axis
-      // (u_at_material): the kinematics of the FEM and of the physical roller.
-      const bool moving = true;
       const InfluenceTable t(S, last.state.B, p.quadrature);
       internal::ReusedFactorisation solver; // the same table throughout: systems differ in rows
       const State pre = last.state;
@@ -1134,7 +1116,6 @@ namespace stripcheck::bem
       unsigned against_total = 0;
       State s = pre, s_prev = pre;
       Config cfg;
-      unsigned runs_plus = 1, runs_minus = 1;
       // Every stick zone of the pattern, [start, end] pairs in x/a with sub-node boundaries:
       // at the turning points of a thin strip an interior slip zone leaves a stick island.
       std::vector<double> zones_plus, zones_minus;
@@ -1166,7 +1147,7 @@ namespace stripcheck::bem
             {
               const double ratio = leg.from + (leg.to - leg.from) * k / n_inc;
               unsigned n_solves = 0;
-              s = coulomb_increment(t, f, ratio, s_prev, stick, slip_sign, cfg, n_solves, solver, moving);
+              s = coulomb_increment(t, f, ratio, s_prev, stick, slip_sign, cfg, n_solves, solver);
               // Energy of the step (trapezoidal in the load parameter): dissipation D = h sum
               // q du~ (the work of the shear tractions on the slip increments; zero at stick
               // nodes, whose u~ is fixed), the normal work h sum p dw_el, the tangential work
@@ -1177,14 +1158,12 @@ namespace stripcheck::bem
               for (int m = -Si; m <= Si; ++m)
                 {
                   const std::size_t i = static_cast<std::size_t>(m + Si);
-                  const double x = m * s.h;
                   if (std::abs(m) < Si)
-                    D += 0.5 * (s.Q[i] + s_prev.Q[i]) * (s.u[i] - u_at_material(s_prev, m, s.e, moving));
-                  const double w = s.Dp + 2 * x * s.e - x * x, wp = s_prev.Dp + 2 * x * s_prev.e - x * x;
-                  // Moving contact: the roller's rigid approach at a material point is
-                  // D' = D + e^2 (w = D' - (x - e)^2), and the apex does no work.
-                  N += 0.5 * (s.P[i] + s_prev.P[i]) *
-                       (moving ? (s.Dp + s.e * s.e) - (s_prev.Dp + s_prev.e * s_prev.e) : w - wp);
+                    D += 0.5 * (s.Q[i] + s_prev.Q[i]) * (s.u[i] - u_at_material(s_prev, m, s.e));
+                  // The contact moves over the material (u_at_material): the roller's rigid
+                  // approach at a material point is D' = D + e^2 (w = D' - (x - e)^2), and
+                  // the apex does no work.
+                  N += 0.5 * (s.P[i] + s_prev.P[i]) * ((s.Dp + s.e * s.e) - (s_prev.Dp + s_prev.e * s_prev.e));
                   Qt += s.Q[i];
                   Qtp += s_prev.Q[i];
                   if (s.P[i] > 0)
@@ -1194,7 +1173,7 @@ namespace stripcheck::bem
               N *= s.h;
               const double T = -0.5 * s.h * (Qt + Qtp) * (s.delta - s_prev.delta);
               const double residual = std::abs(N + T - (stored_energy(s) - stored_energy(s_prev)) - D);
-              const std::vector<double> against = slip_against(s, s_prev, cfg, moving);
+              const std::vector<double> against = slip_against(s, s_prev, cfg, true);
               against_total += static_cast<unsigned>(against.size());
               const auto [m1, m2] = main_stick_run(stick, Si);
               const double x1 = sub_node_boundary(s, m1, m2, false, f);
@@ -1222,7 +1201,6 @@ namespace stripcheck::bem
           if (dir > 0)
             {
               zone_plus = {steps.back().stick_start, steps.back().stick_end};
-              runs_plus = n_stick_runs(stick, Si);
               zones_plus = all_zones(s);
               u_minus_prev_plus = u_plus;
               u_plus = s.u;
@@ -1230,7 +1208,6 @@ namespace stripcheck::bem
           else
             {
               zone_minus = {steps.back().stick_start, steps.back().stick_end};
-              runs_minus = n_stick_runs(stick, Si);
               zones_minus = all_zones(s);
               u_minus = s.u;
             }
@@ -1290,8 +1267,8 @@ namespace stripcheck::bem
         {"stick_at_plus_Q_end", zone_plus.second},
         {"stick_at_minus_Q_start", zone_minus.first},
         {"stick_at_minus_Q_end", zone_minus.second},
-        {"n_stick_zones_at_plus_Q", static_cast<double>(runs_plus)},
-        {"n_stick_zones_at_minus_Q", static_cast<double>(runs_minus)},
+        {"n_stick_zones_at_plus_Q", static_cast<double>(zones_plus.size() / 2)},
+        {"n_stick_zones_at_minus_Q", static_cast<double>(zones_minus.size() / 2)},
         {"tangential_equilibrium_residual", std::abs(sumQ - r * f * sumP) / std::max(1e-300, f * sumP)},
         {"load_change_during_Q", sumP * s.h / L0 - 1.0},
         {"load_range_during_Q", (load_max - load_min) / L0},

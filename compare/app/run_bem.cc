@@ -287,8 +287,8 @@ namespace stripcheck::app
         // With fewer than 4 nodes across the reverse-slip zones (about a (1 - sqrt(1 - r))
         // wide) the levels are not asymptotic and no bar is honest: none is given, so compare
         // calls W* unresolved (the scene's warning says what S would resolve it).
-        const double nodes = S * (1.0 - std::sqrt(1.0 - scene.tangential_load_ratio));
-        if (nodes >= 4.0)
+        const double nodes = S * fretting_slip_zone_width(scene.tangential_load_ratio);
+        if (nodes >= fretting_min_slip_zone_nodes)
           {
             t.extra_numbers.emplace_back("energy_per_cycle_normalised_extrapolated", e.value);
             t.extra_numbers.emplace_back("energy_per_cycle_normalised_error",

@@ -482,13 +482,14 @@ namespace stripcheck::app
                                    {"compare/energy tolerance", s.tolerance_energy}})
       require(finite(v) && v > 0.0, entry, fmt(v), "must be > 0");
 
+    // The contact half-width: a from b/a, or a_H from the load (a_H lies in [a, sqrt(2) a]).
+    const double contact_half_width = s.normal_load > 0.0
+                                        ? std::sqrt(4.0 * (1.0 - s.poisson_ratio) * s.normal_load *
+                                                    s.roller_radius / (M_PI * s.shear_modulus))
+                                        : s.strip_semi_thickness / s.b_over_a;
     // Warnings: where the scene leaves the model's assumptions or its resolution.
     {
-      // The contact half-width: from b/a (a_H lies in [a, sqrt(2) a]) or from the load.
-      const double aH = s.normal_load > 0.0
-                          ? std::sqrt(4.0 * (1.0 - s.poisson_ratio) * s.normal_load * s.roller_radius /
-                                      (M_PI * s.shear_modulus))
-                          : s.strip_semi_thickness / s.b_over_a;
+      const double aH = contact_half_width;
       // The threshold is measured (scene.h, HalfPlaneErrorLaw: `converge --study roller`):
       // above a/R = 0.05 the half-plane roller's error in a/a_H exceeds 0.1 %.
       const double t = aH / s.roller_radius;
@@ -529,19 +530,13 @@ namespace stripcheck::app
         // 0.05, S = 160: 5.2e-5; README, Error bars). The half-width comes from
         // b/a, or is bounded by a_H when the scene gives the load (a <= a_H: more elements,
         // never fewer).
-        double a_over_b = 0;
-        if (s.b_over_a > 0)
-          a_over_b = 1.0 / s.b_over_a;
-        else if (s.normal_load > 0)
-          a_over_b = std::sqrt(4.0 * (1.0 - s.poisson_ratio) * s.normal_load * s.roller_radius /
-                               (M_PI * s.shear_modulus)) /
-                     s.strip_semi_thickness;
+        const double a_over_b = contact_half_width / s.strip_semi_thickness;
         const double cap = history ? 160.0 : 640.0;
         double want = 4.0 * std::ceil(2.0 * a_over_b - 1e-9);
         // Fretting: the reverse-slip zones, about a (1 - sqrt(1 - r)) wide (Cattaneo), get 8
         // nodes (r = 0.05, b/a = 50: W* is 23 % low with 2 nodes there, 5 % with 4).
         if (s.regime == "fretting")
-          want = std::max(want, 4.0 * std::ceil(2.0 / (1.0 - std::sqrt(1.0 - s.tangential_load_ratio)) - 1e-9));
+          want = std::max(want, 4.0 * std::ceil(2.0 / fretting_slip_zone_width(s.tangential_load_ratio) - 1e-9));
         s.elements_per_half_width = static_cast<unsigned int>(std::max(20.0, std::min(cap, want)));
         prm.enter_subsection("bem");
         prm.set("elements per half-width", static_cast<long int>(s.elements_per_half_width));
@@ -549,23 +544,21 @@ namespace stripcheck::app
       }
     if (s.regime == "fretting")
       {
-        // The reverse-slip zones start at the edges and reach about a (1 - sqrt(1 - r))
-        // (Cattaneo's c/a = sqrt(1 - r)); with fewer than 4 nodes across them W* is not
-        // resolved (measured at r = 0.05, b/a = 50: 2 nodes -23 %, 4 nodes -5 %).
-        const double width = 1.0 - std::sqrt(1.0 - s.tangential_load_ratio);
+        // The reverse-slip zones start at the edges (scene.h, fretting_slip_zone_width).
+        const double width = fretting_slip_zone_width(s.tangential_load_ratio);
         const double n_bem = s.elements_per_half_width * width;
         const double n_fem = s.fem_elements_per_hertz_half_width * s.fem_element_order * width;
-        if (n_bem < 4.0)
+        if (n_bem < fretting_min_slip_zone_nodes)
           s.warnings.push_back("BEM: the reverse-slip zones at Q*/(fP) = " + fmt(s.tangential_load_ratio) +
                                " are about " + fmt(width) + " a wide, " + fmt(n_bem) +
                                " node spacings at S = " + std::to_string(s.elements_per_half_width) +
                                ": W* is not resolved (its error bar is left out); raise bem/elements per "
-                               "half-width to at least " + fmt(std::ceil(4.0 / width)));
-        if (n_fem < 4.0)
+                               "half-width to at least " + fmt(std::ceil(fretting_min_slip_zone_nodes / width)));
+        if (n_fem < fretting_min_slip_zone_nodes)
           s.warnings.push_back("FEM: the reverse-slip zones at Q*/(fP) = " + fmt(s.tangential_load_ratio) +
                                " are about " + fmt(width) + " a wide, " + fmt(n_fem) +
                                " node spacings: W* is not resolved; raise fem/elements per hertz half-width to "
-                               "at least " + fmt(std::ceil(4.0 / (width * s.fem_element_order))));
+                               "at least " + fmt(std::ceil(fretting_min_slip_zone_nodes / (width * s.fem_element_order))));
       }
     std::ostringstream out;
     prm.print_parameters(out, ParameterHandler::PRM);
@@ -574,6 +567,7 @@ namespace stripcheck::app
   }
 
   const HalfPlaneErrorLaw half_plane_error_a{0.381, 1.98}, half_plane_error_pmax{0.61, 2.38};
+  double fretting_slip_zone_width(double r) { return 1.0 - std::sqrt(1.0 - r); }
   double HalfPlaneErrorLaw::at(double a_over_R) const { return C * std::pow(a_over_R, k); }
 
   std::string default_scene_text()

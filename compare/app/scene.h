@@ -97,6 +97,13 @@ namespace stripcheck::app
     double at(double a_over_R) const;
   };
   extern const HalfPlaneErrorLaw half_plane_error_a, half_plane_error_pmax;
+
+  /// Fretting: the width of the reverse-slip zones at the amplitude r = Q*/(fP), in units of
+  /// a: 1 - sqrt(1 - r), from Cattaneo's stick zone c/a = sqrt(1 - r) (half-plane). With fewer
+  /// than `fretting_min_slip_zone_nodes` node spacings across it W* is not resolved (measured
+  /// at r = 0.05, b/a = 50: 2 nodes -23 %, 4 nodes -5 %).
+  double fretting_slip_zone_width(double tangential_load_ratio);
+  constexpr double fretting_min_slip_zone_nodes = 4.0;
   /// The a/R above which a scene is warned about the half-plane roller: where the measured
   /// a/a_H error passes 0.1 % (0.38 (a/R)^1.98 = 1e-3 at a/R = 0.050, b/a = 1).
   inline constexpr double half_plane_warning_a_over_R = 0.05;
