@@ -1,8 +1,10 @@
 #include "compare/app/run_fem.h"
 
+#include "compare/app/ranks.h"
 #include "compare/app/run_bem.h"
 #include "meshes/meshes.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -341,48 +343,120 @@ namespace stripcheck::app
       return (r.full_model ? r.contact_half_width_left : r.contact_half_width) / r.hertz_half_width;
     }
 
+    // One coarser level of the estimate: what estimate_errors reads of it.
+    struct Level
+    {
+      double                   N = 0, right = 0, left = 0, pmax_over_pH = 0, seconds = 0;
+      compare::TractionProfile profile; // wall_seconds = seconds, no files
+    };
+
+    Level coarse_level(const Scene &scene, double P, double N)
+    {
+      Scene sl                             = scene;
+      sl.fem_elements_per_hertz_half_width = N;
+      // Under mpirun the levels are spread over the ranks (matched_levels): each on its rank
+      // alone. Serial this changes nothing.
+      if (ranks::n_ranks() > 1)
+        sl.fem_on_all_ranks = false;
+      const auto            tl = std::chrono::steady_clock::now();
+      fem::StripRollerModel model(fem_problem(sl, P));
+      const fem::Result    &r = model.run();
+      Level                 l;
+      l.N            = N;
+      l.right        = right_edge_over_aH(r);
+      l.left         = left_edge_over_aH(r);
+      l.pmax_over_pH = r.pmax / r.hertz_peak_pressure;
+      l.profile      = fem_profile(sl, r);
+      l.profile.extra_files.clear();
+      l.seconds = l.profile.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count();
+      return l;
+    }
+
     // Two coarser meshes on which one contact edge sits at the same fraction of an element
     // as on the run's own mesh (see estimate_errors).
     struct MatchedLevels
     {
-      double                   N[2] = {0, 0};
-      fem::Result              run[2];
-      double                   seconds[2] = {0, 0};
-      unsigned int             n_solves   = 0;
-      compare::Estimate        edge; // the matched edge over a_H
+      double            N[2] = {0, 0};
+      Level             run[2];
+      unsigned int      n_solves = 0;
+      compare::Estimate edge; // the matched edge over a_H
+      bool              done = false;
     };
 
-    MatchedLevels matched_levels(const Scene &scene, double P, const fem::Result &r0,
-                                 double (*edge_of)(const fem::Result &), double k1, double k2)
+    // The matched levels of the right edge (m[0]) and, in the full model, the left (m[1]),
+    // placed pass by pass (estimate_errors). Each pass's new solves are independent of one
+    // another, so under mpirun they are spread over the ranks (ranks.h): the same levels,
+    // N for N, as serial, where they run in order.
+    std::array<MatchedLevels, 2> matched_levels(const Scene &scene, double P, const fem::Result &r0, double k1,
+                                                double k2)
     {
-      const double  N0 = scene.fem_elements_per_hertz_half_width;
-      double        A  = edge_of(r0);
-      MatchedLevels m;
+      const double                 N0 = scene.fem_elements_per_hertz_half_width;
+      const int                    n_edges = r0.full_model ? 2 : 1;
+      std::array<MatchedLevels, 2> m;
+      const double                 own[2] = {right_edge_over_aH(r0), left_edge_over_aH(r0)}; // at N0
+      double                       A[2]   = {own[0], own[1]};
+      auto edge_of = [](int e, const Level &l) { return e == 0 ? l.right : l.left; };
       for (int pass = 0; pass < 4; ++pass)
         {
-          bool moved = false;
-          for (int i = 0; i < 2; ++i)
+          struct Want
+          {
+            int    edge, i;
+            double N;
+          };
+          std::vector<Want> want;
+          for (int e = 0; e < n_edges; ++e)
             {
-              const double k  = i == 0 ? k1 : k2;
-              const double Ni = N0 - k / A; // x_i = A N_i = A N0 - k: the same fraction xi
-              if (m.N[i] > 0 && std::abs(Ni - m.N[i]) * A < 0.005)
+              if (m[e].done)
                 continue;
-              Scene sl                             = scene;
-              sl.fem_elements_per_hertz_half_width = Ni;
-              const auto            tl = std::chrono::steady_clock::now();
-              fem::StripRollerModel model(fem_problem(sl, P));
-              m.run[i]     = model.run();
-              m.seconds[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count();
-              m.N[i]       = Ni;
-              moved        = true;
-              ++m.n_solves;
+              bool moved = false;
+              for (int i = 0; i < 2; ++i)
+                {
+                  const double k  = i == 0 ? k1 : k2;
+                  const double Ni = N0 - k / A[e]; // x_i = A N_i = A N0 - k: the same fraction xi
+                  if (m[e].N[i] > 0 && std::abs(Ni - m[e].N[i]) * A[e] < 0.005)
+                    continue;
+                  want.push_back({e, i, Ni});
+                  moved = true;
+                }
+              m[e].done = !moved; // its edge stands as the last pass left it
             }
-          m.edge = compare::richardson_first_order(
-            {{1.0 / m.N[1], edge_of(m.run[1])}, {1.0 / m.N[0], edge_of(m.run[0])}, {1.0 / N0, edge_of(r0)}});
-          if (!moved)
+          if (want.empty())
             break;
-          A = m.edge.value;
+          std::vector<double> cost;
+          for (const Want &w : want)
+            cost.push_back(w.N * w.N);
+          const std::vector<Level> got = ranks::spread<Level>(
+            cost, [&](std::size_t j) { return coarse_level(scene, P, want[j].N); },
+            [](ranks::Packer &p, const Level &l) {
+              for (double v : {l.N, l.right, l.left, l.pmax_over_pH, l.seconds})
+                p.put(v);
+              ranks::pack(p, l.profile);
+            },
+            [](ranks::Unpacker &u) {
+              Level l;
+              for (double *v : {&l.N, &l.right, &l.left, &l.pmax_over_pH, &l.seconds})
+                *v = u.real();
+              l.profile = ranks::unpack_profile(u);
+              return l;
+            });
+          for (std::size_t j = 0; j < want.size(); ++j)
+            {
+              MatchedLevels &me = m[want[j].edge];
+              me.run[want[j].i] = got[j];
+              me.N[want[j].i]   = want[j].N;
+              ++me.n_solves;
+            }
+          for (int e = 0; e < n_edges; ++e)
+            if (!m[e].done)
+              {
+                m[e].edge = compare::richardson_first_order({{1.0 / m[e].N[1], edge_of(e, m[e].run[1])},
+                                                             {1.0 / m[e].N[0], edge_of(e, m[e].run[0])},
+                                                             {1.0 / N0, own[e]}});
+                A[e] = m[e].edge.value;
+              }
         }
+      if (n_edges == 1)
+        m[1] = m[0];
       return m;
     }
 
@@ -417,15 +491,8 @@ namespace stripcheck::app
                                     " elements (at least 4 are needed for two coarser levels)";
           return;
         }
-      const MatchedLevels R = matched_levels(scene, P, r0, right_edge_over_aH, k1, k2);
-      const MatchedLevels L = r0.full_model ? matched_levels(scene, P, r0, left_edge_over_aH, k1, k2) : R;
-
-      auto from_levels = [&](const MatchedLevels &m, auto value_of, double order) {
-        return compare::richardson({{1.0 / m.N[1], value_of(m.run[1])},
-                                    {1.0 / m.N[0], value_of(m.run[0])},
-                                    {1.0 / N0, value_of(r0)}},
-                                   order);
-      };
+      const std::array<MatchedLevels, 2> levels = matched_levels(scene, P, r0, k1, k2);
+      const MatchedLevels                &R = levels[0], &L = levels[1];
       const compare::Estimate er = with_floor(R.edge), el = with_floor(L.edge);
       compare::Estimate       a;
       a.raw   = r0.contact_half_width / r0.hertz_half_width;
@@ -434,8 +501,10 @@ namespace stripcheck::app
       t.a_over_aH_estimate = a;
       // p_max at a fixed load converges at second order (as in the BEM): with first order the
       // extrapolation overshot by about the raw error (b/a 3 and 20, measured 2026-12).
-      t.pmax_over_pH_estimate =
-        with_floor(from_levels(R, [](const fem::Result &r) { return r.pmax / r.hertz_peak_pressure; }, 2.0));
+      t.pmax_over_pH_estimate = with_floor(compare::richardson({{1.0 / R.N[1], R.run[1].pmax_over_pH},
+                                                                 {1.0 / R.N[0], R.run[0].pmax_over_pH},
+                                                                 {1.0 / N0, r0.pmax / r0.hertz_peak_pressure}},
+                                                                2.0));
       // As in the BEM: levels whose element size at the contact, a_H/N, exceeds the strip's
       // semi-thickness b do not resolve the strip's own length scale, so they are not in the
       // asymptotic range and the extrapolation is not trusted beyond its correction: the error
@@ -460,9 +529,7 @@ namespace stripcheck::app
         e.error = 1e-12; // the half model is symmetric: e = 0 to round-off
       t.e_over_a_estimate = e;
 
-      compare::TractionProfile c = fem_profile(scene, R.run[0]);
-      c.wall_seconds             = R.seconds[0];
-      c.extra_files.clear();
+      compare::TractionProfile c = R.run[0].profile;
       if (!t.stick_zones.empty())
         {
           // Boundaries are in x/a; half the node spacing h/(k a) bounds the sub-node location
