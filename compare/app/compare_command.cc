@@ -272,11 +272,16 @@ namespace stripcheck::app
       s += std::string("; about ") + (bem_dom ? "S = " : "N = ") + fmt(std::ceil(res * factor), 4);
       if (!P.coarser.empty() && P.coarser.front().wall_seconds > 0 && P.coarser_h_ratio > 1.0)
         {
-          const double own = P.wall_seconds - P.extra("error_estimate_seconds");
-          const double q   = std::log(std::max(1e-9, own) / P.coarser.front().wall_seconds) / std::log(P.coarser_h_ratio);
+          // The solver's own measure where it gives one (the FEM: its coarsest level and the run,
+          // timed alike), else the run against its next coarser level.
+          const bool   has = P.extra("cost_growth_order", -1.0) > 0 && P.extra("own_solve_seconds") > 0;
+          const double own = has ? P.extra("own_solve_seconds") : P.wall_seconds - P.extra("error_estimate_seconds");
+          const double q   = has ? P.extra("cost_growth_order")
+                                 : std::log(std::max(1e-9, own) / P.coarser.front().wall_seconds) / std::log(P.coarser_h_ratio);
           const double q_c = std::min(4.0, std::max(1.0, q));
           s += ", taking about " + fmt(std::max(1e-3, own) * std::pow(factor, q_c), 2) +
-               " s for its own solve (cost growth h^-" + fmt(q_c, 2) + " measured between its two finest levels)";
+               " s for its own solve (cost growth h^-" + fmt(q_c, 2) + " measured between " +
+               (has ? "its coarsest level and the run)" : "its two finest levels)");
         }
       return s + ", would resolve it";
     };

@@ -346,7 +346,8 @@ namespace stripcheck::app
     // One coarser level of the estimate: what estimate_errors reads of it.
     struct Level
     {
-      double                   N = 0, right = 0, left = 0, pmax_over_pH = 0, seconds = 0;
+      double N = 0, right = 0, left = 0, pmax_over_pH = 0, seconds = 0;
+      double run_seconds = 0; // fem::Result::wall_seconds: the model's run, start-up excluded
       compare::TractionProfile profile; // wall_seconds = seconds, no files
     };
 
@@ -366,6 +367,7 @@ namespace stripcheck::app
       l.right        = right_edge_over_aH(r);
       l.left         = left_edge_over_aH(r);
       l.pmax_over_pH = r.pmax / r.hertz_peak_pressure;
+      l.run_seconds  = r.wall_seconds;
       l.profile      = fem_profile(sl, r);
       l.profile.extra_files.clear();
       l.seconds = l.profile.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count();
@@ -428,13 +430,13 @@ namespace stripcheck::app
           const std::vector<Level> got = ranks::spread<Level>(
             cost, [&](std::size_t j) { return coarse_level(scene, P, want[j].N); },
             [](ranks::Packer &p, const Level &l) {
-              for (double v : {l.N, l.right, l.left, l.pmax_over_pH, l.seconds})
+              for (double v : {l.N, l.right, l.left, l.pmax_over_pH, l.seconds, l.run_seconds})
                 p.put(v);
               ranks::pack(p, l.profile);
             },
             [](ranks::Unpacker &u) {
               Level l;
-              for (double *v : {&l.N, &l.right, &l.left, &l.pmax_over_pH, &l.seconds})
+              for (double *v : {&l.N, &l.right, &l.left, &l.pmax_over_pH, &l.seconds, &l.run_seconds})
                 *v = u.real();
               l.profile = ranks::unpack_profile(u);
               return l;
@@ -562,6 +564,17 @@ namespace stripcheck::app
         << "; stick boundaries: max(half a node spacing, first-order change from the next level)";
       t.error_estimate_method = m.str();
       t.extra_numbers.emplace_back("error_estimate_solves", R.n_solves + (r0.full_model ? L.n_solves : 0));
+      // Cost growth t ~ h^-q between the coarsest level and the run, both their model's run
+      // alone: the widest span the run has. (The next level, about 0.7 N, against the whole
+      // run with its start-up and output gave q = 4 and predicted 6x the measured time of
+      // N = 32 from N = 8; this gives q = 2.2 and 13 s against 9.2 s measured, Mindlin b/a = 1.)
+      // The growth steepens with N (measured there: q = 1.4 over N = 4..8, 2.1 over 8..16, 2.5
+      // over 16..32; the direct solver's asymptotic rate is 3), and timings on a loaded
+      // machine are noisy: the prediction is an estimate to within a few times.
+      const double own = t.extra("own_solve_seconds");
+      if (own > 0 && R.run[1].run_seconds > 0 && N0 > R.N[1])
+        t.extra_numbers.emplace_back("cost_growth_order",
+                                     std::log(own / R.run[1].run_seconds) / std::log(N0 / R.N[1]));
     }
   } // namespace
 
@@ -669,6 +682,9 @@ namespace stripcheck::app
       }
     const fem::Result &r = run.model->run();
     run.profile          = fem_profile(scene, r);
+    // The model's run (start-up excluded), timed as each coarser level's: the cost growth
+    // between them predicts what a finer N would take (compare's "unresolved" notes).
+    run.profile.extra_numbers.emplace_back("own_solve_seconds", r.wall_seconds);
     check_contact_conditions(scene, run.profile);
     add_subsurface_files(scene, r, *run.model, run.profile);
     if (scene.fem_error_estimate)
