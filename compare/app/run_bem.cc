@@ -299,6 +299,44 @@ namespace stripcheck::app
     if (!t.stick_zones.empty())
       t.stick_zones_error = compare::stick_zone_errors(t.stick_zones, t.coarser.front().stick_zones, 1.0 / S,
                                                        1.0 / levels[levels.size() - 2], 0.5 / S);
+    // The march's own error: its b/a step does not shrink with S, so the S levels above do
+    // not see it. One more solve at S/2 with twice the step measures it; as first order in
+    // the step, the change is the error at the step, and it is added to every bar.
+    const bool history = s.regime == bem::Regime::adhesive || s.regime == bem::Regime::frictional ||
+                         s.regime == bem::Regime::mindlin || s.regime == bem::Regime::fretting;
+    if (history)
+      {
+        bem::Problem pl            = p;
+        pl.elements_per_half_width = levels[levels.size() - 2];
+        pl.size                    = {bem::ContactSize::Kind::b_over_hertz_half_width, s.b_over_a * s.a_over_aH};
+        pl.b_over_a_step           = std::min(0.2, 2.0 * p.b_over_a_step);
+        const bem::Solution &one = coarse[coarse.size() - 2];
+        const bem::Solution  two = bem::solve(pl);
+        const double         da = std::abs(two.a_over_aH - one.a_over_aH);
+        const double         dp = std::abs(two.pmax_over_pH() - one.pmax_over_pH());
+        const double         de = std::abs(two.e_over_a - one.e_over_a);
+        t.a_over_aH_estimate.error += da;
+        t.pmax_over_pH_estimate.error += dp;
+        t.e_over_a_estimate.error += de;
+        double dc = 0; // largest change of a stick boundary (zones matched by count)
+        Scene sl                   = scene;
+        sl.elements_per_half_width = pl.elements_per_half_width;
+        sl.b_over_a_step           = pl.b_over_a_step;
+        const auto &z1 = t.coarser.front().stick_zones; // located between nodes (bem_profile)
+        const auto  z2 = bem_profile(sl, two, 0.0).stick_zones;
+        if (z1.size() == z2.size() && z1.size() == t.stick_zones_error.size())
+          for (std::size_t i = 0; i < z1.size(); ++i)
+            {
+              const double d1 = std::abs(z2[i].first - z1[i].first), d2 = std::abs(z2[i].second - z1[i].second);
+              t.stick_zones_error[i].first += d1;
+              t.stick_zones_error[i].second += d2;
+              dc = std::max({dc, d1, d2});
+            }
+        t.extra_numbers.emplace_back("march_step_error_a_over_aH", da);
+        t.extra_numbers.emplace_back("march_step_error_pmax_over_pH", dp);
+        t.extra_numbers.emplace_back("march_step_error_e_over_a", de);
+        t.extra_numbers.emplace_back("march_step_error_stick", dc);
+      }
     std::ostringstream m;
     m << "BEM at S =";
     for (unsigned Sl : levels)
@@ -309,7 +347,8 @@ namespace stripcheck::app
       << (pre_asymptotic ? " and, the coarsest level's node spacing exceeding b (not yet asymptotic), at least the "
                            "whole correction"
                          : "")
-      << "; stick boundaries: max(half a node spacing, first-order change from S/2)";
+      << "; stick boundaries: max(half a node spacing, first-order change from S/2)"
+      << (history ? "; plus the march's step error (S/2 at twice the b/a step against S/2)" : "");
     t.error_estimate_method = m.str();
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     t.extra_numbers.emplace_back("error_estimate_seconds", total - dt);

@@ -79,9 +79,14 @@ namespace stripcheck::app
       prm.declare_entry("load ratio step", "0.02", Double(),
                         "mindlin, fretting: the increment of Q/(fP) (each quarter cycle of fretting "
                         "in equal steps no larger), 1e-4 <= step <= 0.5.");
-      prm.declare_entry("b over a step", "0.01", Double(),
+      prm.declare_entry("b over a step", "0", Double(),
                         "History regimes: relative growth of the contact half-width a per "
-                        "load step, 0.001 <= step <= 0.2.");
+                        "load step, 0.001 <= step <= 0.2. 0: automatic, 0.04 in mindlin and "
+                        "fretting (the normal loading's steps move their results by at most "
+                        "3e-4 a in a stick boundary and 1e-6 elsewhere between 0.0025 and "
+                        "0.04), 0.01 in adhesive and frictional (0.04 moves q_max by 1e-4 p_H "
+                        "there). The error bars add the march's own error from one more solve "
+                        "at S/2 with twice the step; the echo shows the step used.");
       prm.leave_subsection();
       prm.enter_subsection("fem");
       prm.declare_entry("element order", "2", Integer(),
@@ -399,8 +404,20 @@ namespace stripcheck::app
     require(S == 0 || (S >= 2 && S <= 2000), "bem/elements per half-width", std::to_string(S),
             "must satisfy 2 <= S <= 2000 (or 0: automatic)");
     s.elements_per_half_width = static_cast<unsigned int>(S);
-    require(finite(s.b_over_a_step) && s.b_over_a_step > 0.0 && s.b_over_a_step <= 0.2,
-            "bem/b over a step", fmt(s.b_over_a_step), "must satisfy 0 < step <= 0.2");
+    require(finite(s.b_over_a_step) && s.b_over_a_step >= 0.0 && s.b_over_a_step <= 0.2,
+            "bem/b over a step", fmt(s.b_over_a_step), "must satisfy 0.001 <= step <= 0.2 (or 0: automatic)");
+    if (s.b_over_a_step == 0.0)
+      {
+        // Measured (README, Speed): in mindlin and fretting the march's step moves a/a_H,
+        // p_max, e/a and W* by at most 1e-6 between 0.0025 and 0.04 (b/a 0.2 .. 50, S = 40
+        // .. 80) and the stick boundaries by at most 3e-4 a (b/a = 50), far inside the
+        // discretisation's bars; in frictional and adhesive the stick zone locked during the
+        // normal loading carries its history and 0.04 moves q_max by 1e-4 p_H.
+        s.b_over_a_step = s.regime == "mindlin" || s.regime == "fretting" ? 0.04 : 0.01;
+        prm.enter_subsection("bem");
+        prm.set("b over a step", s.b_over_a_step);
+        prm.leave_subsection();
+      }
     require(finite(s.load_ratio_step) && s.load_ratio_step >= 1e-4 && s.load_ratio_step <= 0.5,
             "bem/load ratio step", fmt(s.load_ratio_step), "must satisfy 1e-4 <= step <= 0.5");
     require(finite(s.initial_b_over_a) && s.initial_b_over_a > 0.0 && s.initial_b_over_a <= 1e6,

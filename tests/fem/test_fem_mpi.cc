@@ -42,8 +42,8 @@ TEST(FemMpi, TwoRanksGiveTheSerialSummaryHeavy)
       ASSERT_GT(a.size(), 10u);
       for (const auto &[k, x] : a)
         {
-          if (k.find("seconds") != std::string::npos)
-            continue;
+          if (k.find("seconds") != std::string::npos || k == "cost_growth_order")
+            continue; // timings (cost_growth_order is the ratio of two)
           if (scene == "default" && (k == "nonlinear_iterations" || k == "contact_residual" || k == "active_set_size" ||
                                      k == "equilibrium_residual"))
             continue; // serial frictionless runs the full-system active set, np = 2 the condensed one:
