@@ -8,6 +8,7 @@ packages=(
   cmake g++ make pkg-config          # toolchain
   libdeal.ii-dev                     # FEM, ParameterHandler scenes (Trilinos, p4est, MPI, UMFPACK)
   libeigen3-dev                      # BEM dense linear algebra
+  libsuitesparse-dev                 # CHOLMOD: the FEM condensation's sparse Cholesky
   libgtest-dev                       # tests
   libbenchmark-dev                   # benchmarks
   gnuplot-nox                        # PNG plots

@@ -1,5 +1,12 @@
 # fem: the deal.II plane-strain contact model (needs meshes/, never bem/).
-add_library(stripcheck_fem STATIC model.cc output.cc history.cc)
+add_library(stripcheck_fem STATIC model.cc output.cc history.cc schur.cc)
 target_include_directories(stripcheck_fem PUBLIC ${PROJECT_SOURCE_DIR})
 stripcheck_setup_deal_ii_target(stripcheck_fem)
 target_link_libraries(stripcheck_fem stripcheck_meshes)
+# CHOLMOD (libsuitesparse-dev, a dependency of libdeal.ii-dev): the condensation's sparse
+# Cholesky with the contact DoFs ordered last (schur.cc); private to the library.
+find_path(CHOLMOD_INCLUDE_DIR suitesparse/cholmod.h REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+target_include_directories(stripcheck_fem PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(stripcheck_fem ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})

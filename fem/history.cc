@@ -676,59 +676,91 @@ namespace stripcheck::fem
     std::vector<double> sMy, sMx;
     f = unit_moment_load;
     respond(&sMy, &sMx, 0);
-    // One back-substitution per unit pair force: the columns of Ry and Rx. With a direct
-    // solver they go in blocks (the factors are read once per group of right-hand sides:
-    // N = 32 Mindlin, 161 pairs, measured below in the README's speed table); under mpirun each
-    // rank, holding the whole factorisation, takes every n_ranks-th column and the columns are
-    // summed, so np ranks give the serial columns exactly.
-    {
-      std::vector<std::pair<unsigned int, bool>> columns; // (pair, tangential)
-      for (unsigned int j = 0; j < c.m; ++j)
-        {
-          columns.emplace_back(j, false);
-          if (c.t_index[j] >= 0)
-            columns.emplace_back(j, true);
-        }
-      std::vector<std::size_t> mine;
-      for (std::size_t k = rank; k < columns.size(); k += n_ranks)
-        mine.push_back(k);
-      const std::size_t block = 16;
-      std::vector<Vector<double>> F, U;
-      std::vector<unsigned int>   constrained; // zeroed in every right-hand side
-      for (unsigned int i = 0; i < n; ++i)
-        if (constraints.is_constrained(i))
-          constrained.push_back(i);
-      for (std::size_t start = 0; start < mine.size(); start += block)
-        {
-          const std::size_t nb = std::min(block, mine.size() - start);
-          F.assign(nb, Vector<double>(n));
-          for (std::size_t b = 0; b < nb; ++b)
+    // The columns of Ry and Rx: the relative displacements at every pair under each unit pair
+    // force g_j = e_roller - e_strip (normal, and tangential where both x DoFs are free),
+    // R_ij = g_i^T K^{-1} g_j, constrained entries of g zeroed as in every right-hand side (a
+    // constrained DoF's row and column of K are its diagonal alone, so it reads 0).
+    // With the direct solver, from one sparse Cholesky with the pair DoFs ordered last
+    // (schur_compliance: the Schur complement's inverse (K^{-1})_cc) instead of 2m
+    // back-substitutions; every rank computes it whole (np ranks give the serial matrices).
+    if (prm.linear_solver == LinearSolver::direct)
+      {
+        std::vector<SparseLoad> g(2 * c.m); // normal of pair i at i, tangential at m + i
+        for (unsigned int i = 0; i < c.m; ++i)
+          {
+            const Pair &p = pairs[candidates[i]];
+            for (const auto &[dof, value] : {std::pair{p.roller_y, 1.0}, {p.strip_y, -1.0}})
+              if (!constraints.is_constrained(dof))
+                g[i].emplace_back(dof, value);
+            for (const auto &[dof, value] : {std::pair{p.roller_x, 1.0}, {p.strip_x, -1.0}})
+              if (!constraints.is_constrained(dof))
+                g[c.m + i].emplace_back(dof, value);
+          }
+        const FullMatrix<double> C = schur_compliance(system_matrix, g);
+        for (unsigned int i = 0; i < c.m; ++i)
+          for (unsigned int j = 0; j < c.m; ++j)
             {
-              const auto [j, tangential] = columns[mine[start + b]];
-              const Pair &p = pairs[candidates[j]];
-              F[b](tangential ? p.roller_x : p.roller_y) = 1;
-              F[b](tangential ? p.strip_x : p.strip_y)   = -1;
-              for (const auto i : constrained)
-                F[b](i) = 0;
-            }
-          solve_block(F, U);
-          for (std::size_t b = 0; b < nb; ++b)
-            {
-              const auto [j, tangential] = columns[mine[start + b]];
-              const unsigned int column = tangential ? c.m + c.t_index[j] : j;
-              for (unsigned int i = 0; i < c.m; ++i)
+              c.Ry(i, j) = C(i, j);
+              c.Rx(i, j) = C(c.m + i, j);
+              if (c.t_index[j] >= 0)
                 {
-                  const Pair &p = pairs[candidates[i]];
-                  c.Ry(i, column) = U[b](p.roller_y) - U[b](p.strip_y);
-                  c.Rx(i, column) = U[b](p.roller_x) - U[b](p.strip_x);
+                  c.Ry(i, c.m + c.t_index[j]) = C(i, c.m + j);
+                  c.Rx(i, c.m + c.t_index[j]) = C(c.m + i, c.m + j);
                 }
             }
-        }
-      if (n_ranks > 1)
-        for (FullMatrix<double> *R : {&c.Ry, &c.Rx})
-          Utilities::MPI::sum(ArrayView<const double>(&(*R)(0, 0), R->n_elements()), comm,
-                              ArrayView<double>(&(*R)(0, 0), R->n_elements()));
-    }
+      }
+    else
+      {
+        // AMG-CG: one solve per unit pair force; under mpirun each rank takes every
+        // n_ranks-th column and the columns are summed, so np ranks give the serial columns
+        // exactly.
+        std::vector<std::pair<unsigned int, bool>> columns; // (pair, tangential)
+        for (unsigned int j = 0; j < c.m; ++j)
+          {
+            columns.emplace_back(j, false);
+            if (c.t_index[j] >= 0)
+              columns.emplace_back(j, true);
+          }
+        std::vector<std::size_t> mine;
+        for (std::size_t k = rank; k < columns.size(); k += n_ranks)
+          mine.push_back(k);
+        const std::size_t block = 16;
+        std::vector<Vector<double>> F, U;
+        std::vector<unsigned int>   constrained; // zeroed in every right-hand side
+        for (unsigned int i = 0; i < n; ++i)
+          if (constraints.is_constrained(i))
+            constrained.push_back(i);
+        for (std::size_t start = 0; start < mine.size(); start += block)
+          {
+            const std::size_t nb = std::min(block, mine.size() - start);
+            F.assign(nb, Vector<double>(n));
+            for (std::size_t b = 0; b < nb; ++b)
+              {
+                const auto [j, tangential] = columns[mine[start + b]];
+                const Pair &p = pairs[candidates[j]];
+                F[b](tangential ? p.roller_x : p.roller_y) = 1;
+                F[b](tangential ? p.strip_x : p.strip_y)   = -1;
+                for (const auto i : constrained)
+                  F[b](i) = 0;
+              }
+            solve_block(F, U);
+            for (std::size_t b = 0; b < nb; ++b)
+              {
+                const auto [j, tangential] = columns[mine[start + b]];
+                const unsigned int column = tangential ? c.m + c.t_index[j] : j;
+                for (unsigned int i = 0; i < c.m; ++i)
+                  {
+                    const Pair &p = pairs[candidates[i]];
+                    c.Ry(i, column) = U[b](p.roller_y) - U[b](p.strip_y);
+                    c.Rx(i, column) = U[b](p.roller_x) - U[b](p.strip_x);
+                  }
+              }
+          }
+        if (n_ranks > 1)
+          for (FullMatrix<double> *R : {&c.Ry, &c.Rx})
+            Utilities::MPI::sum(ArrayView<const double>(&(*R)(0, 0), R->n_elements()), comm,
+                                ArrayView<double>(&(*R)(0, 0), R->n_elements()));
+      }
     for (unsigned int i = 0; i < c.m; ++i) // the couple x_j lambda_n,j of each normal force
       for (unsigned int j = 0; j < c.m; ++j)
         {

@@ -13,6 +13,7 @@
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_solver.h>
@@ -43,6 +44,14 @@ namespace stripcheck::fem
     /// Solve the banded SPD system m x = x in place (row i holds columns i-w..i+w as
     /// m[i][0..2w]); Gaussian elimination without pivoting (the surface mass matrices).
     void        solve_banded(std::vector<std::vector<double>> &m, std::vector<double> &x, int w);
+    /// A load vector with few entries: (DoF, value) pairs.
+    using SparseLoad = std::vector<std::pair<types::global_dof_index, double>>;
+    /// The compliance C_ab = g_a^T K^{-1} g_b of the sparse loads g (schur.cc) for a symmetric
+    /// positive definite K held whole on this rank: one sparse Cholesky (CHOLMOD) with the
+    /// loaded DoFs c ordered last, whose trailing block L_cc gives (K^{-1})_cc =
+    /// (L_cc L_cc^T)^{-1}, in place of one back-substitution per load. The loads must not
+    /// touch constrained DoFs. Throws NoConvergence if the factorisation fails.
+    FullMatrix<double> schur_compliance(const TrilinosWrappers::SparseMatrix &K, const std::vector<SparseLoad> &g);
 
     /// Plane-strain stresses {sigma_xx, sigma_yy, sigma_xy, sigma_zz, von Mises} of a
     /// displacement gradient in a material.

@@ -1,0 +1,198 @@
+// The condensation's compliance G^T K^{-1} G from one sparse Cholesky factorisation with the
+// loaded DoFs ordered last (CHOLMOD): the Schur-complement form of the 2m back-substitutions.
+#include "fem/model_impl.h"
+
+#include <suitesparse/cholmod.h>
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace stripcheck::fem::internal
+{
+  namespace
+  {
+    using Long = SuiteSparse_long;
+
+    // RAII for CHOLMOD's workspace and the objects it allocates (each is freed through the
+    // Common that made it, before the Common itself).
+    struct CholmodCommon
+    {
+      cholmod_common c;
+      CholmodCommon()
+      {
+        cholmod_l_start(&c);
+        c.print         = 0;       // library code never prints: failures are read from status
+        c.error_handler = nullptr;
+      }
+      ~CholmodCommon() { cholmod_l_finish(&c); }
+      CholmodCommon(const CholmodCommon &)            = delete;
+      CholmodCommon &operator=(const CholmodCommon &) = delete;
+    };
+    struct FreeSparse
+    {
+      cholmod_common *c;
+      void operator()(cholmod_sparse *A) const { cholmod_l_free_sparse(&A, c); }
+    };
+    struct FreeFactor
+    {
+      cholmod_common *c;
+      void operator()(cholmod_factor *L) const { cholmod_l_free_factor(&L, c); }
+    };
+  } // namespace
+
+  FullMatrix<double> schur_compliance(const TrilinosWrappers::SparseMatrix &matrix,
+                                      const std::vector<SparseLoad>        &loads)
+  {
+    const Epetra_CrsMatrix &K = matrix.trilinos_matrix();
+    const Long              n = K.NumGlobalRows();
+    AssertThrow(K.NumMyRows() == n, ExcMessage("schur_compliance needs the whole matrix on this rank"));
+
+    // The set c: every DoF some load touches, numbered in the order first met.
+    std::map<types::global_dof_index, unsigned int> in_c;
+    for (const auto &g : loads)
+      for (const auto &[dof, value] : g)
+        in_c.emplace(dof, 0);
+    const Long nc = static_cast<Long>(in_c.size());
+    FullMatrix<double> C(loads.size(), loads.size());
+    if (nc == 0)
+      return C;
+
+    CholmodCommon cc;
+    cholmod_common *c = &cc.c;
+    // K's lower triangle in compressed columns (stype -1): column j holds K_ij, i >= j,
+    // which by symmetry is row j's entries right of the diagonal.
+    std::unique_ptr<cholmod_sparse, FreeSparse> A(nullptr, FreeSparse{c});
+    {
+      Long nnz = 0;
+      for (int r = 0; r < K.NumMyRows(); ++r)
+        {
+          int     len;
+          double *v;
+          int    *col;
+          K.ExtractMyRowView(r, len, v, col);
+          const Long row = K.GRID(r);
+          for (int k = 0; k < len; ++k)
+            nnz += K.GCID(col[k]) >= row;
+        }
+      A.reset(cholmod_l_allocate_sparse(n, n, nnz, /*sorted*/ 1, /*packed*/ 1, /*stype*/ -1, CHOLMOD_REAL, c));
+      if (!A)
+        throw std::bad_alloc();
+      Long   *Ap = static_cast<Long *>(A->p), *Ai = static_cast<Long *>(A->i);
+      double *Ax = static_cast<double *>(A->x);
+      std::vector<std::vector<std::pair<Long, double>>> cols(n);
+      for (int r = 0; r < K.NumMyRows(); ++r)
+        {
+          int     len;
+          double *v;
+          int    *col;
+          K.ExtractMyRowView(r, len, v, col);
+          const Long row = K.GRID(r);
+          for (int k = 0; k < len; ++k)
+            if (K.GCID(col[k]) >= row)
+              cols[row].emplace_back(K.GCID(col[k]), v[k]);
+        }
+      Long p = 0;
+      for (Long j = 0; j < n; ++j)
+        {
+          Ap[j] = p;
+          std::sort(cols[j].begin(), cols[j].end());
+          for (const auto &[i, x] : cols[j])
+            {
+              Ai[p]   = i;
+              Ax[p++] = x;
+            }
+        }
+      Ap[n] = p;
+    }
+
+    // The ordering: CAMD (approximate minimum degree) with c as the last constraint set, so
+    // that P K P^T = L L^T has c last. No postordering of the elimination tree, which could
+    // move a body's whole subtree (the strip and the roller are not coupled in K) after c.
+    std::vector<Long> member(n, 0), perm(n);
+    for (const auto &[dof, pos] : in_c)
+      member[dof] = 1;
+    if (!cholmod_l_camd(A.get(), nullptr, 0, member.data(), perm.data(), c))
+      throw NoConvergence("the CAMD ordering of the stiffness matrix failed (CHOLMOD status " +
+                            std::to_string(c->status) + ")",
+                          0, 0.0, 0, 0);
+    c->nmethods           = 1;
+    c->method[0].ordering = CHOLMOD_GIVEN;
+    c->postorder          = 0;
+    c->supernodal         = CHOLMOD_SUPERNODAL;
+    std::unique_ptr<cholmod_factor, FreeFactor> L(cholmod_l_analyze_p(A.get(), perm.data(), nullptr, 0, c),
+                                                  FreeFactor{c});
+    if (!L || !cholmod_l_factorize(A.get(), L.get(), c) || c->status != CHOLMOD_OK)
+      throw NoConvergence(c->status == CHOLMOD_NOT_POSDEF ?
+                            "the sparse Cholesky (CHOLMOD) of the stiffness matrix failed: not positive "
+                            "definite at column " + std::to_string(L ? L->minor : 0) :
+                            "the sparse Cholesky (CHOLMOD) of the stiffness matrix failed (status " +
+                              std::to_string(c->status) + ")",
+                          0, 0.0, 0, 0);
+    AssertThrow(L->is_super && L->is_ll, ExcMessage("CHOLMOD did not return a supernodal LL^T factor"));
+
+    // The trailing block L_cc (positions n - nc .. n - 1): its DoFs must be exactly c.
+    const Long *Perm  = static_cast<const Long *>(L->Perm);
+    const Long  first = n - nc;
+    for (Long k = first; k < n; ++k)
+      {
+        const auto it = in_c.find(static_cast<types::global_dof_index>(Perm[k]));
+        AssertThrow(it != in_c.end(), ExcMessage("CHOLMOD did not order the loaded DoFs last"));
+        it->second = static_cast<unsigned int>(k - first);
+      }
+    // Column-major nc x nc; column k of a supernode s holds rows Ls[pi[s] + (k - super[s]) ..
+    // pi[s+1] - 1] (the diagonal first), leading dimension pi[s+1] - pi[s].
+    std::vector<double> Lcc(static_cast<std::size_t>(nc) * nc, 0.0);
+    {
+      const Long   *super = static_cast<const Long *>(L->super), *pi = static_cast<const Long *>(L->pi),
+                   *px = static_cast<const Long *>(L->px), *Ls = static_cast<const Long *>(L->s);
+      const double *Lx = static_cast<const double *>(L->x);
+      for (std::size_t s = 0; s < L->nsuper; ++s)
+        {
+          if (super[s + 1] <= first)
+            continue;
+          const Long nsrow = pi[s + 1] - pi[s];
+          for (Long k = std::max(super[s], first); k < super[s + 1]; ++k)
+            for (Long jj = k - super[s], ii = jj; ii < nsrow; ++ii)
+              Lcc[(k - first) * nc + (Ls[pi[s] + ii] - first)] = Lx[px[s] + ii + jj * nsrow];
+        }
+    }
+
+    // (K^{-1})_cc = (L_cc L_cc^T)^{-1}: with L = [L_ii 0; L_ci L_cc], the trailing block of
+    // L^{-T} L^{-1} is L_cc^{-T} L_cc^{-1} (L_cc L_cc^T is the Schur complement
+    // K_cc - K_ci K_ii^{-1} K_ic). So C = G^T (K^{-1})_cc G = W^T W with W = L_cc^{-1} G.
+    const std::size_t   nl = loads.size();
+    std::vector<double> W(nl * nc, 0.0);
+    for (std::size_t a = 0; a < nl; ++a)
+      {
+        double *w     = &W[a * nc];
+        Long    start = nc;
+        for (const auto &[dof, value] : loads[a])
+          {
+            const Long k = in_c.at(dof);
+            w[k] += value;
+            start = std::min(start, k);
+          }
+        for (Long j = start; j < nc; ++j) // forward substitution, column-oriented
+          {
+            const double *l = &Lcc[j * nc];
+            w[j] /= l[j];
+            const double wj = w[j];
+            if (wj != 0.0)
+              for (Long i = j + 1; i < nc; ++i)
+                w[i] -= l[i] * wj;
+          }
+      }
+    for (std::size_t a = 0; a < nl; ++a)
+      for (std::size_t b = a; b < nl; ++b)
+        {
+          double s = 0;
+          for (Long k = 0; k < nc; ++k)
+            s += W[a * nc + k] * W[b * nc + k];
+          C(a, b) = C(b, a) = s;
+        }
+    return C;
+  }
+} // namespace stripcheck::fem::internal
