@@ -613,14 +613,29 @@ namespace stripcheck::fem
       assemble_system(constraints, 0.0, system_matrix, dummy);
     }
     seconds_assembly = seconds_since(t0);
-    factorize();
-
-    // Candidates and their responses (one back-substitution per unit pair force and load).
-    const auto ts = std::chrono::steady_clock::now();
     candidates.clear();
     for (std::size_t i = 0; i < pairs.size(); ++i)
       if (std::abs(pairs[i].x) <= 1.25 * aH * (1 + 1e-9))
         candidates.push_back(i);
+    // The direct solver: one sparse Cholesky of K (symmetric; positive definite once the pins
+    // hold the rigid modes) with the candidates' free DoFs ordered last, for the
+    // condensation's compliance and the few full solves; AMG-CG: its preconditioner.
+    if (prm.linear_solver == LinearSolver::direct)
+      {
+        const auto                           tf = std::chrono::steady_clock::now();
+        std::vector<types::global_dof_index> last;
+        for (const auto i : candidates)
+          for (const auto d : {pairs[i].strip_x, pairs[i].strip_y, pairs[i].roller_x, pairs[i].roller_y})
+            if (!constraints.is_constrained(d))
+              last.push_back(d);
+        cholesky = std::make_unique<SparseCholesky>(system_matrix, last);
+        seconds_factorization += seconds_since(tf);
+      }
+    else
+      factorize();
+
+    // The candidates' responses: to the far loads (one solve each) and to unit pair forces.
+    const auto ts = std::chrono::steady_clock::now();
     Condensed c;
     c.full = full;
     c.m    = static_cast<unsigned int>(candidates.size());
@@ -680,9 +695,10 @@ namespace stripcheck::fem
     // force g_j = e_roller - e_strip (normal, and tangential where both x DoFs are free),
     // R_ij = g_i^T K^{-1} g_j, constrained entries of g zeroed as in every right-hand side (a
     // constrained DoF's row and column of K are its diagonal alone, so it reads 0).
-    // With the direct solver, from one sparse Cholesky with the pair DoFs ordered last
-    // (schur_compliance: the Schur complement's inverse (K^{-1})_cc) instead of 2m
-    // back-substitutions; every rank computes it whole (np ranks give the serial matrices).
+    // With the direct solver, from the trailing block of the Cholesky factor (the pair DoFs
+    // ordered last: the Schur complement's inverse (K^{-1})_cc, SparseCholesky::compliance)
+    // instead of 2m back-substitutions; every rank computes it whole (np ranks give the
+    // serial matrices).
     if (prm.linear_solver == LinearSolver::direct)
       {
         std::vector<SparseLoad> g(2 * c.m); // normal of pair i at i, tangential at m + i
@@ -696,7 +712,7 @@ namespace stripcheck::fem
               if (!constraints.is_constrained(dof))
                 g[c.m + i].emplace_back(dof, value);
           }
-        const FullMatrix<double> C = schur_compliance(system_matrix, g);
+        const FullMatrix<double> C = cholesky->compliance(g);
         for (unsigned int i = 0; i < c.m; ++i)
           for (unsigned int j = 0; j < c.m; ++j)
             {

@@ -544,6 +544,7 @@ namespace stripcheck::fem
   void StripRollerModel::Impl::factorize()
   {
     const auto t0 = std::chrono::steady_clock::now();
+    cholesky.reset();
     if (prm.linear_solver == LinearSolver::direct)
       {
         direct.reset();
@@ -574,6 +575,11 @@ namespace stripcheck::fem
 
   void StripRollerModel::Impl::solve_again(const Vector<double> &rhs, Vector<double> &u)
   {
+    if (cholesky)
+      {
+        cholesky->solve(rhs, u);
+        return;
+      }
     if (prm.linear_solver == LinearSolver::direct)
       {
         std::vector<Vector<double>> u1;
@@ -605,7 +611,7 @@ namespace stripcheck::fem
 
   void StripRollerModel::Impl::solve_block(const std::vector<Vector<double>> &rhs, std::vector<Vector<double>> &u)
   {
-    if (prm.linear_solver != LinearSolver::direct) // AMG-CG: one right-hand side at a time
+    if (prm.linear_solver != LinearSolver::direct || cholesky) // AMG-CG, CHOLMOD: one at a time
       {
         u.assign(rhs.size(), Vector<double>(rhs.front().size()));
         for (std::size_t j = 0; j < rhs.size(); ++j)

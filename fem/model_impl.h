@@ -46,12 +46,25 @@ namespace stripcheck::fem
     void        solve_banded(std::vector<std::vector<double>> &m, std::vector<double> &x, int w);
     /// A load vector with few entries: (DoF, value) pairs.
     using SparseLoad = std::vector<std::pair<types::global_dof_index, double>>;
-    /// The compliance C_ab = g_a^T K^{-1} g_b of the sparse loads g (schur.cc) for a symmetric
-    /// positive definite K held whole on this rank: one sparse Cholesky (CHOLMOD) with the
-    /// loaded DoFs c ordered last, whose trailing block L_cc gives (K^{-1})_cc =
-    /// (L_cc L_cc^T)^{-1}, in place of one back-substitution per load. The loads must not
-    /// touch constrained DoFs. Throws NoConvergence if the factorisation fails.
-    FullMatrix<double> schur_compliance(const TrilinosWrappers::SparseMatrix &K, const std::vector<SparseLoad> &g);
+    /// The sparse Cholesky factorisation P K P^T = L L^T (CHOLMOD, supernodal; schur.cc) of a
+    /// symmetric positive definite K held whole on this rank, with the DoFs `last` ordered
+    /// last (CAMD). Throws NoConvergence if K is not positive definite.
+    class SparseCholesky
+    {
+    public:
+      SparseCholesky(const TrilinosWrappers::SparseMatrix &K, const std::vector<types::global_dof_index> &last);
+      ~SparseCholesky();
+      /// The compliance C_ab = g_a^T K^{-1} g_b of loads g on the DoFs ordered last, from the
+      /// trailing block L_cc alone, (K^{-1})_cc = (L_cc L_cc^T)^{-1}: in place of one
+      /// back-substitution per load.
+      FullMatrix<double> compliance(const std::vector<SparseLoad> &g) const;
+      /// u = K^{-1} f.
+      void solve(const Vector<double> &f, Vector<double> &u) const;
+
+    private:
+      struct Data; // the CHOLMOD workspace and factor
+      std::unique_ptr<Data> data;
+    };
 
     /// Plane-strain stresses {sigma_xx, sigma_yy, sigma_xy, sigma_zz, von Mises} of a
     /// displacement gradient in a material.
@@ -174,9 +187,9 @@ namespace stripcheck::fem
     double             aH = 0, pH = 0, h = 0, eps = 0;
     // Under mpirun -np N > 1 the model is replicated: every rank builds the same serial
     // Triangulation, assembles and factorises the whole system (matrices on MPI_COMM_SELF)
-    // and solves the condensed contact problem; only the condensation's back-substitutions
-    // are split between the ranks and summed (run_history), so every rank holds the serial
-    // run's numbers. Every run under mpirun takes the history path for that reason.
+    // and solves the condensed contact problem (with AMG-CG only the condensation's column
+    // solves are split between the ranks and summed, run_history), so every rank holds the
+    // serial run's numbers. Every run under mpirun takes the history path for that reason.
     // Problem::use_all_ranks = false puts the model on MPI_COMM_SELF instead: one rank, the
     // serial run exactly (the frictionless path included).
     std::unique_ptr<Triangulation<2>> tria;
@@ -207,6 +220,9 @@ namespace stripcheck::fem
     std::unique_ptr<Epetra_LinearProblem> direct_problem;
     std::unique_ptr<Amesos_BaseSolver>    direct;
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;   // preconditioner of the last system
+    // History path, direct solver: the sparse Cholesky of K in place of the KLU factorisation
+    // (solve_again and solve_block use it when set; factorize() clears it).
+    std::unique_ptr<internal::SparseCholesky> cholesky;
     bool                           done = false;
     double seconds_assembly = 0, seconds_factorization = 0, seconds_solve = 0;
 

@@ -1,5 +1,6 @@
-// The condensation's compliance G^T K^{-1} G from one sparse Cholesky factorisation with the
-// loaded DoFs ordered last (CHOLMOD): the Schur-complement form of the 2m back-substitutions.
+// The history path's sparse Cholesky of K (CHOLMOD) with the contact DoFs ordered last: the
+// condensation's compliance from its trailing block (the Schur-complement form of the 2m
+// back-substitutions), and the few full solves.
 #include "fem/model_impl.h"
 
 #include <suitesparse/cholmod.h>
@@ -7,7 +8,7 @@
 #include <algorithm>
 #include <map>
 #include <memory>
-#include <stdexcept>
+#include <new>
 #include <string>
 
 namespace stripcheck::fem::internal
@@ -24,7 +25,7 @@ namespace stripcheck::fem::internal
       CholmodCommon()
       {
         cholmod_l_start(&c);
-        c.print         = 0;       // library code never prints: failures are read from status
+        c.print         = 0; // library code never prints: failures are read from status
         c.error_handler = nullptr;
       }
       ~CholmodCommon() { cholmod_l_finish(&c); }
@@ -41,48 +42,41 @@ namespace stripcheck::fem::internal
       cholmod_common *c;
       void operator()(cholmod_factor *L) const { cholmod_l_free_factor(&L, c); }
     };
+    struct FreeDense
+    {
+      cholmod_common *c;
+      void operator()(cholmod_dense *X) const { cholmod_l_free_dense(&X, c); }
+    };
   } // namespace
 
-  FullMatrix<double> schur_compliance(const TrilinosWrappers::SparseMatrix &matrix,
-                                      const std::vector<SparseLoad>        &loads)
+  struct SparseCholesky::Data
+  {
+    CholmodCommon                               common; // first in, last out
+    std::unique_ptr<cholmod_factor, FreeFactor> L{nullptr, FreeFactor{&common.c}};
+    Long                                        n = 0, first = 0; // trailing block: first .. n-1
+    std::map<types::global_dof_index, Long>     position;         // DoF ordered last -> k - first
+  };
+
+  SparseCholesky::SparseCholesky(const TrilinosWrappers::SparseMatrix         &matrix,
+                                 const std::vector<types::global_dof_index> &last)
+    : data(std::make_unique<Data>())
   {
     const Epetra_CrsMatrix &K = matrix.trilinos_matrix();
+    cholmod_common         *c = &data->common.c;
     const Long              n = K.NumGlobalRows();
-    AssertThrow(K.NumMyRows() == n, ExcMessage("schur_compliance needs the whole matrix on this rank"));
+    AssertThrow(K.NumMyRows() == n, ExcMessage("SparseCholesky needs the whole matrix on this rank"));
+    data->n = n;
+    for (const auto d : last)
+      data->position.emplace(d, 0);
+    const Long nc = static_cast<Long>(data->position.size());
+    data->first   = n - nc;
 
-    // The set c: every DoF some load touches, numbered in the order first met.
-    std::map<types::global_dof_index, unsigned int> in_c;
-    for (const auto &g : loads)
-      for (const auto &[dof, value] : g)
-        in_c.emplace(dof, 0);
-    const Long nc = static_cast<Long>(in_c.size());
-    FullMatrix<double> C(loads.size(), loads.size());
-    if (nc == 0)
-      return C;
-
-    CholmodCommon cc;
-    cholmod_common *c = &cc.c;
     // K's lower triangle in compressed columns (stype -1): column j holds K_ij, i >= j,
     // which by symmetry is row j's entries right of the diagonal.
     std::unique_ptr<cholmod_sparse, FreeSparse> A(nullptr, FreeSparse{c});
     {
-      Long nnz = 0;
-      for (int r = 0; r < K.NumMyRows(); ++r)
-        {
-          int     len;
-          double *v;
-          int    *col;
-          K.ExtractMyRowView(r, len, v, col);
-          const Long row = K.GRID(r);
-          for (int k = 0; k < len; ++k)
-            nnz += K.GCID(col[k]) >= row;
-        }
-      A.reset(cholmod_l_allocate_sparse(n, n, nnz, /*sorted*/ 1, /*packed*/ 1, /*stype*/ -1, CHOLMOD_REAL, c));
-      if (!A)
-        throw std::bad_alloc();
-      Long   *Ap = static_cast<Long *>(A->p), *Ai = static_cast<Long *>(A->i);
-      double *Ax = static_cast<double *>(A->x);
       std::vector<std::vector<std::pair<Long, double>>> cols(n);
+      Long                                              nnz = 0;
       for (int r = 0; r < K.NumMyRows(); ++r)
         {
           int     len;
@@ -92,9 +86,17 @@ namespace stripcheck::fem::internal
           const Long row = K.GRID(r);
           for (int k = 0; k < len; ++k)
             if (K.GCID(col[k]) >= row)
-              cols[row].emplace_back(K.GCID(col[k]), v[k]);
+              {
+                cols[row].emplace_back(K.GCID(col[k]), v[k]);
+                ++nnz;
+              }
         }
-      Long p = 0;
+      A.reset(cholmod_l_allocate_sparse(n, n, nnz, /*sorted*/ 1, /*packed*/ 1, /*stype*/ -1, CHOLMOD_REAL, c));
+      if (!A)
+        throw std::bad_alloc();
+      Long   *Ap = static_cast<Long *>(A->p), *Ai = static_cast<Long *>(A->i);
+      double *Ax = static_cast<double *>(A->x);
+      Long    p  = 0;
       for (Long j = 0; j < n; ++j)
         {
           Ap[j] = p;
@@ -108,11 +110,12 @@ namespace stripcheck::fem::internal
       Ap[n] = p;
     }
 
-    // The ordering: CAMD (approximate minimum degree) with c as the last constraint set, so
-    // that P K P^T = L L^T has c last. No postordering of the elimination tree, which could
-    // move a body's whole subtree (the strip and the roller are not coupled in K) after c.
+    // The ordering: CAMD (approximate minimum degree) with `last` as the last constraint set,
+    // so that P K P^T = L L^T has it last. No postordering of the elimination tree, which
+    // could move a body's whole subtree (the strip and the roller are not coupled in K)
+    // behind it.
     std::vector<Long> member(n, 0), perm(n);
-    for (const auto &[dof, pos] : in_c)
+    for (const auto &[dof, k] : data->position)
       member[dof] = 1;
     if (!cholmod_l_camd(A.get(), nullptr, 0, member.data(), perm.data(), c))
       throw NoConvergence("the CAMD ordering of the stiffness matrix failed (CHOLMOD status " +
@@ -122,9 +125,9 @@ namespace stripcheck::fem::internal
     c->method[0].ordering = CHOLMOD_GIVEN;
     c->postorder          = 0;
     c->supernodal         = CHOLMOD_SUPERNODAL;
-    std::unique_ptr<cholmod_factor, FreeFactor> L(cholmod_l_analyze_p(A.get(), perm.data(), nullptr, 0, c),
-                                                  FreeFactor{c});
-    if (!L || !cholmod_l_factorize(A.get(), L.get(), c) || c->status != CHOLMOD_OK)
+    data->L.reset(cholmod_l_analyze_p(A.get(), perm.data(), nullptr, 0, c));
+    cholmod_factor *L = data->L.get();
+    if (!L || !cholmod_l_factorize(A.get(), L, c) || c->status != CHOLMOD_OK)
       throw NoConvergence(c->status == CHOLMOD_NOT_POSDEF ?
                             "the sparse Cholesky (CHOLMOD) of the stiffness matrix failed: not positive "
                             "definite at column " + std::to_string(L ? L->minor : 0) :
@@ -132,18 +135,28 @@ namespace stripcheck::fem::internal
                               std::to_string(c->status) + ")",
                           0, 0.0, 0, 0);
     AssertThrow(L->is_super && L->is_ll, ExcMessage("CHOLMOD did not return a supernodal LL^T factor"));
-
-    // The trailing block L_cc (positions n - nc .. n - 1): its DoFs must be exactly c.
-    const Long *Perm  = static_cast<const Long *>(L->Perm);
-    const Long  first = n - nc;
-    for (Long k = first; k < n; ++k)
+    const Long *Perm = static_cast<const Long *>(L->Perm);
+    for (Long k = data->first; k < n; ++k)
       {
-        const auto it = in_c.find(static_cast<types::global_dof_index>(Perm[k]));
-        AssertThrow(it != in_c.end(), ExcMessage("CHOLMOD did not order the loaded DoFs last"));
-        it->second = static_cast<unsigned int>(k - first);
+        const auto it = data->position.find(static_cast<types::global_dof_index>(Perm[k]));
+        AssertThrow(it != data->position.end(), ExcMessage("CHOLMOD did not order the given DoFs last"));
+        it->second = k - data->first;
       }
-    // Column-major nc x nc; column k of a supernode s holds rows Ls[pi[s] + (k - super[s]) ..
-    // pi[s+1] - 1] (the diagonal first), leading dimension pi[s+1] - pi[s].
+  }
+
+  SparseCholesky::~SparseCholesky() = default;
+
+  FullMatrix<double> SparseCholesky::compliance(const std::vector<SparseLoad> &loads) const
+  {
+    const cholmod_factor *L  = data->L.get();
+    const Long            nc = data->n - data->first, first = data->first;
+    const std::size_t     nl = loads.size();
+    FullMatrix<double>    C(nl, nl);
+    if (nc == 0 || nl == 0)
+      return C;
+    // The trailing block L_cc, column-major nc x nc. Column k of supernode s holds the rows
+    // Ls[pi[s] + (k - super[s]) .. pi[s+1] - 1] (the diagonal first), leading dimension
+    // pi[s+1] - pi[s]; the rows of a column k >= first are all >= k.
     std::vector<double> Lcc(static_cast<std::size_t>(nc) * nc, 0.0);
     {
       const Long   *super = static_cast<const Long *>(L->super), *pi = static_cast<const Long *>(L->pi),
@@ -163,7 +176,6 @@ namespace stripcheck::fem::internal
     // (K^{-1})_cc = (L_cc L_cc^T)^{-1}: with L = [L_ii 0; L_ci L_cc], the trailing block of
     // L^{-T} L^{-1} is L_cc^{-T} L_cc^{-1} (L_cc L_cc^T is the Schur complement
     // K_cc - K_ci K_ii^{-1} K_ic). So C = G^T (K^{-1})_cc G = W^T W with W = L_cc^{-1} G.
-    const std::size_t   nl = loads.size();
     std::vector<double> W(nl * nc, 0.0);
     for (std::size_t a = 0; a < nl; ++a)
       {
@@ -171,9 +183,10 @@ namespace stripcheck::fem::internal
         Long    start = nc;
         for (const auto &[dof, value] : loads[a])
           {
-            const Long k = in_c.at(dof);
-            w[k] += value;
-            start = std::min(start, k);
+            const auto it = data->position.find(dof);
+            AssertThrow(it != data->position.end(), ExcMessage("a load on a DoF not ordered last"));
+            w[it->second] += value;
+            start = std::min(start, it->second);
           }
         for (Long j = start; j < nc; ++j) // forward substitution, column-oriented
           {
@@ -194,5 +207,23 @@ namespace stripcheck::fem::internal
           C(a, b) = C(b, a) = s;
         }
     return C;
+  }
+
+  void SparseCholesky::solve(const Vector<double> &f, Vector<double> &u) const
+  {
+    cholmod_common *c = &data->common.c;
+    const Long      n = data->n;
+    AssertThrow(static_cast<Long>(f.size()) == n, ExcMessage("SparseCholesky::solve: wrong vector size"));
+    std::unique_ptr<cholmod_dense, FreeDense> B(cholmod_l_allocate_dense(n, 1, n, CHOLMOD_REAL, c), FreeDense{c});
+    if (!B)
+      throw std::bad_alloc();
+    std::copy(f.begin(), f.end(), static_cast<double *>(B->x));
+    std::unique_ptr<cholmod_dense, FreeDense> X(cholmod_l_solve(CHOLMOD_A, data->L.get(), B.get(), c), FreeDense{c});
+    if (!X || c->status != CHOLMOD_OK)
+      throw NoConvergence("the sparse triangular solves (CHOLMOD) failed (status " + std::to_string(c->status) + ")",
+                          0, 0.0, 0, 0);
+    u.reinit(n);
+    const double *x = static_cast<const double *>(X->x);
+    std::copy(x, x + n, u.begin());
   }
 } // namespace stripcheck::fem::internal
