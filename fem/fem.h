@@ -26,8 +26,10 @@
 //     - u_x(strip) keeps its value of the last converged step; slip: the roller's tangential
 //     nodal force is -sign(du_rel) f lambda_n). adhesive: every closed pair sticks (f = inf).
 //   * The elastic bodies are condensed onto the candidate contact pairs (|x| <= 1.25 a_H):
-//     one sparse factorisation of K, one back-substitution per pair force and per far load,
-//     then a small dense contact problem per load step whose unknowns are the pair forces
+//     one sparse factorisation of K (direct solver: a Cholesky with the pairs' DoFs ordered
+//     last, whose trailing block L_cc gives their compliance (K^{-1})_cc = (L_cc L_cc^T)^{-1};
+//     amg cg: one solve per pair force), one solve per far load, then a small dense contact
+//     problem per load step whose unknowns are the pair forces
 //     and the roller's rigid translations (normal approach, and delta_t in the full model)
 //     closed by the roller's force balance. The active set (open/stick/slip) is found by the
 //     Alart–Curnier semismooth Newton prediction; a revisited set switches to one change per
@@ -92,7 +94,7 @@ namespace stripcheck::fem
   };
   enum class LinearSolver
   {
-    direct, // Trilinos Amesos (KLU) sparse LU
+    direct, // sparse LU, Trilinos Amesos (KLU); the history path: sparse Cholesky (CHOLMOD)
     amg_cg  // conjugate gradients preconditioned by Trilinos ML AMG
   };
 
@@ -160,8 +162,8 @@ namespace stripcheck::fem
       flamant,
       uniform_pressure
     } loading = Loading::flamant;
-    /// Under mpirun -np N > 1: true (default), the model is replicated on all N ranks and the
-    /// condensation's back-substitutions are split between them (every rank must construct
+    /// Under mpirun -np N > 1: true (default), the model is replicated on all N ranks (with
+    /// amg cg the condensation's column solves are split between them; every rank must construct
     /// and run it; output_results writes on rank 0); false, this rank alone solves it (the
     /// model lives on MPI_COMM_SELF and computes exactly what a serial run computes; its
     /// output_results writes from this rank): for independent solves spread over the ranks,
@@ -248,9 +250,9 @@ namespace stripcheck::fem
     double disc_diameter_change = 0, hub_approach = 0, hub_radius = 0;
     double wall_seconds = 0;
     double assembly_seconds = 0;      // mesh, dofs, stiffness and loads
-    double factorization_seconds = 0; // sparse LU of K (history path) or of each system
-    double solve_seconds = 0;         // back-substitutions and the contact iterations
-    double condensation_seconds = 0;  // of which the condensation's back-substitutions (history path)
+    double factorization_seconds = 0; // sparse Cholesky of K (history path) or LU of each system
+    double solve_seconds = 0;         // solves, the condensation and the contact iterations
+    double condensation_seconds = 0;  // of which the condensation onto the pairs (history path)
 
     // History path (regime != frictionless); frictionless leaves these at their defaults.
     Regime regime = Regime::frictionless;

@@ -2,7 +2,8 @@
 // limit, the Coulomb law and complementarity on every converged step, equilibrium, vanishing
 // adhesive shear on thick strips, the frictionless limit of the friction path, the
 // increment-size study, cutback/no-convergence behaviour, and agreement with the BEM's
-// stick-zone boundaries.
+// stick-zone boundaries, and the Cholesky condensation against its one-solve-per-force
+// definition.
 #include "bem/bem.h"
 #include "compare/app/run_bem.h"
 #include "compare/app/run_fem.h"
@@ -372,4 +373,34 @@ TEST(FemFriction, PenaltyApproachesAugmentedLagrangian)
     }
   EXPECT_LT(d[1], 0.5 * d[0]) << d[0] << ", " << d[1] << ", " << d[2];
   EXPECT_LT(d[2], 0.5 * d[1]) << d[0] << ", " << d[1] << ", " << d[2];
+}
+
+// The condensation from the Cholesky factor's trailing block (direct solver: (K^{-1})_cc =
+// (L_cc L_cc^T)^{-1}, fem/schur.cc) against its definition, one solve per unit pair force
+// (amg cg: AMG-preconditioned CG to a relative residual of 1e-13 per column). Mindlin on the
+// full model (normal and tangential pair forces, the rigid translations), N = 4. The two
+// differ by the CG's error alone (measured: 1e-12 relative in summary.json and tractions.csv),
+// so 1e-9 relative to P (forces) and to h (the edge and the stick boundaries, which must land
+// on the same nodes) bounds it with room; a wrong block, sign or pair order would be O(1).
+TEST(FemFriction, CholeskyCondensationMatchesColumnSolves)
+{
+  fem::Problem p = problem(fem::Regime::mindlin, load_for_b_over_aH(1.0));
+  p.elements_per_hertz_half_width = 4;
+  p.load_increments               = 10;
+  p.tangential_increments         = 5;
+  const fem::Result direct = fem::solve(p);
+  p.linear_solver          = fem::LinearSolver::amg_cg;
+  const fem::Result cg     = fem::solve(p);
+  ASSERT_EQ(direct.nodes.size(), cg.nodes.size());
+  ASSERT_GT(direct.n_candidate_pairs, 0u);
+  const double P = p.normal_load;
+  for (std::size_t i = 0; i < direct.nodes.size(); ++i)
+    {
+      EXPECT_EQ(direct.nodes[i].state, cg.nodes[i].state) << "node " << i;
+      EXPECT_NEAR(direct.nodes[i].normal_force, cg.nodes[i].normal_force, 1e-9 * P) << "node " << i;
+      EXPECT_NEAR(direct.nodes[i].tangential_force, cg.nodes[i].tangential_force, 1e-9 * P) << "node " << i;
+    }
+  EXPECT_NEAR(direct.contact_half_width, cg.contact_half_width, 1e-9 * direct.h);
+  EXPECT_NEAR(stick_zone(direct).first, stick_zone(cg).first, 1e-9 * direct.h);
+  EXPECT_NEAR(stick_zone(direct).second, stick_zone(cg).second, 1e-9 * direct.h);
 }
