@@ -126,7 +126,9 @@ namespace stripcheck::app
                         "extrapolation; the headline numbers are the extrapolated ones. false: "
                         "the raw values only, no error bars.");
       prm.declare_entry("linear solver", "direct", Selection("direct|amg cg"),
-                        "direct: Trilinos Amesos KLU sparse LU. amg cg: conjugate gradients with "
+                        "direct: sparse LU (Trilinos Amesos KLU), on the condensed history path "
+                        "(every regime but a serial frictionless run) a sparse Cholesky (CHOLMOD). "
+                        "amg cg: conjugate gradients with "
                         "Trilinos ML algebraic multigrid (for large meshes).");
       prm.declare_entry("load increments", "0", Integer(),
                         "adhesive, frictional, mindlin: normal-load steps P_k = P (k/n)^2 (a grows by "
