@@ -82,9 +82,9 @@ namespace stripcheck::app
       prm.declare_entry("b over a step", "0", Double(),
                         "History regimes: relative growth of the contact half-width a per "
                         "load step, 0.001 <= step <= 0.2. 0: automatic, 0.04 in mindlin and "
-                        "fretting (the normal loading's steps move their results by at most "
-                        "3e-4 a in a stick boundary and 1e-6 elsewhere between 0.0025 and "
-                        "0.04), 0.01 in adhesive and frictional (0.04 moves q_max by 1e-4 p_H "
+                        "fretting (between steps of 0.0025 and 0.04 the normal loading's step "
+                        "moves a/a_H, p_max/p_H, e/a, q_max and W* by at most 2e-6 and a stick "
+                        "boundary by at most 3e-4 a), 0.01 in adhesive and frictional (0.04 moves q_max by 1e-4 p_H "
                         "there). The error bars add the march's own error from one more solve "
                         "at S/2 with twice the step; the echo shows the step used.");
       prm.leave_subsection();
@@ -410,9 +410,9 @@ namespace stripcheck::app
             "bem/b over a step", fmt(s.b_over_a_step), "must satisfy 0.001 <= step <= 0.2 (or 0: automatic)");
     if (s.b_over_a_step == 0.0)
       {
-        // Measured (README, Speed): in mindlin and fretting the march's step moves a/a_H,
-        // p_max, e/a and W* by at most 1e-6 between 0.0025 and 0.04 (b/a 0.2 .. 50, S = 40
-        // .. 80) and the stick boundaries by at most 3e-4 a (b/a = 50), far inside the
+        // Measured (README, Benchmarks): in mindlin and fretting the march's step moves a/a_H,
+        // p_max, e/a, q_max and W* by at most 2e-6 between 0.0025 and 0.04 (b/a 0.2 .. 50,
+        // S = 40 .. 80) and the stick boundaries by at most 3e-4 a (b/a = 50), far inside the
         // discretisation's bars; in frictional and adhesive the stick zone locked during the
         // normal loading carries its history and 0.04 moves q_max by 1e-4 p_H.
         s.b_over_a_step = s.regime == "mindlin" || s.regime == "fretting" ? 0.04 : 0.01;
