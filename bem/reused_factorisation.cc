@@ -11,7 +11,72 @@ namespace stripcheck::bem::internal
     (void)inserted;
     ++n_factorisations_;
     since_[K.rows()] = Since{};
+    reference_matrix_[K.rows()] = K;
+    z_[K.rows()].clear();
     return it->second.solve(rhs);
+  }
+
+  bool ReusedFactorisation::row_update(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs, Eigen::VectorXd &x,
+                                       double &residual, bool &too_many)
+  {
+    too_many = false;
+    const Eigen::Index n  = K.rows();
+    const auto         lu = reference_.find(n);
+    const auto         K0 = reference_matrix_.find(n);
+    if (lu == reference_.end() || K0 == reference_matrix_.end())
+      return false;
+    const Eigen::Index        k_max = static_cast<Eigen::Index>(options_.max_changed_rows_per_unknown * n);
+    // Changed rows, read column by column (the storage order: a row-wise scan strides),
+    // stopping once more than k_max rows differ (a new kernel changes every row: the first
+    // column tells).
+    std::vector<char> changed(n, 0);
+    Eigen::Index      n_changed = 0;
+    const double     *a = K.data(), *b = K0->second.data();
+    for (Eigen::Index j = 0; j < n; ++j, a += n, b += n)
+      {
+        for (Eigen::Index i = 0; i < n; ++i)
+          if (!changed[i] && a[i] != b[i])
+            {
+              changed[i] = 1;
+              ++n_changed;
+            }
+        // A new kernel (the next load step) changes every row: the first column tells, and
+        // that is no run of row changes that outgrew the reference.
+        if (j == 0 && 2 * n_changed > n)
+          return false;
+        if (n_changed > k_max)
+          {
+            too_many = true;
+            return false;
+          }
+      }
+    std::vector<Eigen::Index> rows;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (changed[i])
+        rows.push_back(i);
+    const Eigen::VectorXd y = lu->second.solve(rhs);
+    if (rows.empty())
+      x = y;
+    else
+      {
+        const Eigen::Index k = static_cast<Eigen::Index>(rows.size());
+        auto              &cache = z_[n];
+        Eigen::MatrixXd    Z(n, k), D(k, n);
+        for (Eigen::Index j = 0; j < k; ++j)
+          {
+            auto c = cache.find(rows[j]);
+            if (c == cache.end())
+              c = cache.emplace(rows[j], lu->second.solve(Eigen::VectorXd::Unit(n, rows[j]))).first;
+            Z.col(j) = c->second;
+            D.row(j) = K.row(rows[j]) - K0->second.row(rows[j]);
+          }
+        const Eigen::MatrixXd C = Eigen::MatrixXd::Identity(k, k) + D * Z;
+        x = y - Z * C.partialPivLu().solve(D * y);
+      }
+    if (!x.allFinite())
+      return false;
+    residual = (K * x - rhs).norm();
+    return residual <= options_.relative_tolerance * rhs.norm();
   }
 
   bool ReusedFactorisation::gmres(const Eigen::PartialPivLU<Eigen::MatrixXd> &lu, const Eigen::MatrixXd &K,
@@ -87,6 +152,26 @@ namespace stripcheck::bem::internal
     const auto it = reference_.find(K.rows());
     if (it == reference_.end())
       return direct_solve();
+    {
+      Eigen::VectorXd x;
+      double          residual = 0;
+      bool            too_many = false;
+      bool           &by_rows  = last_by_rows_[K.rows()];
+      if (row_update(K, rhs, x, residual, too_many))
+        {
+          ++n_row_updates_;
+          by_rows = true;
+          if (residual_norm)
+            *residual_norm = residual;
+          return last_solution_[K.rows()] = x;
+        }
+      // A run of row updates that has outgrown its reference: GMRES would need about k
+      // iterations a solve from here, so the matrix is factorised as the new reference.
+      const bool outgrown = too_many && by_rows;
+      by_rows             = false;
+      if (outgrown)
+        return direct_solve();
+    }
     // Start from the last solution of the same size (the previous trial zone or step): the
     // residual starts about as small as the change between them.
     Eigen::VectorXd x0 = Eigen::VectorXd::Zero(rhs.size());
@@ -118,6 +203,8 @@ namespace stripcheck::bem::internal
         it->second.compute(K);
         ++n_factorisations_;
         w = Since{};
+        reference_matrix_[K.rows()] = K;
+        z_[K.rows()].clear();
       }
     return last_solution_[K.rows()] = x;
   }

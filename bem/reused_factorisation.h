@@ -16,6 +16,15 @@
 // factorised and solved directly, so no result is less accurate than the direct solve's
 // tolerance. A matrix becomes the new reference when its iterations pass the average cost per
 // solve since the last factorisation (see Options).
+//
+// When K differs from the reference K_0 in a few whole rows only (the Mindlin increments at a
+// fixed kernel: each recession of the stick zone turns one stick row into a slip row), the
+// solve is the Sherman–Morrison–Woodbury form instead: with E the k changed rows' unit
+// vectors and D = E^T (K - K_0), K^{-1} r = K_0^{-1} r - Z (I + D Z)^{-1} D K_0^{-1} r,
+// Z = K_0^{-1} E, each column of Z computed once per reference (one triangular solve) and kept.
+// That is O(n^2 + k^2 n) a solve against GMRES's k + 1 iterations of O(n^2) each (at S = 160
+// the increments took 124 solves of up to ~100 iterations and 8 LUs). The same true-residual
+// check decides, and a failure falls back to GMRES, then to the direct solve.
 #pragma once
 
 #include <Eigen/Dense>
@@ -47,6 +56,9 @@ namespace stripcheck::bem::internal
       /// replacement rule that minimises the average cost per solve when the iterations
       /// grow as the reference ages (the matrices drift with b/a). 1/6: the flop ratio above.
       double       factorisation_cost_per_unknown = 1.0 / 6.0;
+      /// Row updates (Woodbury) while at most this fraction of the rows differ from the
+      /// reference: the k x k system and the k^2 n products stay below a factorisation's cost.
+      double       max_changed_rows_per_unknown = 1.0 / 8.0;
     };
 
     ReusedFactorisation() = default;
@@ -62,6 +74,7 @@ namespace stripcheck::bem::internal
     unsigned int n_factorisations() const { return n_factorisations_; }
     unsigned int n_iterations() const { return n_iterations_; }
     unsigned int n_solves() const { return n_solves_; }
+    unsigned int n_row_updates() const { return n_row_updates_; } // solves by row updates
 
   private:
     unsigned int max_iterations(Eigen::Index n) const
@@ -75,7 +88,17 @@ namespace stripcheck::bem::internal
                const Eigen::VectorXd &rhs, double rhs_scale, Eigen::VectorXd &x,
                unsigned int &n_iterations) const;
 
+    // K x = rhs by row updates of the reference (see above); false when K differs in more
+    // rows than the options allow (too_many: beyond a few whole rows, not a new kernel that
+    // changes every entry), or the result fails the residual check.
+    bool row_update(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs, Eigen::VectorXd &x, double &residual,
+                    bool &too_many);
+
     Options options_;
+    std::map<Eigen::Index, Eigen::MatrixXd> reference_matrix_;              // K_0 by system size
+    std::map<Eigen::Index, std::map<Eigen::Index, Eigen::VectorXd>> z_;     // K_0^{-1} e_i by size, row
+    std::map<Eigen::Index, bool> last_by_rows_; // the last solve of the size was a row update
+    unsigned int n_row_updates_ = 0;
     std::map<Eigen::Index, Eigen::PartialPivLU<Eigen::MatrixXd>> reference_; // by system size
     std::map<Eigen::Index, Eigen::VectorXd> last_solution_;                  // by system size
     struct Since // work since the reference of a size was factorised

@@ -1,0 +1,74 @@
+// The BEM history's dense solves (bem/reused_factorisation.h): every path — row updates
+// (Woodbury), GMRES preconditioned by an older LU, a refreshed LU — gives the direct LU's
+// solution; a receding stick zone (whole rows replaced one by one) needs no new factorisation
+// until more than n/8 rows differ from the reference.
+#include "bem/reused_factorisation.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using stripcheck::bem::internal::ReusedFactorisation;
+
+namespace
+{
+  // A diagonally dominant dense row (well conditioned, like the collocation systems' scale).
+  Eigen::RowVectorXd random_row(int n, int i, std::mt19937 &g)
+  {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Eigen::RowVectorXd                     r(n);
+    for (int j = 0; j < n; ++j)
+      r(j) = u(g);
+    r(i) += n;
+    return r;
+  }
+
+  // |x - K^{-1} r| against the direct LU: 1e-12 relative, the solver's own tolerance
+  // (residual <= 1e-13 |r|) times the condition number of these matrices (about 3).
+  void expect_direct(const Eigen::MatrixXd &K, const Eigen::VectorXd &r, const Eigen::VectorXd &x)
+  {
+    const Eigen::VectorXd xd = K.partialPivLu().solve(r);
+    EXPECT_LE((x - xd).norm(), 1e-12 * xd.norm());
+  }
+} // namespace
+
+TEST(ReusedFactorisation, RowUpdatesGiveTheDirectSolutionWithoutRefactorising)
+{
+  const int       n = 64; // k_max = n/8 = 8 changed rows
+  std::mt19937    g(7);
+  Eigen::MatrixXd K(n, n);
+  for (int i = 0; i < n; ++i)
+    K.row(i) = random_row(n, i, g);
+  Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+
+  ReusedFactorisation s;
+  expect_direct(K, r, s.solve(K, r));
+  EXPECT_EQ(s.n_factorisations(), 1u);
+
+  // Rows replaced one after another, as a stick zone recedes one node per solve.
+  for (int k = 1; k <= 8; ++k)
+    {
+      K.row(3 * k) = random_row(n, 3 * k, g);
+      r(k) += 0.1; // the load changes too
+      expect_direct(K, r, s.solve(K, r));
+    }
+  EXPECT_EQ(s.n_factorisations(), 1u);
+  EXPECT_EQ(s.n_row_updates(), 8u);
+
+  // A ninth changed row outgrows the reference: K is factorised as the new one, and row
+  // updates go on from it.
+  K.row(40) = random_row(n, 40, g);
+  expect_direct(K, r, s.solve(K, r));
+  EXPECT_EQ(s.n_factorisations(), 2u);
+  K.row(41) = random_row(n, 41, g);
+  expect_direct(K, r, s.solve(K, r));
+  EXPECT_EQ(s.n_factorisations(), 2u);
+  EXPECT_EQ(s.n_row_updates(), 9u);
+
+  // Every entry changed a little (the next load step's kernel): no row update, the GMRES
+  // path (or a new LU) gives the same solution.
+  K *= 1.01;
+  K.diagonal().array() += 0.5;
+  expect_direct(K, r, s.solve(K, r));
+  EXPECT_EQ(s.n_row_updates(), 9u);
+}
