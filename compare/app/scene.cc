@@ -69,8 +69,9 @@ namespace stripcheck::app
                         "r)) wide); at most 640, 160 in the history regimes. The echo shows the S used.");
       prm.declare_entry("error estimate", "true", Bool(),
                         "Estimate the error of a/a_H, p_max/p_H, e/a and the stick-zone boundaries "
-                        "from the same problem at S/2 and S/4 (first-order Richardson; adds about "
-                        "15 % to the cost in the history regimes). false: no error bars (compare "
+                        "from the same problem at S/2 and S/4 (first-order Richardson), and in the "
+                        "history regimes the march's step error from S/2 at twice the b/a step "
+                        "(adds about 15-40 % to their cost). false: no error bars (compare "
                         "then reports every quantity as unresolved).");
       prm.declare_entry("initial b over a", "20", Double(),
                         "History regimes: the b/a at which the incremental march starts "
