@@ -41,9 +41,7 @@ namespace stripcheck::app::cli
       node = p.extra("element_size_over_aH") / p.a_over_aH / std::max(1u, scene.fem_element_order);
     // Indentation (adhesive, frictional) and Mindlin have one stick zone; several mean the
     // load steps were too coarse for the mesh (at N = 32, 40 steps split b/a = 1.5 into 5).
-    if (p.stick_zones.size() > 1 &&
-        (scene.regime == "adhesive" || scene.regime == "frictional" || scene.regime == "mindlin" ||
-         scene.regime == "fretting"))
+    if (p.stick_zones.size() > 1 && is_history_regime(scene.regime))
       w.push_back(std::string(p.solver == "bem" ? "BEM" : "FEM") + ": " + std::to_string(p.stick_zones.size()) +
                   " stick zones where the regime has one: the load increments are too coarse for the mesh" +
                   (p.solver == "fem" ? " (raise fem/load increments, or set it to 0 for max(40, 4N))"

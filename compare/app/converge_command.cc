@@ -32,11 +32,6 @@ namespace stripcheck::app
       return s.str();
     }
 
-    bool history(const Scene &s)
-    {
-      return s.regime == "adhesive" || s.regime == "frictional" || s.regime == "mindlin" || s.regime == "fretting";
-    }
-
     /// One timed run. estimate = false: the raw solve at this resolution (its own "error
     /// estimate" off, so the time is the one solve); true: with the solver's error bars, the
     /// time still the primary solve's (wall time less error_estimate_seconds).
@@ -248,7 +243,7 @@ namespace stripcheck::app
           {
             const bool estimate = i + 1 == levels.size();
             jobs.push_back(Job{solver, o(levels[i]), parameter, double(levels[i]), load, estimate,
-                               cost(solver, levels[i], history(base), estimate), int(warm_ups.size()) - 1});
+                               cost(solver, levels[i], is_history_regime(base.regime), estimate), int(warm_ups.size()) - 1});
           }
       };
       if (want_bem)
@@ -256,7 +251,7 @@ namespace stripcheck::app
           std::vector<unsigned> S;
           // Fretting to S = 160: each cycle costs what a Mindlin history does, so S = 320 takes
           // minutes.
-          for (unsigned s = 5; s <= (base.regime == "fretting" ? 160u : history(base) ? 320u : 640u); s *= 2)
+          for (unsigned s = 5; s <= (base.regime == "fretting" ? 160u : is_history_regime(base.regime) ? 320u : 640u); s *= 2)
             S.push_back(s);
           series("bem", "S", "bem/elements per half-width", S);
         }
@@ -653,7 +648,7 @@ namespace stripcheck::app
     std::string reference_rule;
     if (study == "increments")
       {
-        if (!history(base) || want_bem == want_fem)
+        if (!is_history_regime(base.regime) || want_bem == want_fem)
           throw InputError("option --study = increments: needs --solver bem or --solver fem and a history regime "
                            "(adhesive, frictional, mindlin)");
         if (want_bem)

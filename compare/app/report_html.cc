@@ -38,11 +38,6 @@ namespace stripcheck::app
       return o;
     }
 
-    bool history_regime(const std::string &r)
-    {
-      return r == "adhesive" || r == "frictional" || r == "mindlin" || r == "fretting";
-    }
-
     const char *bem_colour = "#1f77b4", *fem_colour = "#d62728"; // one colour per solver throughout
 
     std::string header(const std::string &png, int width = 900, int height = 520)
@@ -129,7 +124,7 @@ namespace stripcheck::app
                                "by more than their errors."});
     }
 
-    const bool history = history_regime(scene.regime);
+    const bool history = is_history_regime(scene.regime);
     if (history)
       {
         // Stick zones through the load history, both solvers, each in its own x/a.

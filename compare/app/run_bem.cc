@@ -302,8 +302,7 @@ namespace stripcheck::app
     // The march's own error: its b/a step does not shrink with S, so the S levels above do
     // not see it. One more solve at S/2 with twice the step measures it; as first order in
     // the step, the change is the error at the step, and it is added to every bar.
-    const bool history = s.regime == bem::Regime::adhesive || s.regime == bem::Regime::frictional ||
-                         s.regime == bem::Regime::mindlin || s.regime == bem::Regime::fretting;
+    const bool history = is_history_regime(scene.regime);
     if (history)
       {
         bem::Problem pl            = p;

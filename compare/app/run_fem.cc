@@ -346,9 +346,9 @@ namespace stripcheck::app
     // One coarser level of the estimate: what estimate_errors reads of it.
     struct Level
     {
-      double N = 0, right = 0, left = 0, pmax_over_pH = 0, seconds = 0;
+      double right = 0, left = 0, pmax_over_pH = 0; // edges over a_H, peak over p_H
       double run_seconds = 0; // fem::Result::wall_seconds: the model's run, start-up excluded
-      compare::TractionProfile profile; // wall_seconds = seconds, no files
+      compare::TractionProfile profile; // wall_seconds: construction and run; no files
     };
 
     Level coarse_level(const Scene &scene, double P, double N)
@@ -363,14 +363,13 @@ namespace stripcheck::app
       fem::StripRollerModel model(fem_problem(sl, P));
       const fem::Result    &r = model.run();
       Level                 l;
-      l.N            = N;
       l.right        = right_edge_over_aH(r);
       l.left         = left_edge_over_aH(r);
       l.pmax_over_pH = r.pmax / r.hertz_peak_pressure;
       l.run_seconds  = r.wall_seconds;
       l.profile      = fem_profile(sl, r);
       l.profile.extra_files.clear();
-      l.seconds = l.profile.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count();
+      l.profile.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count();
       return l;
     }
 
@@ -430,13 +429,13 @@ namespace stripcheck::app
           const std::vector<Level> got = ranks::spread<Level>(
             cost, [&](std::size_t j) { return coarse_level(scene, P, want[j].N); },
             [](ranks::Packer &p, const Level &l) {
-              for (double v : {l.N, l.right, l.left, l.pmax_over_pH, l.seconds, l.run_seconds})
+              for (double v : {l.right, l.left, l.pmax_over_pH, l.run_seconds})
                 p.put(v);
               ranks::pack(p, l.profile);
             },
             [](ranks::Unpacker &u) {
               Level l;
-              for (double *v : {&l.N, &l.right, &l.left, &l.pmax_over_pH, &l.seconds, &l.run_seconds})
+              for (double *v : {&l.right, &l.left, &l.pmax_over_pH, &l.run_seconds})
                 *v = u.real();
               l.profile = ranks::unpack_profile(u);
               return l;

@@ -427,9 +427,7 @@ namespace stripcheck::app
             "bem/initial b over a", fmt(s.initial_b_over_a), "must satisfy 0 < value <= 1e6");
     // A target at or above the march's start is not refused: the BEM starts the march at
     // 1.5 x the target by itself and reports where it started (march_start_b_over_a).
-    const bool history        = s.regime == "adhesive" || s.regime == "frictional" || s.regime == "mindlin" ||
-                         s.regime == "fretting";
-    const bool history_regime = history;
+    const bool history = is_history_regime(s.regime);
     require(s.b_over_a_step >= 1e-3, "bem/b over a step", fmt(s.b_over_a_step),
             "must be >= 0.001 (smaller steps change nothing measurable and make the march take hours)");
     if (history)
@@ -533,7 +531,7 @@ namespace stripcheck::app
         s.warnings.push_back("FEM: the strip is " + fmt(n_thick) +
                              " elements thick (fewer than 4: its bending is not resolved); raise fem/elements per "
                              "hertz half-width to at least " + fmt(std::ceil(4.0 / b_over_aH)));
-      if (history_regime && s.fem_load_increments < 4.0 * s.fem_elements_per_hertz_half_width)
+      if (history && s.fem_load_increments < 4.0 * s.fem_elements_per_hertz_half_width)
         s.warnings.push_back("FEM: " + std::to_string(s.fem_load_increments) +
                              " load increments for N = " + fmt(s.fem_elements_per_hertz_half_width) +
                              " (fewer than 4N): the contact edge advances more than a quarter element per step, "
@@ -588,6 +586,10 @@ namespace stripcheck::app
 
   const HalfPlaneErrorLaw half_plane_error_a{0.381, 1.98}, half_plane_error_pmax{0.61, 2.38};
   double fretting_slip_zone_width(double r) { return 1.0 - std::sqrt(1.0 - r); }
+  bool   is_history_regime(const std::string &r)
+  {
+    return r == "adhesive" || r == "frictional" || r == "mindlin" || r == "fretting";
+  }
   double HalfPlaneErrorLaw::at(double a_over_R) const { return C * std::pow(a_over_R, k); }
 
   std::string default_scene_text()

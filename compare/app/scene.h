@@ -103,6 +103,9 @@ namespace stripcheck::app
   /// than `fretting_min_slip_zone_nodes` node spacings across it W* is not resolved (measured
   /// at r = 0.05, b/a = 50: 2 nodes -23 %, 4 nodes -5 %).
   double fretting_slip_zone_width(double tangential_load_ratio);
+  /// The history regimes (adhesive, frictional, mindlin, fretting): the BEM marches in b/a,
+  /// the FEM steps through a load history, and each has stick zones.
+  bool is_history_regime(const std::string &regime);
   constexpr double fretting_min_slip_zone_nodes = 4.0;
   /// The a/R above which a scene is warned about the half-plane roller: where the measured
   /// a/a_H error passes 0.1 % (0.38 (a/R)^1.98 = 1e-3 at a/R = 0.050, b/a = 1).
