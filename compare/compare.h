@@ -93,6 +93,11 @@ namespace stripcheck::compare
     std::vector<TractionProfile> coarser;
     double coarser_h_ratio = 0;
 
+    /// The solver's p_max/p_H where it locates the peak between nodes (the BEM, whose nodal
+    /// values are smooth: peak_between_nodes); < 0: none, and pmax_over_pH() is the largest
+    /// nodal value (the FEM, whose nodal pressures vary by about 2e-4 p_H from mesh to mesh,
+    /// which the parabola amplifies: its sampling error goes into the error bar instead).
+    double peak_pressure_over_pH = -1;
     double pmax_over_pH() const;
     /// The solver-specific scalar `key` of extra_numbers, or `fallback` when absent.
     double extra(const std::string &key, double fallback = 0.0) const;
@@ -211,6 +216,15 @@ namespace stripcheck::compare
                                                                    const std::vector<double> &q,
                                                                    const std::vector<std::string> &state,
                                                                    double friction_coefficient);
+
+  /// The peak of a nodal profile y(x) located between nodes: the vertex of the parabola
+  /// through the largest nodal value and its two neighbours (the nodal value itself at an end
+  /// node or where the three are not concave). An off-centre peak (sliding, mindlin,
+  /// fretting) falls between nodes, and the nodal maximum then carries a sawtooth error of
+  /// up to |y''| h^2/8 that Richardson in h cannot remove (BEM Mindlin b/a = 1: +-1e-5 p_H at
+  /// S = 80..320, not monotone; the vertex converges monotonically at second order). Where
+  /// the peak sits on a node by symmetry the two are equal.
+  double peak_between_nodes(const std::vector<double> &x, const std::vector<double> &y);
 
   /// Monotone piecewise-cubic (Fritsch-Carlson) interpolation of (x, y) at t; 0 outside
   /// [x.front(), x.back()] (the contact tractions vanish outside the contact).

@@ -50,6 +50,26 @@ namespace stripcheck::compare
     return zones;
   }
 
+  double peak_between_nodes(const std::vector<double> &x, const std::vector<double> &y)
+  {
+    if (y.empty())
+      return 0.0;
+    const auto        top = std::max_element(y.begin(), y.end());
+    const std::size_t i   = static_cast<std::size_t>(top - y.begin());
+    if (i == 0 || i + 1 >= y.size() || x.size() != y.size())
+      return *top;
+    // y - y_i = A t^2 + B t (t = x - x_i) through the two neighbours (t0, d0), (t2, d2).
+    const double t0 = x[i - 1] - x[i], t2 = x[i + 1] - x[i];
+    const double d0 = y[i - 1] - *top, d2 = y[i + 1] - *top;
+    const double den = t0 * t2 * (t0 - t2);
+    const double A   = (d0 * t2 - d2 * t0) / den;
+    const double B   = (d2 * t0 * t0 - d0 * t2 * t2) / den;
+    if (!(A < 0.0 && std::isfinite(B)))
+      return *top;
+    // y_i is the largest of the three, so the vertex -B/(2A) lies between the neighbours.
+    return *top - B * B / (4.0 * A);
+  }
+
   std::vector<std::pair<double, double>> stick_zones_between_nodes(const std::vector<double> &x,
                                                                    const std::vector<double> &p,
                                                                    const std::vector<double> &q,

@@ -124,6 +124,7 @@ namespace stripcheck::app
     t.b_over_a    = s.b_over_a;
     t.a_over_aH   = s.a_over_aH;
     t.e_over_a    = s.e_over_a;
+    t.peak_pressure_over_pH = compare::peak_between_nodes(t.x_over_a, t.p_over_pH);
     const double a  = scene.strip_semi_thickness / s.b_over_a;
     const double aH = a / s.a_over_aH;
     // P from a_H^2 = 4 (1-nu) P R / (pi mu) (note 4) when the scene prescribes b/a.
@@ -185,6 +186,24 @@ namespace stripcheck::app
       }
   }
 
+  // The load every error-estimate level is solved at, as b/a_H: the one the run reached
+  // before Q. In mindlin and fretting the nodes stay fixed while Q is applied, so the load
+  // drifts (load_change_during_Q, -0.45 % on the Mindlin example scene) and a/a_H is
+  // normalised by the load after it. A level given the load after Q would bisect its normal
+  // loading to that and drift once more: its physical load would differ from the run's by the
+  // whole drift at every S, and that difference (2e-4 in a/a_H at b/a = 1) is what the
+  // extrapolation and its remainder would measure, not the discretisation. Each level's own
+  // drift differs from the run's by O(1/S), which is part of the discretisation error.
+  double load_before_Q(const bem::Solution &s)
+  {
+    double change = 0.0;
+    for (const auto &[k, v] : s.extra_numbers)
+      if (k == "load_change_during_Q")
+        change = v;
+    // b/a_H = 1/sqrt(2 L) (normalised load L): b/a_H before = b/a_H after x sqrt(L_after/L_before).
+    return s.b_over_a * s.a_over_aH * std::sqrt(1.0 + change);
+  }
+
   compare::TractionProfile run_bem(const Scene &scene)
   {
     const bem::Problem p  = bem_problem(scene);
@@ -211,6 +230,7 @@ namespace stripcheck::app
     // 1/S (the triangle scheme's bias, note 5.2). Levels below S = 4 are not asymptotic and
     // are not used.
     const unsigned S = p.elements_per_half_width;
+    const bem::ContactSize level_load = {bem::ContactSize::Kind::b_over_hertz_half_width, load_before_Q(s)};
     std::vector<unsigned> levels;
     for (unsigned d : {4u, 2u})
       if (S / d >= 4)
@@ -224,7 +244,7 @@ namespace stripcheck::app
       {
         bem::Problem pl            = p;
         pl.elements_per_half_width = Sl;
-        pl.size = {bem::ContactSize::Kind::b_over_hertz_half_width, s.b_over_a * s.a_over_aH};
+        pl.size = level_load;
         const auto tl = std::chrono::steady_clock::now();
         coarse.push_back(bem::solve(pl));
         last_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count();
@@ -242,7 +262,7 @@ namespace stripcheck::app
       {
         const double h = 1.0 / levels[i];
         A.emplace_back(h, coarse[i].a_over_aH);
-        Pm.emplace_back(h, coarse[i].pmax_over_pH());
+        Pm.emplace_back(h, compare::peak_between_nodes(coarse[i].x_over_a, coarse[i].p_over_pH));
         E.emplace_back(h, coarse[i].e_over_a);
       }
     // Orders: a/a_H and e/a first (the triangle scheme's O(1/S) bias, note 5.2); p_max at a
@@ -260,6 +280,19 @@ namespace stripcheck::app
     // 2.3e-5, 0.5 % of the correction): the error bar is at least 1 % of the correction.
     for (compare::Estimate *e : {&t.a_over_aH_estimate, &t.pmax_over_pH_estimate, &t.e_over_a_estimate})
       e->error = std::max(e->error, 0.01 * std::abs(e->value - e->raw));
+    // In the history regimes the stick/slip partition moves node by node, so the first-order
+    // coefficient (v(S) - v_inf) S of e/a is not one constant: in Mindlin b/a = 1 it is 1.66,
+    // 1.64, 1.70, 1.69 e-3 at S = 16, 20, 24, 28 (a kink of 2.5 % at S = 20), and the levels
+    // 10, 20, 40 then agreed by chance: the bar was 7e-7 against a true error of 3.9e-6, 8.6 %
+    // of the correction; p_max there: 2.2e-6 against 2.3e-6, 3 % (measured 2026-12-16 against
+    // S = 320). A two-level extrapolation carries about twice such a kink as a share of its
+    // correction: in the history regimes their bars are at least 10 % of the correction, above
+    // the 8.6 % measured (it covers that case with 1 % to spare, not more: a larger kink on
+    // another scene would not be covered).
+    // a/a_H's coefficient is smooth (0.1070 at S = 16 to 0.1060 at 320, monotone): it keeps 1 %.
+    if (is_history_regime(scene.regime))
+      for (compare::Estimate *e : {&t.pmax_over_pH_estimate, &t.e_over_a_estimate})
+        e->error = std::max(e->error, 0.10 * std::abs(e->value - e->raw));
     if (pre_asymptotic)
       for (compare::Estimate *e : {&t.a_over_aH_estimate, &t.pmax_over_pH_estimate, &t.e_over_a_estimate})
         e->error = std::max(e->error, std::abs(e->value - e->raw));
@@ -281,7 +314,7 @@ namespace stripcheck::app
         const compare::Estimate e = compare::richardson(Wl, 2.0);
         bem::Problem pl            = p;
         pl.elements_per_half_width = levels[levels.size() - 2];
-        pl.size                    = {bem::ContactSize::Kind::b_over_hertz_half_width, s.b_over_a * s.a_over_aH};
+        pl.size                    = level_load;
         pl.load_ratio_step         = std::min(0.5, 2.0 * p.load_ratio_step);
         const double step_error    = std::abs(W(bem::solve(pl)) - W(coarse[coarse.size() - 2])) / 3.0;
         // With fewer than 4 nodes across the reverse-slip zones (about a (1 - sqrt(1 - r))
@@ -307,12 +340,13 @@ namespace stripcheck::app
       {
         bem::Problem pl            = p;
         pl.elements_per_half_width = levels[levels.size() - 2];
-        pl.size                    = {bem::ContactSize::Kind::b_over_hertz_half_width, s.b_over_a * s.a_over_aH};
+        pl.size                    = level_load;
         pl.b_over_a_step           = std::min(0.2, 2.0 * p.b_over_a_step);
         const bem::Solution &one = coarse[coarse.size() - 2];
         const bem::Solution  two = bem::solve(pl);
         const double         da = std::abs(two.a_over_aH - one.a_over_aH);
-        const double         dp = std::abs(two.pmax_over_pH() - one.pmax_over_pH());
+        const double         dp = std::abs(compare::peak_between_nodes(two.x_over_a, two.p_over_pH) -
+                                               compare::peak_between_nodes(one.x_over_a, one.p_over_pH));
         const double         de = std::abs(two.e_over_a - one.e_over_a);
         t.a_over_aH_estimate.error += da;
         t.pmax_over_pH_estimate.error += dp;
@@ -343,6 +377,9 @@ namespace stripcheck::app
     m << " at the same load (b/a_H = " << s.b_over_a * s.a_over_aH
       << "); Richardson in 1/S of the two finest (first order for a/a_H and e/a, second for p_max/p_H), error 3x "
          "the asymptotic remainder implied by the coarsest and at least 1 % of the correction"
+      << (is_history_regime(scene.regime) ? " (10 % for p_max/p_H and e/a, whose coefficients kink as the stick/slip "
+                                            "partition moves node by node)"
+                                          : "")
       << (pre_asymptotic ? " and, the coarsest level's node spacing exceeding b (not yet asymptotic), at least the "
                            "whole correction"
                          : "")

@@ -516,6 +516,18 @@ namespace stripcheck::app
       if (pre_asymptotic)
         for (compare::Estimate *x : {&t.a_over_aH_estimate, &t.pmax_over_pH_estimate})
           x->error = std::max(x->error, std::abs(x->value - x->raw));
+      // The nodal peak's sampling error: an off-centre peak (sliding, mindlin, fretting) falls
+      // between nodes, and the largest nodal value lies below it by up to |p''| h^2/8, in a
+      // sawtooth with N that Richardson cannot remove (Mindlin b/a = 1, N = 8: the bar was 9e-5
+      // against a true error of 1.6e-4 from the BEM's peak located between nodes at S = 160).
+      // The parabola through the peak node and its neighbours measures it; it is added to the
+      // bar, not to the value, because the FE nodal pressures vary by about 2e-4 p_H from mesh
+      // to mesh and the parabola's vertex amplifies that (sliding b/a = 0.5, N = 8: the vertex-
+      // based value was 2x further from the BEM's, 1.4e-3 against 6.8e-4). Zero where the peak
+      // sits on a node by symmetry.
+      const double sampling = std::abs(compare::peak_between_nodes(t.x_over_a, t.p_over_pH) - t.pmax_over_pH());
+      t.pmax_over_pH_estimate.error += sampling;
+      t.extra_numbers.emplace_back("pmax_over_pH_node_sampling", sampling);
       compare::Estimate e;
       e.raw = r0.eccentricity / r0.contact_half_width;
       if (r0.full_model)

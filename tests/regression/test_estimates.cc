@@ -125,3 +125,40 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
     }
   EXPECT_GE(n_checked, 70);
 }
+
+// The BEM's Mindlin bars shrink with S and cover the truth at every S. Every level of the
+// estimate is solved at the load the run had before Q (the nodes stay fixed during Q and the
+// load drifts by -0.45 % here); with the load after Q, each level drifted once more, and its
+// physical load differed from the run's at every S: the a/a_H bar stayed at 2.5e-4 to 3.9e-4
+// from S = 20 to 160 (measured 2026-12-16). The reference is the same load at S = 320,
+// extrapolated; at this load the p_max peak is off-centre (e/a = -0.015) and is located
+// between nodes.
+TEST(Estimates, BemMindlinBarsShrinkWithS)
+{
+  const Case c{"mi-b1-s", "mindlin", 0.92, 0.3, "--set \"load/tangential load ratio=0.5\""};
+  auto at = [&](int S) {
+    return solve(c, "bem", "--set \"bem/elements per half-width=" + std::to_string(S) + "\"");
+  };
+  const std::string ref = at(320);
+  double last_bar = 1.0;
+  for (int S : {20, 40, 80})
+    {
+      const std::string got = at(S);
+      for (const std::string key : {"a_over_aH", "pmax_over_pH", "e_over_a"})
+        {
+          const double v = number(got, key), e = number(got, key + "_error");
+          const double t = number(ref, key), te = number(ref, key + "_error");
+          ASSERT_TRUE(std::isfinite(v) && std::isfinite(e) && std::isfinite(t) && std::isfinite(te)) << S << " " << key;
+          std::cout << "S = " << S << " " << key << ": " << v << " ± " << e << ", reference " << t << " ± " << te
+                    << ", true error " << std::abs(v - t) << "\n";
+          EXPECT_LE(std::abs(v - t), e + te + 1e-12) << S << " " << key;
+          if (key == "a_over_aH")
+            {
+              // Halving 1/S shrinks the first-order extrapolation's remainder about 4x
+              // (measured 4.7x, 4.7x): at least 2x.
+              EXPECT_LT(e, 0.5 * last_bar) << S;
+              last_bar = e;
+            }
+        }
+    }
+}

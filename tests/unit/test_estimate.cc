@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -119,4 +120,44 @@ TEST(StickZonesBetweenNodes, NodeRuleWhereThereIsNoSlipSide)
   EXPECT_EQ(z[0].first, -1.0);
   EXPECT_EQ(z[0].second, 1.0);
   EXPECT_EQ(stick_zones_between_nodes(x, p, q, st, std::numeric_limits<double>::infinity()), z);
+}
+
+// The peak between nodes: exact for a sampled parabola wherever its vertex falls, and
+// convergent for a smooth off-centre peak, where the nodal maximum's error (up to
+// |p''| h^2/8) depends on where the peak falls between nodes.
+TEST(PeakBetweenNodes, ParabolaVertexRecoveredAndOffCentrePeakSecondOrder)
+{
+  // A parabola sampled on an uneven grid: the vertex 1.3 at x = 0.37 exactly (round-off).
+  const std::vector<double> x = {-1.0, -0.2, 0.3, 0.6, 1.0};
+  std::vector<double>       y;
+  for (double t : x)
+    y.push_back(1.3 - 2.0 * (t - 0.37) * (t - 0.37));
+  EXPECT_NEAR(peak_between_nodes(x, y), 1.3, 1e-14);
+
+  // Symmetric about a node: the nodal value itself.
+  EXPECT_DOUBLE_EQ(peak_between_nodes({-1, 0, 1}, {0.5, 1.0, 0.5}), 1.0);
+  // The largest value at an end node, or a flat top: the nodal value.
+  EXPECT_DOUBLE_EQ(peak_between_nodes({0, 1, 2}, {3.0, 2.0, 1.0}), 3.0);
+  EXPECT_DOUBLE_EQ(peak_between_nodes({0, 1, 2}, {1.0, 1.0, 1.0}), 1.0);
+
+  // A Hertz-like peak sqrt(1 - (x - 0.013)^2) on nodes m/S: the nodal maximum is off by
+  // up to h^2/8, by an amount that depends on where the peak falls between nodes (8e-5,
+  // 7e-5, 1.3e-7, 1.3e-7 at S = 20, 40, 80, 160); the vertex is at least 20x closer at
+  // every S and within h^3 (the parabola's own interpolation error is third order).
+  auto err = [](int S, bool vertex) {
+    std::vector<double> xs, ys;
+    for (int m = -S; m <= S; ++m)
+      {
+        const double t = static_cast<double>(m) / S, d = t - 0.013;
+        xs.push_back(t);
+        ys.push_back(std::sqrt(std::max(0.0, 1.0 - d * d)));
+      }
+    const double v = vertex ? peak_between_nodes(xs, ys) : *std::max_element(ys.begin(), ys.end());
+    return std::abs(v - 1.0);
+  };
+  for (int S : {20, 40, 80, 160})
+    {
+      EXPECT_LT(err(S, true), 0.05 * err(S, false)) << S;
+      EXPECT_LT(err(S, true), std::pow(1.0 / S, 3)) << S;
+    }
 }
