@@ -374,7 +374,8 @@ namespace stripcheck::app
     m << "BEM at S =";
     for (unsigned Sl : levels)
       m << " " << Sl;
-    m << " at the same load (b/a_H = " << s.b_over_a * s.a_over_aH
+    const bool drifts = s.regime == bem::Regime::mindlin || s.regime == bem::Regime::fretting;
+    m << (drifts ? " at the same load before Q (b/a_H = " : " at the same load (b/a_H = ") << level_load.value
       << "); Richardson in 1/S of the two finest (first order for a/a_H and e/a, second for p_max/p_H), error 3x "
          "the asymptotic remainder implied by the coarsest and at least 1 % of the correction"
       << (is_history_regime(scene.regime) ? " (10 % for p_max/p_H and e/a, whose coefficients kink as the stick/slip "

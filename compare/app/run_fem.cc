@@ -569,6 +569,7 @@ namespace stripcheck::app
         << R.n_solves + (r0.full_model ? L.n_solves : 0)
         << " coarse solves); Richardson in h of the two finest (first order for the edges, a and e, second for "
            "p_max), error 3x the asymptotic remainder implied by the coarsest and at least 5 % of the correction"
+        << (sampling > 0 ? " (p_max's plus the nodal peak's sampling error)" : "")
         << (pre_asymptotic ? " and, the coarsest level's element size exceeding b (not yet asymptotic), at least the "
                              "whole correction"
                            : "")
