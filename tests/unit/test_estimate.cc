@@ -125,7 +125,7 @@ TEST(StickZonesBetweenNodes, NodeRuleWhereThereIsNoSlipSide)
 // The peak between nodes: exact for a sampled parabola wherever its vertex falls, and
 // convergent for a smooth off-centre peak, where the nodal maximum's error (up to
 // |p''| h^2/8) depends on where the peak falls between nodes.
-TEST(PeakBetweenNodes, ParabolaVertexRecoveredAndOffCentrePeakSecondOrder)
+TEST(PeakBetweenNodes, ParabolaVertexRecoveredAndOffCentrePeakCloserThanTheNodalMaximum)
 {
   // A parabola sampled on an uneven grid: the vertex 1.3 at x = 0.37 exactly (round-off).
   const std::vector<double> x = {-1.0, -0.2, 0.3, 0.6, 1.0};
