@@ -238,6 +238,8 @@ namespace stripcheck::app
     if (levels.empty())
       return t;
     std::vector<std::pair<double, double>> A, Pm, E;
+    // p_max located between nodes, as the run's own (bem_profile).
+    auto peak = [](const bem::Solution &x) { return compare::peak_between_nodes(x.x_over_a, x.p_over_pH); };
     std::vector<bem::Solution>             coarse;
     double                                 last_seconds = 0;
     for (unsigned Sl : levels)
@@ -262,7 +264,7 @@ namespace stripcheck::app
       {
         const double h = 1.0 / levels[i];
         A.emplace_back(h, coarse[i].a_over_aH);
-        Pm.emplace_back(h, compare::peak_between_nodes(coarse[i].x_over_a, coarse[i].p_over_pH));
+        Pm.emplace_back(h, peak(coarse[i]));
         E.emplace_back(h, coarse[i].e_over_a);
       }
     // Orders: a/a_H and e/a first (the triangle scheme's O(1/S) bias, note 5.2); p_max at a
@@ -345,8 +347,7 @@ namespace stripcheck::app
         const bem::Solution &one = coarse[coarse.size() - 2];
         const bem::Solution  two = bem::solve(pl);
         const double         da = std::abs(two.a_over_aH - one.a_over_aH);
-        const double         dp = std::abs(compare::peak_between_nodes(two.x_over_a, two.p_over_pH) -
-                                               compare::peak_between_nodes(one.x_over_a, one.p_over_pH));
+        const double         dp = std::abs(peak(two) - peak(one));
         const double         de = std::abs(two.e_over_a - one.e_over_a);
         t.a_over_aH_estimate.error += da;
         t.pmax_over_pH_estimate.error += dp;

@@ -346,7 +346,7 @@ namespace stripcheck::app
     // One coarser level of the estimate: what estimate_errors reads of it.
     struct Level
     {
-      double right = 0, left = 0, pmax_over_pH = 0; // edges over a_H, peak over p_H
+      double right = 0, left = 0; // edges over a_H
       double run_seconds = 0; // fem::Result::wall_seconds: the model's run, start-up excluded
       compare::TractionProfile profile; // wall_seconds: construction and run; no files
     };
@@ -365,7 +365,6 @@ namespace stripcheck::app
       Level                 l;
       l.right        = right_edge_over_aH(r);
       l.left         = left_edge_over_aH(r);
-      l.pmax_over_pH = r.pmax / r.hertz_peak_pressure;
       l.run_seconds  = r.wall_seconds;
       l.profile      = fem_profile(sl, r);
       l.profile.extra_files.clear();
@@ -429,13 +428,13 @@ namespace stripcheck::app
           const std::vector<Level> got = ranks::spread<Level>(
             cost, [&](std::size_t j) { return coarse_level(scene, P, want[j].N); },
             [](ranks::Packer &p, const Level &l) {
-              for (double v : {l.right, l.left, l.pmax_over_pH, l.run_seconds})
+              for (double v : {l.right, l.left, l.run_seconds})
                 p.put(v);
               ranks::pack(p, l.profile);
             },
             [](ranks::Unpacker &u) {
               Level l;
-              for (double *v : {&l.right, &l.left, &l.pmax_over_pH, &l.run_seconds})
+              for (double *v : {&l.right, &l.left, &l.run_seconds})
                 *v = u.real();
               l.profile = ranks::unpack_profile(u);
               return l;
@@ -502,9 +501,10 @@ namespace stripcheck::app
       t.a_over_aH_estimate = a;
       // p_max at a fixed load converges at second order (as in the BEM): with first order the
       // extrapolation overshot by about the raw error (b/a 3 and 20, measured 2026-12).
-      t.pmax_over_pH_estimate = with_floor(compare::richardson({{1.0 / R.N[1], R.run[1].pmax_over_pH},
-                                                                 {1.0 / R.N[0], R.run[0].pmax_over_pH},
-                                                                 {1.0 / N0, r0.pmax / r0.hertz_peak_pressure}},
+      // (The profiles' largest nodal p/p_H: r.pmax / r.hertz_peak_pressure.)
+      t.pmax_over_pH_estimate = with_floor(compare::richardson({{1.0 / R.N[1], R.run[1].profile.pmax_over_pH()},
+                                                                 {1.0 / R.N[0], R.run[0].profile.pmax_over_pH()},
+                                                                 {1.0 / N0, t.pmax_over_pH()}},
                                                                 2.0));
       // As in the BEM: levels whose element size at the contact, a_H/N, exceeds the strip's
       // semi-thickness b do not resolve the strip's own length scale, so they are not in the
