@@ -24,6 +24,10 @@
 // of side 1.25 a_H at the contact corner (a <= a_H always holds, so the whole contact is
 // uniformly resolved), then growing geometrically by `grading_ratio` per cell in x and in y
 // up to the far boundaries (tensor-product grading, so the grids of both bodies coincide in x).
+// A strip thinner than the uniform zone (b <= about 1.25 a_H) has layers h tall (h/2 where
+// b <= a_H/2) from its contact face down, the last one taking the remainder, so the mesh
+// near the contact is the same in units of h at every N (the error estimate's levels rely
+// on it) and a thin strip's through-thickness field is resolved.
 #pragma once
 
 #include <string>

@@ -42,6 +42,38 @@ namespace
     return p;
   }
 
+  // The trapezoid rule's own worst error on a semi-elliptic pressure sampled at n nodes inside
+  // the contact: the largest |T - 1| of p = (2/pi) sqrt(1 - x^2) on |x| < 1 (unit load)
+  // over every spacing and offset of a uniform node grid leaving exactly n nodes inside. The
+  // nodes either side of the contact carry p = 0, so the missing sqrt caps at the edges are
+  // the whole error, of order (h/a)^1.5: 0.034 at n = 9, 0.0058 at n = 31. Derived, so it
+  // bounds the check's quadrature for a correct pressure on any mesh (a coefficient measured
+  // on one mesh, 0.6 n^-1.5, was exceeded by 1.6 % at step 5 when the strip's layers changed).
+  double trapezoid_worst_case(unsigned int n)
+  {
+    double worst = 0;
+    for (int ih = 0; ih <= 64; ++ih)
+      {
+        const double h = 2.0 / (n + 1) + ih / 64.0 * (2.0 / std::max(1u, n - 1) - 2.0 / (n + 1));
+        for (int is = 0; is < 64; ++is)
+          {
+            const double x0 = -1.0 - h + is / 64.0 * h; // the first node, outside the contact
+            unsigned int inside = 0;
+            double       T = 0, prev = 0;
+            for (double x = x0; x <= 1.0 + h; x += h)
+              {
+                const double px = std::abs(x) < 1 ? 2 / M_PI * std::sqrt(1 - x * x) : 0.0;
+                inside += std::abs(x) < 1;
+                T += 0.5 * (prev + px) * h;
+                prev = px;
+              }
+            if (inside == n)
+              worst = std::max(worst, std::abs(T - 1.0));
+          }
+      }
+    return worst;
+  }
+
   // Stick zone [x1, x2] (model x, scene length) by the half-way rule, full or half model.
   std::pair<double, double> stick_zone(const fem::Result &r)
   {
@@ -152,9 +184,9 @@ TEST(FemFriction, CoulombComplementarityEquilibriumEveryStep)
             }
           if (n_active >= 8)
             {
-              // The trapezoid rule over a sqrt edge errs like (h/a)^1.5: 0.6 n^-1.5 with n
-              // closed nodes (measured 0.022 at n = 8, 0.0022 at n = 30).
-              const double tol = 0.6 * std::pow(static_cast<double>(n_active), -1.5);
+              // Within the trapezoid rule's own worst error over the sqrt edges for n closed
+              // nodes (trapezoid_worst_case); the recovered pressures are what is checked.
+              const double tol = trapezoid_worst_case(n_active);
               EXPECT_NEAR(Ip / s.normal_load, 1.0, tol) << "step " << s.index << ", " << n_active << " nodes";
               if (r.full_model)
                 {
