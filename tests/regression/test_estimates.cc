@@ -106,6 +106,16 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
                         << (truth > 1e-9 ? e / truth : 0.0) << "\n";
               EXPECT_LE(truth, e + te + 1e-9) << c.name << " " << solver << " " << key;
               ++n_checked;
+              // The aim at the defaults, met by the FEM's a/a_H where its coarse levels
+              // resolve b (b/a_H >= 0.25 here): the strip's layers keep the mesh near the
+              // contact the same in units of h on every level (meshes.h). With ceil(b/h) equal
+              // layers the bars were up to 7.8e-3 at b/a 0.5-0.6 (measured 2026-12-16, 3e-4 to
+              // 1.8e-3 now). Below, the coarse levels' elements exceed b and the bar is the
+              // whole correction (README, "Error bars").
+              if (solver == "fem" && key == "a_over_aH" && c.b_over_aH >= 0.25)
+                {
+                  EXPECT_LE(e, 2e-3) << c.name << ": the FEM's a/a_H bar at N = 8";
+                }
             }
           const auto z = stick_numbers(got, "stick_zones"), ze = stick_numbers(got, "stick_zones_error"),
                      zr = stick_numbers(ref, "stick_zones"), zre = stick_numbers(ref, "stick_zones_error");
