@@ -142,14 +142,14 @@ namespace stripcheck::meshes
         // element): only the base layer differs. With b split into ceil(b/h) equal layers
         // instead, their height jumped against h from level to level, and at b/a = 0.5 the
         // edge's extrapolations from different levels scattered by 1e-3 in a/a_H (bars of
-        // 7e-3 at N = 8); with these layers they fall smoothly, and the a/a_H bars there
-        // are 4e-4 to 2e-3 (measured 2026-12-16). h_y = h/2 in strips up to b = a_H/2, whose
+        // 7e-3 at N = 8); with these layers they fall smoothly, and the a/a_H bars on the
+        // estimates battery are 3e-4 to 1.8e-3 for b/a >= 0.3 (measured 2026-12-16). h_y = h/2 in strips up to b = a_H/2, whose
         // through-thickness field varies on the scale b: at b/a_H = 0.43, N = 8, a/a_H
         // moves by 2.7e-4 from 5 equal layers to 24 and by 1.7e-5 from 12 to 24, and with
         // layers h tall the adhesive b/a = 0.34 levels still scattered (a/a_H bar 5.4e-3,
-        // against 8.2e-4 with h/2). Thicker strips keep h_y = h: at b/a = 1 layers h/2
-        // gave bars alike (Mindlin N = 8: a/a_H 1.0e-3 against 1.4e-3, p_max 2.0e-3 against
-        // 6.6e-4) for 23 % more cells and 23 % more time at N = 32.
+        // against 8.2e-4 with h/2). Thicker strips keep h_y = h: at b/a = 1, layers h/2
+        // gave bars alike (Mindlin N = 8: a/a_H 1.0e-3 with h/2, 1.4e-3 with h; p_max 2.0e-3
+        // and 6.6e-4) for 23 % more cells and 23 % more time at N = 32.
         const double hy = b <= 0.5 * aH ? 0.5 * h : h;
         auto         n  = std::max(1u, static_cast<unsigned int>(std::floor(b / hy + 1e-9)));
         if (b - n * hy > 0.5 * hy)

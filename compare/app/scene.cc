@@ -530,7 +530,7 @@ namespace stripcheck::app
       if (n_thick < 4.0)
         s.warnings.push_back("FEM: the strip is " + fmt(n_thick) +
                              " element sizes h = a_H/N thick (fewer than 4: its bending along x is not resolved, "
-                             "whatever its layers h/2 tall resolve through it); raise fem/elements per "
+                             "whatever its layers resolve through the thickness); raise fem/elements per "
                              "hertz half-width to at least " + fmt(std::ceil(4.0 / b_over_aH)));
       if (history && s.fem_load_increments < 4.0 * s.fem_elements_per_hertz_half_width)
         s.warnings.push_back("FEM: " + std::to_string(s.fem_load_increments) +

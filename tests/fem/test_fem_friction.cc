@@ -45,8 +45,8 @@ namespace
   // The trapezoid rule's own worst error on a semi-elliptic pressure sampled at n nodes inside
   // the contact: the largest |T - 1| of p = (2/pi) sqrt(1 - x^2) on |x| < 1 (unit load)
   // over every spacing and offset of a uniform node grid leaving exactly n nodes inside. The
-  // nodes either side of the contact carry p = 0, so the missing sqrt caps at the edges are
-  // the whole error, of order (h/a)^1.5: 0.034 at n = 9, 0.0058 at n = 31. Derived, so it
+  // nodes either side of the contact carry p = 0, so the sqrt caps at the edges, cut by the
+  // chords, make most of the error, of order (h/a)^1.5: 0.034 at n = 9, 0.0058 at n = 31. Derived, so it
   // bounds the check's quadrature for a correct pressure on any mesh (a coefficient measured
   // on one mesh, 0.6 n^-1.5, was exceeded by 1.6 % at step 5 when the strip's layers changed).
   double trapezoid_worst_case(unsigned int n)
