@@ -413,7 +413,13 @@ namespace stripcheck::app
                 {
                   const double k  = i == 0 ? k1 : k2;
                   const double Ni = N0 - k / A[e]; // x_i = A N_i = A N0 - k: the same fraction xi
-                  if (m[e].N[i] > 0 && std::abs(Ni - m[e].N[i]) * A[e] < 0.005)
+                  // Matched to 0.002 of an element: the raw edge moves fast with the fraction
+                  // (default scene, N = 32: 6.8e-5 in a/a_H for 0.0077 in N near N = 15.75), so
+                  // at 0.005 the levels' mismatch left 1.8e-4 between the two finest's and the
+                  // two coarsest's extrapolations and the bar was 5.2e-4 at N = 32 against
+                  // 2.5e-4 at N = 16; at 0.002 it is 1.8e-4 (0.001 gives the same, with one
+                  // solve more), at one or two solves more (measured 2026-12-16).
+                  if (m[e].N[i] > 0 && std::abs(Ni - m[e].N[i]) * A[e] < 0.002)
                     continue;
                   want.push_back({e, i, Ni});
                   moved = true;
@@ -477,7 +483,7 @@ namespace stripcheck::app
     // elements) the true edge sits at the same xi, so the error is first order with one
     // constant and Richardson in h = a_H/N removes it. A is not known in advance: the levels
     // are placed with the raw A, then again with the extrapolated A until the mismatch is
-    // below 0.005 of an element (usually two passes). The full model's two edges fall at
+    // below 0.002 of an element (two or three passes). The full model's two edges fall at
     // different fractions: each edge gets its own pair of levels, and a and e are formed
     // from the two extrapolated edges.
     void estimate_errors(const Scene &scene, double P, const fem::Result &r0, compare::TractionProfile &t)
