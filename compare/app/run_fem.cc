@@ -381,6 +381,7 @@ namespace stripcheck::app
       unsigned int      n_solves = 0;
       compare::Estimate edge; // the matched edge over a_H
       bool              done = false;
+      double            mismatch = 0; // max_i |N_i - (N0 - k_i/A)| A with the final A, in elements
     };
 
     // The matched levels of the right edge (m[0]) and, in the full model, the left (m[1]),
@@ -396,7 +397,7 @@ namespace stripcheck::app
       const double                 own[2] = {right_edge_over_aH(r0), left_edge_over_aH(r0)}; // at N0
       double                       A[2]   = {own[0], own[1]};
       auto edge_of = [](int e, const Level &l) { return e == 0 ? l.right : l.left; };
-      for (int pass = 0; pass < 4; ++pass)
+      for (int pass = 0; pass < 6; ++pass)
         {
           struct Want
           {
@@ -461,6 +462,11 @@ namespace stripcheck::app
                 A[e] = m[e].edge.value;
               }
         }
+      // What the passes left (at most 6; they usually stop after 2-4): reported, since a
+      // level placed at another fraction of an element carries another beta.
+      for (int e = 0; e < n_edges; ++e)
+        for (int i = 0; i < 2; ++i)
+          m[e].mismatch = std::max(m[e].mismatch, std::abs(m[e].N[i] - (N0 - (i == 0 ? k1 : k2) / A[e])) * A[e]);
       if (n_edges == 1)
         m[1] = m[0];
       return m;
@@ -582,6 +588,7 @@ namespace stripcheck::app
         << "; stick boundaries: max(half a node spacing, first-order change from the next level)";
       t.error_estimate_method = m.str();
       t.extra_numbers.emplace_back("error_estimate_solves", R.n_solves + (r0.full_model ? L.n_solves : 0));
+      t.extra_numbers.emplace_back("error_estimate_level_mismatch", std::max(R.mismatch, L.mismatch));
       // Cost growth t ~ h^-q between the coarsest level and the run, both their model's run
       // alone: the widest span the run has. (The next level, about 0.7 N, against the whole
       // run with its start-up and output gave q = 4 and predicted 6x the measured time of
