@@ -239,6 +239,8 @@ namespace stripcheck::bem
     double pmax_over_pH() const;
     double qmax_over_pH() const;   // max |q|/p_H
     double max_q_over_p() const;   // max |q|/p over nodes with p > 0
+    /// The scalar `key` of extra_numbers, or `fallback` when absent.
+    double extra(const std::string &key, double fallback = 0.0) const;
   };
 
   /// Solve one scene. Frictionless and sliding are one linear (2S+2)-system for a

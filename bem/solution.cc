@@ -35,6 +35,14 @@ namespace stripcheck::bem
     return p_over_pH.empty() ? 0.0 : *std::max_element(p_over_pH.begin(), p_over_pH.end());
   }
 
+  double Solution::extra(const std::string &key, double fallback) const
+  {
+    for (const auto &[k, v] : extra_numbers)
+      if (k == key)
+        return v;
+    return fallback;
+  }
+
   double Solution::qmax_over_pH() const
   {
     double m = 0.0;

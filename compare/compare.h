@@ -93,11 +93,11 @@ namespace stripcheck::compare
     std::vector<TractionProfile> coarser;
     double coarser_h_ratio = 0;
 
-    /// The solver's p_max/p_H where it locates the peak between nodes (the BEM, whose nodal
-    /// values are smooth: peak_between_nodes); < 0: none, and pmax_over_pH() is the largest
-    /// nodal value (the FEM, whose nodal pressures vary by about 2e-4 p_H from mesh to mesh,
-    /// which the parabola amplifies: its sampling error goes into the error bar instead).
-    double peak_pressure_over_pH = -1;
+    /// Whether pmax_over_pH() locates the peak between nodes (peak_between_nodes: the BEM,
+    /// whose nodal values are smooth) or is the largest nodal value (the FEM, whose nodal
+    /// pressures vary by about 2e-4 p_H from mesh to mesh, which the parabola amplifies: its
+    /// sampling error goes into the error bar instead).
+    bool   locate_peak_between_nodes = false;
     double pmax_over_pH() const;
     /// The solver-specific scalar `key` of extra_numbers, or `fallback` when absent.
     double extra(const std::string &key, double fallback = 0.0) const;

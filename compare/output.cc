@@ -15,8 +15,8 @@ namespace stripcheck::compare
 
   double TractionProfile::pmax_over_pH() const
   {
-    if (peak_pressure_over_pH >= 0.0)
-      return peak_pressure_over_pH;
+    if (locate_peak_between_nodes)
+      return peak_between_nodes(x_over_a, p_over_pH);
     return p_over_pH.empty() ? 0.0 : *std::max_element(p_over_pH.begin(), p_over_pH.end());
   }
 

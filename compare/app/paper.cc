@@ -318,11 +318,7 @@ namespace stripcheck::app
             p.tangential_load_ratio = r;
             p.n_cycles = 2;
             p.initial_b_over_a = std::max(20.0, 2.0 * Bs[k]);
-            const bem::Solution s = bem::solve(p);
-            for (const auto &[key, v] : s.extra_numbers)
-              if (key == "energy_per_cycle_normalised")
-                return v;
-            return 0.0;
+            return bem::solve(p).extra("energy_per_cycle_normalised");
           };
           return std::vector<double>{W(40), W(20)};
         },

@@ -405,10 +405,7 @@ namespace stripcheck::app::paper
     double dp = 0;
     for (std::size_t i = 0; i < snaps.front().p_over_pH.size(); ++i)
       dp = std::max(dp, std::abs(snaps.back().p_over_pH[i] - snaps.front().p_over_pH[i]));
-    double load_change = 0;
-    for (const auto &[k, v] : run.solution.extra_numbers)
-      if (k == "load_change_during_Q")
-        load_change = v;
+    const double load_change = run.solution.extra("load_change_during_Q");
     FigureReport r;
     r.title = "Fig. 8 — Mindlin-type contact, b/a = 1, nu = 0.3, f = 0.2: shear tractions";
     r.plots = {"fig-8.png"};

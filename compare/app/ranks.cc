@@ -109,9 +109,9 @@ namespace stripcheck::app::ranks
     p.put(t.q_over_pH);
     put_strings(p, t.state);
     put_pairs(p, t.stick_zones);
-    for (double v : {t.b_over_a, t.a_over_aH, t.e_over_a, t.peak_pressure_over_pH, t.normal_load, t.contact_half_width,
-                     t.wall_seconds})
+    for (double v : {t.b_over_a, t.a_over_aH, t.e_over_a, t.normal_load, t.contact_half_width, t.wall_seconds})
       p.put(v);
+    p.put(static_cast<std::uint64_t>(t.locate_peak_between_nodes));
     p.put(static_cast<std::uint64_t>(t.n_unknowns));
     p.put(static_cast<std::uint64_t>(t.extra_numbers.size()));
     for (const auto &[k, v] : t.extra_numbers)
@@ -156,9 +156,9 @@ namespace stripcheck::app::ranks
     t.q_over_pH   = u.reals();
     t.state       = get_strings(u);
     t.stick_zones = get_pairs(u);
-    for (double *v : {&t.b_over_a, &t.a_over_aH, &t.e_over_a, &t.peak_pressure_over_pH, &t.normal_load,
-                      &t.contact_half_width, &t.wall_seconds})
+    for (double *v : {&t.b_over_a, &t.a_over_aH, &t.e_over_a, &t.normal_load, &t.contact_half_width, &t.wall_seconds})
       *v = u.real();
+    t.locate_peak_between_nodes = u.count() != 0;
     t.n_unknowns = static_cast<unsigned int>(u.count());
     t.extra_numbers.resize(u.count());
     for (auto &[k, v] : t.extra_numbers)

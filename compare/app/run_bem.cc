@@ -124,7 +124,7 @@ namespace stripcheck::app
     t.b_over_a    = s.b_over_a;
     t.a_over_aH   = s.a_over_aH;
     t.e_over_a    = s.e_over_a;
-    t.peak_pressure_over_pH = compare::peak_between_nodes(t.x_over_a, t.p_over_pH);
+    t.locate_peak_between_nodes = true;
     const double a  = scene.strip_semi_thickness / s.b_over_a;
     const double aH = a / s.a_over_aH;
     // P from a_H^2 = 4 (1-nu) P R / (pi mu) (note 4) when the scene prescribes b/a.
@@ -196,10 +196,7 @@ namespace stripcheck::app
   // drift differs from the run's by O(1/S), which is part of the discretisation error.
   double load_before_Q(const bem::Solution &s)
   {
-    double change = 0.0;
-    for (const auto &[k, v] : s.extra_numbers)
-      if (k == "load_change_during_Q")
-        change = v;
+    const double change = s.extra("load_change_during_Q");
     // b/a_H = 1/sqrt(2 L) (normalised load L): b/a_H before = b/a_H after x sqrt(L_after/L_before).
     return s.b_over_a * s.a_over_aH * std::sqrt(1.0 + change);
   }
@@ -304,12 +301,7 @@ namespace stripcheck::app
         // fine load-ratio step), Richardson of order 2 over the three levels, plus the load-ratio
         // step's own error, second order in the step: |W(S/2, 2 step) - W(S/2, step)|/3 from
         // one more solve at S/2.
-        auto W = [](const bem::Solution &x) {
-          for (const auto &[k, v] : x.extra_numbers)
-            if (k == "energy_per_cycle_normalised")
-              return v;
-          return 0.0;
-        };
+        auto W = [](const bem::Solution &x) { return x.extra("energy_per_cycle_normalised"); };
         std::vector<std::pair<double, double>> Wl;
         for (std::size_t i = 0; i < coarse.size(); ++i)
           Wl.emplace_back(1.0 / levels[i], W(coarse[i]));

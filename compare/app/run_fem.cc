@@ -397,6 +397,8 @@ namespace stripcheck::app
       const double                 own[2] = {right_edge_over_aH(r0), left_edge_over_aH(r0)}; // at N0
       double                       A[2]   = {own[0], own[1]};
       auto edge_of = [](int e, const Level &l) { return e == 0 ? l.right : l.left; };
+      // Level i of edge e: x_i = A N_i = A N0 - k_i, the same fraction xi of an element.
+      auto target = [&](int e, int i) { return N0 - (i == 0 ? k1 : k2) / A[e]; };
       for (int pass = 0; pass < 6; ++pass)
         {
           struct Want
@@ -412,8 +414,7 @@ namespace stripcheck::app
               bool moved = false;
               for (int i = 0; i < 2; ++i)
                 {
-                  const double k  = i == 0 ? k1 : k2;
-                  const double Ni = N0 - k / A[e]; // x_i = A N_i = A N0 - k: the same fraction xi
+                  const double Ni = target(e, i);
                   // Matched to 0.002 of an element: the raw edge moves fast with the fraction
                   // (default scene, N = 32: 6.8e-5 in a/a_H for 0.0077 in N near N = 15.75), so
                   // at 0.005 the levels' mismatch left 1.8e-4 between the two finest's and the
@@ -466,7 +467,7 @@ namespace stripcheck::app
       // level placed at another fraction of an element carries another beta.
       for (int e = 0; e < n_edges; ++e)
         for (int i = 0; i < 2; ++i)
-          m[e].mismatch = std::max(m[e].mismatch, std::abs(m[e].N[i] - (N0 - (i == 0 ? k1 : k2) / A[e])) * A[e]);
+          m[e].mismatch = std::max(m[e].mismatch, std::abs(m[e].N[i] - target(e, i)) * A[e]);
       if (n_edges == 1)
         m[1] = m[0];
       return m;
