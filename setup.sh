@@ -9,6 +9,8 @@ packages=(
   libdeal.ii-dev                     # FEM, ParameterHandler scenes (Trilinos, p4est, MPI, UMFPACK)
   libeigen3-dev                      # BEM dense linear algebra
   libsuitesparse-dev                 # CHOLMOD: the FEM condensation's sparse Cholesky
+  libopenblas0-serial                # BLAS/LAPACK for CHOLMOD's supernodes (Debian's alternative
+                                     # to the reference libblas3: one thread, 2-3x its speed)
   libgtest-dev                       # tests
   libbenchmark-dev                   # benchmarks
   gnuplot-nox                        # PNG plots

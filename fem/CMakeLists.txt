@@ -10,3 +10,7 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 target_include_directories(stripcheck_fem PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(stripcheck_fem ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+# OpenMP's runtime alone (no -fopenmp for our sources): schur.cc runs CHOLMOD's supernodal
+# factorisation, which opens an OpenMP region per large supernode, on the calling thread.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(stripcheck_fem ${OpenMP_CXX_LIBRARIES})

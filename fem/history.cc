@@ -516,13 +516,11 @@ namespace stripcheck::fem
         // The far field of the contact forces' resultant: Flamant for (Fx, P) at the centre
         // plus, for an eccentric pressure, the couple M = sum x lambda_n (the force P at the
         // pressure centroid x_c = M/P; d/dx0 by a central difference, error (delta/L)^2).
-        AffineConstraints<double> none;
-        none.close();
-        assemble_system(none, 0.0, system_matrix, unit_tangential_load, 1.0);
+        assemble_loads(0.0, unit_tangential_load, 1.0);
         const double   delta = 1e-3 * h;
         Vector<double> plus(n), minus(n);
-        assemble_system(none, 1.0 / prm.normal_load, system_matrix, plus, 0.0, delta);
-        assemble_system(none, 1.0 / prm.normal_load, system_matrix, minus, 0.0, -delta);
+        assemble_loads(1.0 / prm.normal_load, plus, 0.0, delta);
+        assemble_loads(1.0 / prm.normal_load, minus, 0.0, -delta);
         unit_moment_load = plus;
         unit_moment_load -= minus;
         unit_moment_load /= 2 * delta;
@@ -608,9 +606,22 @@ namespace stripcheck::fem
           cell->get_dof_indices(dofs);
           constraints.add_entries_local_to_global(dofs, sp, false);
         }
-      system_matrix.reinit(locally_owned, locally_owned, sp, MPI_COMM_SELF);
       Vector<double> dummy(n);
-      assemble_system(constraints, 0.0, system_matrix, dummy);
+      // The direct solver reads K into CHOLMOD whole on every rank: a plain deal.II matrix
+      // serves, and its rows come out sorted for CHOLMOD's columns (SparseCholesky); AMG-CG
+      // needs the Trilinos one. (N = 32 Mindlin: pattern, matrix and assembly 0.17 s, with
+      // Epetra 0.21 s; measured 2026-12-16.)
+      if (prm.linear_solver == LinearSolver::direct)
+        {
+          direct_pattern.copy_from(sp);
+          direct_matrix.reinit(direct_pattern);
+          assemble_system(constraints, 0.0, direct_matrix, dummy);
+        }
+      else
+        {
+          system_matrix.reinit(locally_owned, locally_owned, sp, MPI_COMM_SELF);
+          assemble_system(constraints, 0.0, system_matrix, dummy);
+        }
     }
     seconds_assembly = seconds_since(t0);
     candidates.clear();
@@ -628,7 +639,9 @@ namespace stripcheck::fem
           for (const auto d : {pairs[i].strip_x, pairs[i].strip_y, pairs[i].roller_x, pairs[i].roller_y})
             if (!constraints.is_constrained(d))
               last.push_back(d);
-        cholesky = std::make_unique<SparseCholesky>(system_matrix, last);
+        cholesky = std::make_unique<SparseCholesky>(direct_matrix, last);
+        direct_matrix.clear(); // its values live on in the factor
+        direct_pattern.reinit(0, 0, 0);
         seconds_factorization += seconds_since(tf);
       }
     else

@@ -10,10 +10,13 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_solver.h>
@@ -52,7 +55,7 @@ namespace stripcheck::fem
     class SparseCholesky
     {
     public:
-      SparseCholesky(const TrilinosWrappers::SparseMatrix &K, const std::vector<types::global_dof_index> &last);
+      SparseCholesky(const SparseMatrix<double> &K, const std::vector<types::global_dof_index> &last);
       ~SparseCholesky();
       /// The compliance C_ab = g_a^T K^{-1} g_b of loads g on the DoFs ordered last, from the
       /// trailing block L_cc alone, (K^{-1})_cc = (L_cc L_cc^T)^{-1}: in place of one
@@ -150,9 +153,18 @@ namespace stripcheck::fem
     void setup_system();
     /// K and the far-boundary traction of the contact force (0, P load_scale) on the roller
     /// at the contact centre, plus (tangential, 0) when given (Flamant for an inclined force).
-    void assemble_system(const AffineConstraints<double> &c, double load_scale,
-                         TrilinosWrappers::SparseMatrix &matrix, Vector<double> &rhs,
-                         double tangential = 0.0, double load_position = 0.0) const;
+    /// (Matrix: TrilinosWrappers::SparseMatrix, or SparseMatrix<double> for the history
+    /// path's direct solver.)
+    template <typename Matrix>
+    void assemble_system(const AffineConstraints<double> &c, double load_scale, Matrix &matrix,
+                         Vector<double> &rhs, double tangential = 0.0, double load_position = 0.0) const;
+    /// The same loads alone, unconstrained (what assemble_system with no constraints puts in
+    /// rhs), without the stiffness.
+    void assemble_loads(double load_scale, Vector<double> &rhs, double tangential = 0.0,
+                        double load_position = 0.0) const;
+    void cell_loads(const DoFHandler<2>::active_cell_iterator &cell, FEFaceValues<2> &ffv, double P,
+                    double tangential, double load_position, Vector<double> &cell_rhs) const;
+    void hub_loads(const AffineConstraints<double> &c, double P, double tangential, Vector<double> &rhs) const;
     void assemble_contact(double load_scale);
     void solve();
     void factorize(); // of system_matrix (direct) or its AMG preconditioner
@@ -203,6 +215,9 @@ namespace stripcheck::fem
     DynamicSparsityPattern    dsp;
     IndexSet                  all_dofs;
     TrilinosWrappers::SparseMatrix stiffness, system_matrix; // unconstrained K; the system
+    // History path, direct solver: the constrained K before its factorisation (then cleared).
+    SparsityPattern      direct_pattern;
+    SparseMatrix<double> direct_matrix;
     Vector<double>                 load, system_rhs, solution;  // far-boundary load f; rhs; u
     std::vector<Pair>              pairs;
     std::vector<std::vector<double>> surface_mass; // band of int phi_i phi_j ds, pairs i, j

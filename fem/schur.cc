@@ -5,6 +5,8 @@
 
 #include <suitesparse/cholmod.h>
 
+#include <omp.h>
+
 #include <algorithm>
 #include <map>
 #include <memory>
@@ -57,14 +59,12 @@ namespace stripcheck::fem::internal
     std::map<types::global_dof_index, Long>     position;         // DoF ordered last -> k - first
   };
 
-  SparseCholesky::SparseCholesky(const TrilinosWrappers::SparseMatrix         &matrix,
-                                 const std::vector<types::global_dof_index> &last)
+  SparseCholesky::SparseCholesky(const SparseMatrix<double> &K, const std::vector<types::global_dof_index> &last)
     : data(std::make_unique<Data>())
   {
-    const Epetra_CrsMatrix &K = matrix.trilinos_matrix();
-    cholmod_common         *c = &data->common.c;
-    const Long              n = K.NumGlobalRows();
-    AssertThrow(K.NumMyRows() == n, ExcMessage("SparseCholesky needs the whole matrix on this rank"));
+    cholmod_common *c = &data->common.c;
+    const Long      n = K.m();
+    AssertThrow(K.n() == K.m(), ExcMessage("SparseCholesky needs a square matrix"));
     data->n = n;
     for (const auto d : last)
       data->position.emplace(d, 0);
@@ -72,25 +72,15 @@ namespace stripcheck::fem::internal
     data->first   = n - nc;
 
     // K's lower triangle in compressed columns (stype -1): column j holds K_ij, i >= j,
-    // which by symmetry is row j's entries right of the diagonal.
+    // which by symmetry is row j's entries right of the diagonal. deal.II stores a row's
+    // diagonal first and the other columns ascending, so row j's columns >= j come out in
+    // order.
     std::unique_ptr<cholmod_sparse, FreeSparse> A(nullptr, FreeSparse{c});
     {
-      std::vector<std::vector<std::pair<Long, double>>> cols(n);
-      Long                                              nnz = 0;
-      for (int r = 0; r < K.NumMyRows(); ++r)
-        {
-          int     len;
-          double *v;
-          int    *col;
-          K.ExtractMyRowView(r, len, v, col);
-          const Long row = K.GRID(r);
-          for (int k = 0; k < len; ++k)
-            if (K.GCID(col[k]) >= row)
-              {
-                cols[row].emplace_back(K.GCID(col[k]), v[k]);
-                ++nnz;
-              }
-        }
+      Long nnz = 0;
+      for (Long j = 0; j < n; ++j)
+        for (auto it = K.begin(j); it != K.end(j); ++it)
+          nnz += static_cast<Long>(it->column()) >= j;
       A.reset(cholmod_l_allocate_sparse(n, n, nnz, /*sorted*/ 1, /*packed*/ 1, /*stype*/ -1, CHOLMOD_REAL, c));
       if (!A)
         throw std::bad_alloc();
@@ -100,12 +90,14 @@ namespace stripcheck::fem::internal
       for (Long j = 0; j < n; ++j)
         {
           Ap[j] = p;
-          std::sort(cols[j].begin(), cols[j].end());
-          for (const auto &[i, x] : cols[j])
-            {
-              Ai[p]   = i;
-              Ax[p++] = x;
-            }
+          for (auto it = K.begin(j); it != K.end(j); ++it)
+            if (static_cast<Long>(it->column()) >= j)
+              {
+                AssertThrow(p == Ap[j] || static_cast<Long>(it->column()) > Ai[p - 1],
+                            ExcMessage("SparseCholesky: a row's columns out of order"));
+                Ai[p]   = static_cast<Long>(it->column());
+                Ax[p++] = it->value();
+              }
         }
       Ap[n] = p;
     }
@@ -127,7 +119,18 @@ namespace stripcheck::fem::internal
     c->supernodal         = CHOLMOD_SUPERNODAL;
     data->L.reset(cholmod_l_analyze_p(A.get(), perm.data(), nullptr, 0, c));
     cholmod_factor *L = data->L.get();
-    if (!L || !cholmod_l_factorize(A.get(), L, c) || c->status != CHOLMOD_OK)
+    // CHOLMOD's supernodal numeric opens an OpenMP parallel region for each supernode above
+    // a size (its clause names the thread count, so OMP_NUM_THREADS does not reach it): at
+    // N = 32 (Mindlin, 8460 supernodes) that is about 10^5 thread wake-ups per run, and on
+    // a 2-core machine, where the ranks already hold the cores, they cost more than the
+    // threads give (measured 2026-12-16: 138k context switches and 2.4 s of system time in
+    // a 9.6 s run, against 4k and 1.6 s in 7.0 s with one thread). No active parallel level
+    // makes every region run on this thread; the caller's setting is restored.
+    const int  levels     = omp_get_max_active_levels();
+    omp_set_max_active_levels(0);
+    const bool factorized = L && cholmod_l_factorize(A.get(), L, c);
+    omp_set_max_active_levels(levels);
+    if (!L || !factorized || c->status != CHOLMOD_OK)
       throw NoConvergence(c->status == CHOLMOD_NOT_POSDEF ?
                             "the sparse Cholesky (CHOLMOD) of the stiffness matrix failed: not positive "
                             "definite at column " + std::to_string(L ? L->minor : 0) :

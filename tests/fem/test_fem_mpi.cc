@@ -52,7 +52,11 @@ TEST(FemMpi, TwoRanksGiveTheSerialSummaryHeavy)
           // An error bar is a difference of extrapolations: it amplifies the two direct
           // solvers' round-off (1e-12 relative) by up to 1e5 (measured 5.7e-7 relative on
           // the default scene's pmax_over_pH_error); its own precision matters to 1e-5.
-          const bool   error_bar = k.size() > 6 && k.compare(k.size() - 6, 6, "_error") == 0;
+          // So is the levels' mismatch, |N_i - (N0 - k_i/A)| A: a difference of two numbers
+          // near 5 that agree to 1e-4 (default scene: 4e-8 relative between serial and np = 2,
+          // measured with OpenBLAS under CHOLMOD, 2026-12-16).
+          const bool error_bar = (k.size() > 6 && k.compare(k.size() - 6, 6, "_error") == 0) ||
+                                 k == "error_estimate_level_mismatch";
           const double rel       = error_bar ? 1e-5 : 1e-8;
           EXPECT_LE(std::abs(b.at(k) - x), rel * std::max(std::abs(x), std::abs(b.at(k))) + 1e-12)
             << scene << ": " << k << " serial " << x << ", np = 2 " << b.at(k);
