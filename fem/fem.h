@@ -142,6 +142,8 @@ namespace stripcheck::fem
     double       strip_length_factor           = 8;  // L_strip = 1.25 a_H + factor b
     double       roller_size_factor            = 16; // L_roller = factor a_H
     double       grading_ratio                 = 1.25; // cell growth away from the contact
+    double       contact_zone_offset           = 0;    // full model: the contact zone's nodes moved in x
+                                                       // by this (meshes::Spec; |offset| <= h/2)
 
     ContactMethod method         = ContactMethod::augmented_lagrangian;
     double        penalty_factor = 1e3;   // penalty: eps = factor * E / h (E of the strip)

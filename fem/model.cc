@@ -65,6 +65,7 @@ namespace stripcheck::fem
     s.strip_length_factor           = p.strip_length_factor;
     s.roller_size_factor            = p.roller_size_factor;
     s.grading_ratio                 = p.grading_ratio;
+    s.contact_zone_offset           = p.contact_zone_offset;
     s.full_width = p.regime == Regime::sliding || p.regime == Regime::mindlin || p.regime == Regime::fretting;
     s.roller             = p.roller_model;
     s.roller_radius      = p.roller_radius;

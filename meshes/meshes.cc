@@ -108,6 +108,11 @@ namespace stripcheck::meshes
                 "elements per Hertz half-width", s.elements_per_hertz_half_width,
                 "must make h = a_H/N smaller than the disc's far cells (max element factor R)");
       }
+    require(std::isfinite(s.contact_zone_offset) &&
+              std::abs(s.contact_zone_offset) <= 0.5 * s.hertz_half_width / s.elements_per_hertz_half_width,
+            "contact zone offset", s.contact_zone_offset, "must satisfy |offset| <= h/2 = a_H/(2N)");
+    require(s.contact_zone_offset == 0 || s.full_width, "contact zone offset", s.contact_zone_offset,
+            "must be 0 in the half model (its x = 0 is the symmetry line)");
     const double b_over_aH = s.strip_semi_thickness / s.hertz_half_width;
     require(b_over_aH >= 1e-3 && b_over_aH <= 1e4, "b/a_H", b_over_aH,
             "must lie in [1e-3, 1e4] for the finite-element mesh");
@@ -220,7 +225,7 @@ namespace stripcheck::meshes
     };
     add_body(nx_s, ys, ny_s, 0.0, strip_material);
     double       x_paired = 0, hub = 0;
-    std::size_t  n_disc_cells = 0;
+    std::size_t  n_disc_cells = 0, disc_rim_begin = 0, disc_rim_end = 0; // the rim's vertex range
     if (!disc)
       add_body(n_r, xs, n_r, b, roller_material);
     else
@@ -280,6 +285,8 @@ namespace stripcheck::meshes
         const std::size_t n_seg  = s.full_width ? n_rays : n_rays - 1;
         const std::size_t nd     = depth.size() - 1;
         const auto        base   = static_cast<unsigned int>(vertices.size());
+        disc_rim_begin           = base;
+        disc_rim_end             = base + n_rays; // j = 0
         for (std::size_t j = 0; j <= nd; ++j)
           for (std::size_t i = 0; i < n_rays; ++i)
             {
@@ -304,6 +311,25 @@ namespace stripcheck::meshes
               cells.push_back(c);
             }
         n_disc_cells = n_seg * nd;
+      }
+    if (s.contact_zone_offset != 0)
+      {
+        // Spec::contact_zone_offset: the weight is 1 within 1.25 a_H of the contact centre
+        // in x and of the contact face in depth, falling linearly to 0 at 2.5 a_H. Cells
+        // beyond 1.25 a_H are at least h wide and the move changes by at most (h/2)/(1.25 a_H)
+        // per unit length, so no cell folds.
+        const double U = 1.25 * aH;
+        auto         w = [&](double d) { return std::clamp(2.0 - d / U, 0.0, 1.0); };
+        for (std::size_t v = 0; v < vertices.size(); ++v)
+          {
+            dealii::Point<2> &x      = vertices[v];
+            const double      weight = w(std::abs(x[0])) * w(std::abs(x[1] - b));
+            x[0] += s.contact_zone_offset * weight;
+            // A moved rim vertex lies within 2.5 a_H <= 0.63 R of the contact: on the lower
+            // half of the circle, whose y is b + R - sqrt(R^2 - x^2).
+            if (weight > 0 && v >= disc_rim_begin && v < disc_rim_end)
+              x[1] = b + x[0] * x[0] / (R + std::sqrt(R * R - x[0] * x[0]));
+          }
       }
     tria.create_triangulation(vertices, cells, dealii::SubCellData());
 

@@ -81,6 +81,13 @@ namespace stripcheck::meshes
     double roller_radius       = 0;    // R (disc): a_H <= R/4 (the contact zone 1.25 a_H within R/2)
     double hub_radius_factor   = 0.1;  // disc: r_h = factor R, 0 < factor <= 0.5
     double max_element_factor  = 0.1;  // disc: far cells grow to about factor R, 0 < factor <= 0.5
+    /// Full model only: every vertex within 1.25 a_H of the contact (x and depth) moved by
+    /// this in x, the move tapering linearly to none at 2.5 a_H (disc rim vertices kept on
+    /// the circle), so the contact zone's nodes sit at offset + j h; |offset| <= h/2. Both
+    /// bodies' vertices on the contact face move alike, so the pairing in x holds. (The
+    /// error estimate places its coarser levels with it: both edges of an eccentric
+    /// contact at the fractions of an element they have on the run's mesh.)
+    double contact_zone_offset = 0;
   };
 
   /// The mesh as built: actual sizes (the far boundaries fall on the graded grid).

@@ -351,7 +351,7 @@ namespace stripcheck::app
       compare::TractionProfile profile; // wall_seconds: construction and run; no files
     };
 
-    Level coarse_level(const Scene &scene, double P, double N)
+    Level coarse_level(const Scene &scene, double P, double N, double offset_over_aH)
     {
       Scene sl                             = scene;
       sl.fem_elements_per_hertz_half_width = N;
@@ -359,8 +359,10 @@ namespace stripcheck::app
       // alone. Serial this changes nothing.
       if (ranks::n_ranks() > 1)
         sl.fem_on_all_ranks = false;
-      const auto            tl = std::chrono::steady_clock::now();
-      fem::StripRollerModel model(fem_problem(sl, P));
+      const auto   tl = std::chrono::steady_clock::now();
+      fem::Problem p  = fem_problem(sl, P);
+      p.contact_zone_offset = offset_over_aH * fem::mesh_spec(p).hertz_half_width;
+      fem::StripRollerModel model(p);
       const fem::Result    &r = model.run();
       Level                 l;
       l.right        = right_edge_over_aH(r);
@@ -372,69 +374,65 @@ namespace stripcheck::app
       return l;
     }
 
-    // Two coarser meshes on which one contact edge sits at the same fraction of an element
+    // Two coarser meshes on which the contact edges sit at the same fractions of an element
     // as on the run's own mesh (see estimate_errors).
     struct MatchedLevels
     {
-      double            N[2] = {0, 0};
+      double            N[2]      = {0, 0};
+      double            offset[2] = {0, 0}; // the contact zone's offset over a_H (full model)
       Level             run[2];
       unsigned int      n_solves = 0;
-      compare::Estimate edge; // the matched edge over a_H
-      bool              done = false;
-      double            mismatch = 0; // max_i |N_i - (N0 - k_i/A)| A with the final A, in elements
+      compare::Estimate right, left; // the edges over a_H, extrapolated (half model: left = right)
+      double            mismatch = 0; // the largest |edge - target| on a level, in elements
     };
 
-    // The matched levels of the right edge (m[0]) and, in the full model, the left (m[1]),
-    // placed pass by pass (estimate_errors). Each pass's new solves are independent of one
-    // another, so under mpirun they are spread over the ranks (ranks.h): the same levels,
-    // N for N, as serial, where they run in order.
-    std::array<MatchedLevels, 2> matched_levels(const Scene &scene, double P, const fem::Result &r0, double k1,
-                                                double k2)
+    // The matched levels, placed pass by pass (estimate_errors). Level i has N_i = N0 - k_i/A
+    // elements per a_H, A = (A_R + A_L)/2 the mean of the edges over a_H, and (full model)
+    // its contact zone's nodes offset by o_i a_H, o_i = (A_R - A_L)/2 (1 - N0/N_i), so that
+    // both edges lie k_i whole elements nearer the contact's nodes than on the run's mesh:
+    // (A_R - o_i) N_i = A_R N0 - k_i and (A_L + o_i) N_i = A_L N0 - k_i. One pair of meshes
+    // serves both edges (4 solves a pass with a pair per edge, 2 with the offset). Each
+    // pass's new solves are independent of one another, so under mpirun they are spread over
+    // the ranks (ranks.h): the same levels, N for N, as serial, where they run in order.
+    MatchedLevels matched_levels(const Scene &scene, double P, const fem::Result &r0, double k1, double k2)
     {
-      const double                 N0 = scene.fem_elements_per_hertz_half_width;
-      const int                    n_edges = r0.full_model ? 2 : 1;
-      std::array<MatchedLevels, 2> m;
-      const double                 own[2] = {right_edge_over_aH(r0), left_edge_over_aH(r0)}; // at N0
-      double                       A[2]   = {own[0], own[1]};
-      auto edge_of = [](int e, const Level &l) { return e == 0 ? l.right : l.left; };
-      // Level i of edge e: x_i = A N_i = A N0 - k_i, the same fraction xi of an element.
-      auto target = [&](int e, int i) { return N0 - (i == 0 ? k1 : k2) / A[e]; };
+      const double  N0   = scene.fem_elements_per_hertz_half_width;
+      const bool    full = r0.full_model;
+      MatchedLevels m;
+      const double  own_right = right_edge_over_aH(r0), own_left = left_edge_over_aH(r0); // at N0
+      double        A_R = own_right, A_L = full ? own_left : own_right;
+      auto          k   = [&](int i) { return i == 0 ? k1 : k2; };
+      auto target_N = [&](int i) { return N0 - k(i) / (0.5 * (A_R + A_L)); };
+      auto target_offset = [&](double N) { return full ? 0.5 * (A_R - A_L) * (1.0 - N0 / N) : 0.0; };
+      // How far level i's edges lie from where the current A_R, A_L want them, in elements.
+      auto mismatch = [&](int i) {
+        const double right = std::abs((A_R - m.offset[i]) * m.N[i] - (A_R * N0 - k(i)));
+        const double left  = full ? std::abs((A_L + m.offset[i]) * m.N[i] - (A_L * N0 - k(i))) : 0.0;
+        return std::max(right, left);
+      };
       for (int pass = 0; pass < 6; ++pass)
         {
-          struct Want
-          {
-            int    edge, i;
-            double N;
-          };
-          std::vector<Want> want;
-          for (int e = 0; e < n_edges; ++e)
-            {
-              if (m[e].done)
-                continue;
-              bool moved = false;
-              for (int i = 0; i < 2; ++i)
-                {
-                  const double Ni = target(e, i);
-                  // Matched to 0.002 of an element: the raw edge moves fast with the fraction
-                  // (default scene, N = 32: 6.8e-5 in a/a_H for 0.0077 in N near N = 15.75), so
-                  // at 0.005 the levels' mismatch left 1.8e-4 between the two finest's and the
-                  // two coarsest's extrapolations and the bar was 5.2e-4 at N = 32 against
-                  // 2.5e-4 at N = 16; at 0.002 it is 1.8e-4 (0.001 gives the same, with one
-                  // solve more), at one or two solves more (measured 2026-12-16).
-                  if (m[e].N[i] > 0 && std::abs(Ni - m[e].N[i]) * A[e] < 0.002)
-                    continue;
-                  want.push_back({e, i, Ni});
-                  moved = true;
-                }
-              m[e].done = !moved; // its edge stands as the last pass left it
-            }
+          std::vector<int> want;
+          for (int i = 0; i < 2; ++i)
+            // Matched to 0.002 of an element: the raw edge moves fast with the fraction
+            // (default scene, N = 32: 6.8e-5 in a/a_H for 0.0077 in N near N = 15.75), so
+            // at 0.005 the levels' mismatch left 1.8e-4 between the two finest's and the
+            // two coarsest's extrapolations and the bar was 5.2e-4 at N = 32 against
+            // 2.5e-4 at N = 16; at 0.002 it is 1.8e-4 (0.001 gives the same, with one
+            // solve more), at one or two solves more (measured 2026-12-16).
+            if (m.N[i] == 0 || mismatch(i) >= 0.002)
+              want.push_back(i);
           if (want.empty())
             break;
-          std::vector<double> cost;
-          for (const Want &w : want)
-            cost.push_back(w.N * w.N);
+          std::vector<double> cost, N, offset;
+          for (const int i : want)
+            {
+              N.push_back(target_N(i));
+              offset.push_back(target_offset(N.back()));
+              cost.push_back(N.back() * N.back());
+            }
           const std::vector<Level> got = ranks::spread<Level>(
-            cost, [&](std::size_t j) { return coarse_level(scene, P, want[j].N); },
+            cost, [&](std::size_t j) { return coarse_level(scene, P, N[j], offset[j]); },
             [](ranks::Packer &p, const Level &l) {
               for (double v : {l.right, l.left, l.run_seconds})
                 p.put(v);
@@ -449,27 +447,23 @@ namespace stripcheck::app
             });
           for (std::size_t j = 0; j < want.size(); ++j)
             {
-              MatchedLevels &me = m[want[j].edge];
-              me.run[want[j].i] = got[j];
-              me.N[want[j].i]   = want[j].N;
-              ++me.n_solves;
+              m.run[want[j]]    = got[j];
+              m.N[want[j]]      = N[j];
+              m.offset[want[j]] = offset[j];
+              ++m.n_solves;
             }
-          for (int e = 0; e < n_edges; ++e)
-            if (!m[e].done)
-              {
-                m[e].edge = compare::richardson_first_order({{1.0 / m[e].N[1], edge_of(e, m[e].run[1])},
-                                                             {1.0 / m[e].N[0], edge_of(e, m[e].run[0])},
-                                                             {1.0 / N0, own[e]}});
-                A[e] = m[e].edge.value;
-              }
+          auto extrapolate = [&](double Level::*edge, double own) {
+            return compare::richardson_first_order(
+              {{1.0 / m.N[1], m.run[1].*edge}, {1.0 / m.N[0], m.run[0].*edge}, {1.0 / N0, own}});
+          };
+          m.right = extrapolate(&Level::right, own_right);
+          m.left  = full ? extrapolate(&Level::left, own_left) : m.right;
+          A_R     = m.right.value;
+          A_L     = m.left.value;
         }
       // What the passes left (at most 6; they usually stop after 2-4): reported, since a
       // level placed at another fraction of an element carries another beta.
-      for (int e = 0; e < n_edges; ++e)
-        for (int i = 0; i < 2; ++i)
-          m[e].mismatch = std::max(m[e].mismatch, std::abs(m[e].N[i] - target(e, i)) * A[e]);
-      if (n_edges == 1)
-        m[1] = m[0];
+      m.mismatch = std::max(mismatch(0), mismatch(1));
       return m;
     }
 
@@ -491,8 +485,9 @@ namespace stripcheck::app
     // constant and Richardson in h = a_H/N removes it. A is not known in advance: the levels
     // are placed with the raw A, then again with the extrapolated A until the mismatch is
     // below 0.002 of an element (two or three passes). The full model's two edges fall at
-    // different fractions: each edge gets its own pair of levels, and a and e are formed
-    // from the two extrapolated edges.
+    // different fractions: its levels also move the contact zone's nodes sideways
+    // (matched_levels) so that one pair of meshes matches both, and a and e are formed from
+    // the two extrapolated edges.
     void estimate_errors(const Scene &scene, double P, const fem::Result &r0, compare::TractionProfile &t)
     {
       const double N0 = scene.fem_elements_per_hertz_half_width;
@@ -504,9 +499,8 @@ namespace stripcheck::app
                                     " elements (at least 4 are needed for two coarser levels)";
           return;
         }
-      const std::array<MatchedLevels, 2> levels = matched_levels(scene, P, r0, k1, k2);
-      const MatchedLevels                &R = levels[0], &L = levels[1];
-      const compare::Estimate er = with_floor(R.edge), el = with_floor(L.edge);
+      const MatchedLevels     R  = matched_levels(scene, P, r0, k1, k2);
+      const compare::Estimate er = with_floor(R.right), el = with_floor(R.left);
       compare::Estimate       a;
       a.raw   = r0.contact_half_width / r0.hertz_half_width;
       a.value = 0.5 * (er.value + el.value);
@@ -524,7 +518,7 @@ namespace stripcheck::app
       // asymptotic range and the extrapolation is not trusted beyond its correction: the error
       // bar is at least the whole correction (b/a = 0.05, N = 8: the 3-level bar was 4 % below
       // the true error at element order 2 and 2x below at orders 3-4; measured 2026-12-16).
-      const double N_coarsest   = std::min(R.N[1], L.N[1]);
+      const double N_coarsest   = R.N[1];
       const bool   pre_asymptotic = r0.hertz_half_width / N_coarsest > scene.strip_semi_thickness;
       if (pre_asymptotic)
         for (compare::Estimate *x : {&t.a_over_aH_estimate, &t.pmax_over_pH_estimate})
@@ -538,8 +532,17 @@ namespace stripcheck::app
       // to mesh and the parabola's vertex amplifies that (sliding b/a = 0.5, N = 8: the vertex-
       // based value was 2x further from the BEM's, 1.4e-3 against 6.8e-4). Zero where the peak
       // sits on a node by symmetry.
-      const double sampling = std::abs(compare::peak_between_nodes(t.x_over_a, t.p_over_pH) - t.pmax_over_pH());
-      t.pmax_over_pH_estimate.error += sampling;
+      // The extrapolation combines the run's nodal peak and its next level's with the weights
+      // r^2/(r^2 - 1) and -1/(r^2 - 1), r = N0/N_1, and each carries its own sampling error,
+      // so the bar gets both through those weights (at r = 1.41 about 2x the run's plus the
+      // level's). With the run's alone the sliding b/a = 0.5 bar at N = 8 was 1.16e-3 on a
+      // true error of 1.20e-3 (the levels' sampling offsets differ; measured 2026-12-16).
+      auto         sampling_of = [](const compare::TractionProfile &p) {
+        return std::abs(compare::peak_between_nodes(p.x_over_a, p.p_over_pH) - p.pmax_over_pH());
+      };
+      const double sampling = sampling_of(t), sampling_level = sampling_of(R.run[0].profile);
+      const double r2       = (N0 / R.N[0]) * (N0 / R.N[0]);
+      t.pmax_over_pH_estimate.error += (r2 * sampling + sampling_level) / (r2 - 1.0);
       t.extra_numbers.emplace_back("pmax_over_pH_node_sampling", sampling);
       compare::Estimate e;
       e.raw = r0.eccentricity / r0.contact_half_width;
@@ -575,21 +578,23 @@ namespace stripcheck::app
       t.coarser_h_ratio = N0 / R.N[0];
 
       std::ostringstream m;
-      m << "FEM at N = " << R.N[1] << ", " << R.N[0];
+      m << "FEM at N = " << R.N[1] << ", " << R.N[0] << " and " << N0 << " elements per a_H (";
       if (r0.full_model)
-        m << " (right edge), " << L.N[1] << ", " << L.N[0] << " (left edge)";
-      m << " and " << N0 << " elements per a_H (each edge at the same fraction of an element on its levels; "
-        << R.n_solves + (r0.full_model ? L.n_solves : 0)
+        m << "their contact zones' nodes offset by " << R.offset[1] << " and " << R.offset[0]
+          << " a_H: both edges at the fractions of an element they have on the run's mesh; ";
+      else
+        m << "the edge at the same fraction of an element on every level; ";
+      m << R.n_solves
         << " coarse solves); Richardson in h of the two finest (first order for the edges, a and e, second for "
            "p_max), error 3x the asymptotic remainder implied by the coarsest and at least 5 % of the correction"
-        << (sampling > 0 ? " (p_max's plus the nodal peak's sampling error)" : "")
+        << (sampling > 0 ? " (p_max's plus the nodal peaks' sampling errors, the run's and its next level's through the extrapolation's weights)" : "")
         << (pre_asymptotic ? " and, the coarsest level's element size exceeding b (not yet asymptotic), at least the "
                              "whole correction"
                            : "")
         << "; stick boundaries: max(half a node spacing, first-order change from the next level)";
       t.error_estimate_method = m.str();
-      t.extra_numbers.emplace_back("error_estimate_solves", R.n_solves + (r0.full_model ? L.n_solves : 0));
-      t.extra_numbers.emplace_back("error_estimate_level_mismatch", std::max(R.mismatch, L.mismatch));
+      t.extra_numbers.emplace_back("error_estimate_solves", R.n_solves);
+      t.extra_numbers.emplace_back("error_estimate_level_mismatch", R.mismatch);
       // Cost growth t ~ h^-q between the coarsest level and the run, both their model's run
       // alone: the widest span the run has. (The next level, about 0.7 N, against the whole
       // run with its start-up and output gave q = 4 and predicted 6x the measured time of

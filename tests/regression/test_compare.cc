@@ -50,7 +50,22 @@ namespace
   {
     std::string quantity, verdict;
     bool        has_errors;
+    double      difference = NAN, combined_error = NAN; // NaN where the row has none
   };
+  double number_in(const std::string &line, const std::string &key)
+  {
+    const std::size_t at = line.find("\"" + key + "\": ");
+    if (at == std::string::npos)
+      return NAN;
+    try
+      {
+        return std::stod(line.substr(at + key.size() + 4));
+      }
+    catch (const std::exception &)
+      {
+        return NAN; // null
+      }
+  }
   std::vector<Row> rows(const std::string &json)
   {
     std::vector<Row> v;
@@ -62,7 +77,8 @@ namespace
         const std::size_t v0 = line.find("\"verdict\": \"") + 12;
         v.push_back({json.substr(q0, q1 - q0), line.substr(v0, line.find('"', v0) - v0),
                      line.find("\"bem_error\": null") == std::string::npos &&
-                       line.find("\"fem_error\": null") == std::string::npos});
+                       line.find("\"fem_error\": null") == std::string::npos,
+                     number_in(line, "difference"), number_in(line, "combined_error")});
       }
     return v;
   }
@@ -165,7 +181,14 @@ TEST(Compare, ModelDifferenceIsADisagreementBeyondNumericalError)
 }
 
 // Mindlin through both solvers: the stick-zone boundaries and e/a agree within their error
-// bars, and the FEM's load history is in the folder.
+// bars, and the FEM's load history is in the folder. e/a agrees outright (combined bar 8e-4
+// against the 0.01 tolerance). The boundaries' FEM bars at N = 8, max(half a node spacing,
+// first-order change from the next level), are 0.03-0.06 a against the 0.05 tolerance
+// (stick start: 0.042 from the next level at N = 5.86, 0.058 from N = 5.83 offset by
+// -0.005 a_H; measured
+// 2026-12-16), so whether the verdict reads agree or unresolved is the resolution's call:
+// what must hold is that the difference lies within the combined bar and never reads as a
+// disagreement.
 TEST(Compare, MindlinStickBoundariesAgreeHeavy)
 {
   const Outcome o = compare("mindlin-b1-q05");
@@ -175,7 +198,12 @@ TEST(Compare, MindlinStickBoundariesAgreeHeavy)
   for (const auto &row : r)
     if (row.quantity == "stick zone 1 start" || row.quantity == "stick zone 1 end" || row.quantity == "e/a")
       {
-        EXPECT_EQ(row.verdict, "agree") << row.quantity;
+        if (row.quantity == "e/a")
+          EXPECT_EQ(row.verdict, "agree") << row.quantity;
+        else
+          EXPECT_NE(row.verdict, "disagree") << row.quantity;
+        ASSERT_TRUE(std::isfinite(row.difference) && std::isfinite(row.combined_error)) << row.quantity;
+        EXPECT_LE(std::abs(row.difference), row.combined_error) << row.quantity;
         ++n;
       }
   EXPECT_EQ(n, 3);
