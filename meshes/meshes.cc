@@ -109,7 +109,7 @@ namespace stripcheck::meshes
                 "must make h = a_H/N smaller than the disc's far cells (max element factor R)");
       }
     require(std::isfinite(s.contact_zone_offset) &&
-              std::abs(s.contact_zone_offset) <= 0.5 * s.hertz_half_width / s.elements_per_hertz_half_width,
+              std::abs(s.contact_zone_offset) <= 0.5 * (1 + 1e-9) * s.hertz_half_width / s.elements_per_hertz_half_width,
             "contact zone offset", s.contact_zone_offset, "must satisfy |offset| <= h/2 = a_H/(2N)");
     require(s.contact_zone_offset == 0 || s.full_width, "contact zone offset", s.contact_zone_offset,
             "must be 0 in the half model (its x = 0 is the symmetry line)");

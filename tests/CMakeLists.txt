@@ -41,6 +41,11 @@ stripcheck_test_program(unit stripcheck_bem stripcheck_compare)
 foreach(label verification regression cli fem robustness)
   stripcheck_test_program(${label} stripcheck_app)
 endforeach()
+# The fem tests read meshes' triangulations (test_mesh_offset.cc): deal.II's include paths and
+# definitions as stripcheck_meshes has them (its library is linked already).
+foreach(property INCLUDE_DIRECTORIES COMPILE_DEFINITIONS)
+  set_property(TARGET test_fem APPEND PROPERTY ${property} $<TARGET_PROPERTY:stripcheck_meshes,${property}>)
+endforeach()
 
 if(STRIPCHECK_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -351,6 +351,13 @@ namespace stripcheck::app
       compare::TractionProfile profile; // wall_seconds: construction and run; no files
     };
 
+    // The contact zone's offset as the mesh takes it (meshes::Spec, |offset| <= h/2): the
+    // nodes near the contact, o + j h, are the same set for o and o - h round(o/h).
+    double mesh_offset_over_aH(double offset_over_aH, double N)
+    {
+      return offset_over_aH - std::round(offset_over_aH * N) / N;
+    }
+
     Level coarse_level(const Scene &scene, double P, double N, double offset_over_aH)
     {
       Scene sl                             = scene;
@@ -361,7 +368,7 @@ namespace stripcheck::app
         sl.fem_on_all_ranks = false;
       const auto   tl = std::chrono::steady_clock::now();
       fem::Problem p  = fem_problem(sl, P);
-      p.contact_zone_offset = offset_over_aH * fem::mesh_spec(p).hertz_half_width;
+      p.contact_zone_offset = mesh_offset_over_aH(offset_over_aH, N) * fem::mesh_spec(p).hertz_half_width;
       fem::StripRollerModel model(p);
       const fem::Result    &r = model.run();
       Level                 l;
@@ -580,7 +587,8 @@ namespace stripcheck::app
       std::ostringstream m;
       m << "FEM at N = " << R.N[1] << ", " << R.N[0] << " and " << N0 << " elements per a_H (";
       if (r0.full_model)
-        m << "their contact zones' nodes offset by " << R.offset[1] << " and " << R.offset[0]
+        m << "their contact zones' nodes offset by " << mesh_offset_over_aH(R.offset[1], R.N[1]) << " and "
+          << mesh_offset_over_aH(R.offset[0], R.N[0])
           << " a_H: both edges at the fractions of an element they have on the run's mesh; ";
       else
         m << "the edge at the same fraction of an element on every level; ";
