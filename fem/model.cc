@@ -350,7 +350,8 @@ namespace stripcheck::fem
     result.n_cells = tria->n_active_cells();
     // The history path condenses K onto the pairs with its own constrained matrix and sparse
     // Cholesky (history.cc): it needs the loads, not the unconstrained K nor the active-set
-    // system's pattern (building those two matrices was 0.4 s of a 2 s run at N = 32).
+    // system's pattern (that pattern, the two Trilinos matrices and K's assembly were 0.6 s
+    // of the 2.1 s solve of Mindlin N = 32; measured 2026-12-16).
     if (history_path)
       {
         assemble_loads(1.0, load);
@@ -399,8 +400,6 @@ namespace stripcheck::fem
     return v;
   }
 
-  // Elastic stiffness (step-8, material per body) and the far-boundary half-plane traction
-  // of the load P (times load_scale), distributed with the constraints `c`.
   // The far-boundary loads of one cell (assemble_system, assemble_loads): zero unless the
   // cell has a loaded boundary face.
   void StripRollerModel::Impl::cell_loads(const DoFHandler<2>::active_cell_iterator &cell,
@@ -474,6 +473,8 @@ namespace stripcheck::fem
       rhs(hub_x) -= w * tangential;
   }
 
+  // Elastic stiffness (step-8, material per body) and the far-boundary half-plane traction
+  // of the load P (times load_scale), distributed with the constraints `c`.
   template <typename Matrix>
   void StripRollerModel::Impl::assemble_system(const AffineConstraints<double> &c, double load_scale, Matrix &matrix,
                                                Vector<double> &rhs, double tangential, double x0) const

@@ -506,8 +506,8 @@ namespace stripcheck::app
                                     " elements (at least 4 are needed for two coarser levels)";
           return;
         }
-      const MatchedLevels     R  = matched_levels(scene, P, r0, k1, k2);
-      const compare::Estimate er = with_floor(R.right), el = with_floor(R.left);
+      const MatchedLevels     levels = matched_levels(scene, P, r0, k1, k2);
+      const compare::Estimate er = with_floor(levels.right), el = with_floor(levels.left);
       compare::Estimate       a;
       a.raw   = r0.contact_half_width / r0.hertz_half_width;
       a.value = 0.5 * (er.value + el.value);
@@ -516,8 +516,8 @@ namespace stripcheck::app
       // p_max at a fixed load converges at second order (as in the BEM): with first order the
       // extrapolation overshot by about the raw error (b/a 3 and 20, measured 2026-12).
       // (The profiles' largest nodal p/p_H: r.pmax / r.hertz_peak_pressure.)
-      t.pmax_over_pH_estimate = with_floor(compare::richardson({{1.0 / R.N[1], R.run[1].profile.pmax_over_pH()},
-                                                                 {1.0 / R.N[0], R.run[0].profile.pmax_over_pH()},
+      t.pmax_over_pH_estimate = with_floor(compare::richardson({{1.0 / levels.N[1], levels.run[1].profile.pmax_over_pH()},
+                                                                 {1.0 / levels.N[0], levels.run[0].profile.pmax_over_pH()},
                                                                  {1.0 / N0, t.pmax_over_pH()}},
                                                                 2.0));
       // As in the BEM: levels whose element size at the contact, a_H/N, exceeds the strip's
@@ -525,7 +525,7 @@ namespace stripcheck::app
       // asymptotic range and the extrapolation is not trusted beyond its correction: the error
       // bar is at least the whole correction (b/a = 0.05, N = 8: the 3-level bar was 4 % below
       // the true error at element order 2 and 2x below at orders 3-4; measured 2026-12-16).
-      const double N_coarsest   = R.N[1];
+      const double N_coarsest   = levels.N[1];
       const bool   pre_asymptotic = r0.hertz_half_width / N_coarsest > scene.strip_semi_thickness;
       if (pre_asymptotic)
         for (compare::Estimate *x : {&t.a_over_aH_estimate, &t.pmax_over_pH_estimate})
@@ -547,8 +547,8 @@ namespace stripcheck::app
       auto         sampling_of = [](const compare::TractionProfile &p) {
         return std::abs(compare::peak_between_nodes(p.x_over_a, p.p_over_pH) - p.pmax_over_pH());
       };
-      const double sampling = sampling_of(t), sampling_level = sampling_of(R.run[0].profile);
-      const double r2       = (N0 / R.N[0]) * (N0 / R.N[0]);
+      const double sampling = sampling_of(t), sampling_level = sampling_of(levels.run[0].profile);
+      const double r2       = (N0 / levels.N[0]) * (N0 / levels.N[0]);
       t.pmax_over_pH_estimate.error += (r2 * sampling + sampling_level) / (r2 - 1.0);
       t.extra_numbers.emplace_back("pmax_over_pH_node_sampling", sampling);
       compare::Estimate e;
@@ -565,34 +565,34 @@ namespace stripcheck::app
         e.error = 1e-12; // the half model is symmetric: e = 0 to round-off
       t.e_over_a_estimate = e;
 
-      compare::TractionProfile c = R.run[0].profile;
+      compare::TractionProfile c = levels.run[0].profile;
       if (!t.stick_zones.empty())
         {
           // Boundaries are in x/a; half the node spacing h/(k a) bounds the sub-node location
           // (it lies between the last stick and the first slip node).
           const double node = 1.0 / (N0 * scene.fem_element_order * a.value);
           t.stick_zones_error =
-            compare::stick_zone_errors(t.stick_zones, c.stick_zones, 1.0 / N0, 1.0 / R.N[0], 0.5 * node);
+            compare::stick_zone_errors(t.stick_zones, c.stick_zones, 1.0 / N0, 1.0 / levels.N[0], 0.5 * node);
         }
       if (scene.regime == "fretting")
         {
           // The energy per cycle's error bar: first order from the coarser level (the rule of
           // compare's W* check), |W - W_c|/(h_c/h - 1), normalised like W*.
           const double W = t.extra("energy_per_cycle_normalised"), Wc = c.extra("energy_per_cycle_normalised");
-          t.extra_numbers.emplace_back("energy_per_cycle_normalised_error", std::abs(W - Wc) / (N0 / R.N[0] - 1.0));
+          t.extra_numbers.emplace_back("energy_per_cycle_normalised_error", std::abs(W - Wc) / (N0 / levels.N[0] - 1.0));
         }
       t.coarser.push_back(std::move(c));
-      t.coarser_h_ratio = N0 / R.N[0];
+      t.coarser_h_ratio = N0 / levels.N[0];
 
       std::ostringstream m;
-      m << "FEM at N = " << R.N[1] << ", " << R.N[0] << " and " << N0 << " elements per a_H (";
+      m << "FEM at N = " << levels.N[1] << ", " << levels.N[0] << " and " << N0 << " elements per a_H (";
       if (r0.full_model)
-        m << "their contact zones' nodes offset by " << mesh_offset_over_aH(R.offset[1], R.N[1]) << " and "
-          << mesh_offset_over_aH(R.offset[0], R.N[0])
+        m << "their contact zones' nodes offset by " << mesh_offset_over_aH(levels.offset[1], levels.N[1]) << " and "
+          << mesh_offset_over_aH(levels.offset[0], levels.N[0])
           << " a_H: both edges at the fractions of an element they have on the run's mesh; ";
       else
         m << "the edge at the same fraction of an element on every level; ";
-      m << R.n_solves
+      m << levels.n_solves
         << " coarse solves); Richardson in h of the two finest (first order for the edges, a and e, second for "
            "p_max), error 3x the asymptotic remainder implied by the coarsest and at least 5 % of the correction"
         << (sampling > 0 ? " (p_max's plus the nodal peaks' sampling errors, the run's and its next level's through the extrapolation's weights)" : "")
@@ -601,8 +601,8 @@ namespace stripcheck::app
                            : "")
         << "; stick boundaries: max(half a node spacing, first-order change from the next level)";
       t.error_estimate_method = m.str();
-      t.extra_numbers.emplace_back("error_estimate_solves", R.n_solves);
-      t.extra_numbers.emplace_back("error_estimate_level_mismatch", R.mismatch);
+      t.extra_numbers.emplace_back("error_estimate_solves", levels.n_solves);
+      t.extra_numbers.emplace_back("error_estimate_level_mismatch", levels.mismatch);
       // Cost growth t ~ h^-q between the coarsest level and the run, both their model's run
       // alone: the widest span the run has. (The next level, about 0.7 N, against the whole
       // run with its start-up and output gave q = 4 and predicted 6x the measured time of
@@ -611,9 +611,9 @@ namespace stripcheck::app
       // over 16..32; the direct solver's asymptotic rate is 3), and timings on a loaded
       // machine are noisy: the prediction is an estimate to within a few times.
       const double own = t.extra("own_solve_seconds");
-      if (own > 0 && R.run[1].run_seconds > 0 && N0 > R.N[1])
+      if (own > 0 && levels.run[1].run_seconds > 0 && N0 > levels.N[1])
         t.extra_numbers.emplace_back("cost_growth_order",
-                                     std::log(own / R.run[1].run_seconds) / std::log(N0 / R.N[1]));
+                                     std::log(own / levels.run[1].run_seconds) / std::log(N0 / levels.N[1]));
     }
   } // namespace
 
