@@ -763,9 +763,18 @@ namespace stripcheck::fem
   {
     const auto t0 = std::chrono::steady_clock::now();
     ensure_mpi();
-    // In parallel every regime takes the condensed path (frictionless as one step in which
-    // every closed pair slips without friction: the same discrete problem).
-    if (prm.regime != Regime::frictionless || n_ranks > 1)
+    // Every regime takes the condensed path (frictionless as one step in which every closed
+    // pair slips without friction: the same discrete problem; np = 2, which always took it,
+    // equals the full-system run within 1e-8, FemMpi), except serial frictionless runs on
+    // the uniform-pressure block (the patch test) or with AMG-CG, which keep the step-41
+    // active-set loop on the full system (the condensation with AMG-CG costs a CG solve per
+    // pair force). The direct one is the faster by far: default scene, N = 32, the solve
+    // itself 11.2 s full-system (KLU each active-set iteration) against 0.89 s condensed
+    // (measured 2026-12-17 beside a build).
+    const bool full_system = prm.regime == Regime::frictionless && n_ranks == 1 &&
+                             (prm.loading == Problem::Loading::uniform_pressure ||
+                              prm.linear_solver == LinearSolver::amg_cg);
+    if (!full_system)
       {
         run_history();
         return;

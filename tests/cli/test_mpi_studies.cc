@@ -114,7 +114,10 @@ TEST(StudiesMpi, AFailingSolveFailsTheParallelStudyAsTheSerialOne)
   const auto r2 = run_parallel(2, args + s2.string());
   EXPECT_EQ(r1.exit_code, 3) << r1.err;
   EXPECT_EQ(r2.exit_code, r1.exit_code) << r2.err;
-  EXPECT_NE(r2.err.find("no convergence: contact active set did not settle"), std::string::npos) << r2.err;
+  // The condensed path's message (frictionless runs take it since 2026-12-17): "no
+  // convergence: load step to P = .. failed (active set did not settle in 1 iterations) ..".
+  EXPECT_NE(r2.err.find("no convergence: "), std::string::npos) << r2.err;
+  EXPECT_NE(r2.err.find("active set did not settle"), std::string::npos) << r2.err;
   EXPECT_FALSE(fs::exists(s1));
   EXPECT_FALSE(fs::exists(s2));
 }

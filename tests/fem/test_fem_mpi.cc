@@ -44,10 +44,6 @@ TEST(FemMpi, TwoRanksGiveTheSerialSummaryHeavy)
         {
           if (k.find("seconds") != std::string::npos || k == "cost_growth_order")
             continue; // timings (cost_growth_order is the ratio of two)
-          if (scene == "default" && (k == "nonlinear_iterations" || k == "contact_residual" || k == "active_set_size" ||
-                                     k == "equilibrium_residual"))
-            continue; // serial frictionless runs the full-system active set, np = 2 the condensed one:
-                      // their iteration counts and round-off residuals (8e-12 against 7e-16) differ
           ASSERT_TRUE(b.count(k)) << scene << ": " << k;
           // An error bar is a difference of extrapolations: it amplifies the two direct
           // solvers' round-off (1e-12 relative) by up to 1e5 (measured 5.7e-7 relative on
