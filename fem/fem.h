@@ -20,7 +20,9 @@
 //
 // Signs: p > 0 is compression; the origin is the contact centre; y is up (into the roller).
 //
-// Friction and load history (regimes other than frictionless; fem/history.cc):
+// Friction and load history (fem/history.cc; frictionless runs take this condensed path too,
+// as one step, except serial ones with amg cg or the uniform-pressure block, which run the
+// step-41 active-set loop on the full system, model.cc):
 //   * Coulomb friction at each matched pair, the slip measured incrementally from the last
 //     converged step (stick: the pair's relative tangential displacement u_rel = u_x(roller)
 //     - u_x(strip) keeps its value of the last converged step; slip: the roller's tangential
