@@ -596,6 +596,10 @@ namespace stripcheck::fem
           (1 - 2 * prm.roller.poisson_ratio) / (2 * prm.roller.shear_modulus) / (2 * L);
       }
     constraints.close();
+    // The direct solver's K, until its factorisation holds it (declared out here: it outlives
+    // the pattern's block).
+    SparsityPattern      direct_pattern;
+    SparseMatrix<double> direct_matrix;
     {
       // Every cell (the parallel mesh is shared): rows owned here get the couplings of cells
       // owned elsewhere too.
@@ -641,7 +645,6 @@ namespace stripcheck::fem
               last.push_back(d);
         cholesky = std::make_unique<SparseCholesky>(direct_matrix, last);
         direct_matrix.clear(); // its values live on in the factor
-        direct_pattern.reinit(0, 0, 0);
         seconds_factorization += seconds_since(tf);
       }
     else

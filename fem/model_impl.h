@@ -215,9 +215,6 @@ namespace stripcheck::fem
     DynamicSparsityPattern    dsp;
     IndexSet                  all_dofs;
     TrilinosWrappers::SparseMatrix stiffness, system_matrix; // unconstrained K; the system
-    // History path, direct solver: the constrained K before its factorisation (then cleared).
-    SparsityPattern      direct_pattern;
-    SparseMatrix<double> direct_matrix;
     Vector<double>                 load, system_rhs, solution;  // far-boundary load f; rhs; u
     std::vector<Pair>              pairs;
     std::vector<std::vector<double>> surface_mass; // band of int phi_i phi_j ds, pairs i, j
