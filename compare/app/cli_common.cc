@@ -30,7 +30,7 @@ namespace stripcheck::app::cli
   /// result shows: a stick zone narrower than three node spacings of the solver.
   std::vector<std::string> run_warnings(const Scene &scene, const compare::TractionProfile &p)
   {
-    std::vector<std::string> w;
+    std::vector<std::string> w = p.warnings; // the run's own (run_fem_at: an automatic N short of its target)
     for (const auto &s : scene.warnings)
       if (p.solver == "fem" || s.rfind("FEM: ", 0) != 0)
         w.push_back(s);

@@ -25,6 +25,8 @@ namespace stripcheck::app::cli
     Scene        scene = read_scene(args.scene, args.overrides);
     const std::string out   = output_folder(args, "out/" + scene.name + "-compare");
     Comparison   c     = compare_scene(scene);
+    if (scene.fem_automatic_resolution) // the echo and the report give the N the FEM used
+      scene = with_fem_resolution(scene, c.fem.extra("elements_per_hertz_half_width"));
     compare::check_finite(c.bem);
     compare::check_finite(c.fem);
     c.bem.warnings = run_warnings(scene, c.bem);

@@ -59,7 +59,7 @@ namespace stripcheck::app::cli
       throw InputError("solve: needs a scene file (stripcheck solve SCENE.prm)");
     if (args.solver != "bem" && args.solver != "fem")
       throw InputError("option --solver = " + args.solver + ": must be bem or fem");
-    const Scene  scene = read_scene(args.scene, args.overrides);
+    Scene        scene = read_scene(args.scene, args.overrides);
     const std::string out   = ctx.quiet_rank ? std::string() : output_folder(args, "out/" + scene.name);
     FemRun              fem_run;
     compare::TractionProfile profile;
@@ -67,6 +67,8 @@ namespace stripcheck::app::cli
       {
         fem_run = run_fem(scene);
         profile = fem_run.profile;
+        if (scene.fem_automatic_resolution) // the echo gives the N the run used
+          scene = with_fem_resolution(scene, profile.extra("elements_per_hertz_half_width"));
       }
     else
       profile = run_bem(scene);

@@ -268,6 +268,7 @@ namespace stripcheck::app
                        {"hertz_half_width", r.hertz_half_width},
                        {"hertz_peak_pressure", r.hertz_peak_pressure},
                        {"element_size_over_aH", r.h / r.hertz_half_width},
+                       {"elements_per_hertz_half_width", scene.fem_elements_per_hertz_half_width},
                        {"strip_length", r.strip_length},
                        {"roller_size", r.roller_size},
                        {"element_order", scene.fem_element_order},
@@ -565,6 +566,36 @@ namespace stripcheck::app
         e.error = 1e-12; // the half model is symmetric: e = 0 to round-off
       t.e_over_a_estimate = e;
 
+      // History regimes: the load stepping's own error. Every level shares the run's
+      // increments, so the levels cannot see it; one more solve at the next level's mesh with
+      // twice the steps' size (half the increments) measures it: first order in the step
+      // would make the error at the run's step |v(2 dt) - v(dt)|, but the stepping is not yet
+      // asymptotic at the default increments (adhesive, b/a = 0.343, N = 10: p_max/p_H moved
+      // by 7.4e-5 and 6.7e-5 from 40 to 80 to 160 increments, while its error against the BEM
+      // was 2.6e-4 at 40 and the levels' bar 9.4e-6; at N = 16, 24 with 256, 400 increments
+      // the FEM reaches the BEM's 1.33341 within 4e-5; measured 2026-12-17), so each bar gets
+      // 3 |v(2 dt) - v(dt)|, the margin the levels' remainder carries too.
+      const bool stepped = is_history_regime(scene.regime) && scene.fem_load_increments >= 2;
+      Level      halved;
+      double     step_a = 0, step_p = 0, step_e = 0;
+      if (stepped)
+        {
+          Scene sh                     = scene;
+          sh.fem_load_increments       = scene.fem_load_increments / 2;
+          sh.fem_tangential_increments = std::max(1u, scene.fem_tangential_increments / 2);
+          halved                       = coarse_level(sh, P, levels.N[0], levels.offset[0]);
+          const Level &l               = levels.run[0];
+          step_a = 3 * std::abs(0.5 * (halved.right + halved.left) - 0.5 * (l.right + l.left));
+          step_p = 3 * std::abs(halved.profile.pmax_over_pH() - l.profile.pmax_over_pH());
+          step_e = r0.full_model ? 3 * std::abs(0.5 * ((halved.right - halved.left) - (l.right - l.left))) / a.value : 0.0;
+          t.a_over_aH_estimate.error += step_a;
+          t.pmax_over_pH_estimate.error += step_p;
+          t.e_over_a_estimate.error += step_e;
+          t.extra_numbers.emplace_back("step_error_a_over_aH", step_a);
+          t.extra_numbers.emplace_back("step_error_pmax_over_pH", step_p);
+          t.extra_numbers.emplace_back("step_error_e_over_a", step_e);
+        }
+
       compare::TractionProfile c = levels.run[0].profile;
       if (!t.stick_zones.empty())
         {
@@ -573,6 +604,14 @@ namespace stripcheck::app
           const double node = 1.0 / (N0 * scene.fem_element_order * a.value);
           t.stick_zones_error =
             compare::stick_zone_errors(t.stick_zones, c.stick_zones, 1.0 / N0, 1.0 / levels.N[0], 0.5 * node);
+          // Plus the load stepping's move of each boundary (as for the numbers above).
+          const auto &zh = halved.profile.stick_zones;
+          if (stepped && zh.size() == c.stick_zones.size() && t.stick_zones_error.size() == zh.size())
+            for (std::size_t i = 0; i < zh.size(); ++i)
+              {
+                t.stick_zones_error[i].first += 3 * std::abs(zh[i].first - c.stick_zones[i].first);
+                t.stick_zones_error[i].second += 3 * std::abs(zh[i].second - c.stick_zones[i].second);
+              }
         }
       if (scene.regime == "fretting")
         {
@@ -599,9 +638,12 @@ namespace stripcheck::app
         << (pre_asymptotic ? " and, the coarsest level's element size exceeding b (not yet asymptotic), at least the "
                              "whole correction"
                            : "")
-        << "; stick boundaries: max(half a node spacing, first-order change from the next level)";
+        << "; stick boundaries: max(half a node spacing, first-order change from the next level)"
+        << (stepped ? "; plus the load stepping's error, 3x the change at the next level's mesh with half the "
+                      "increments (1 solve more)"
+                    : "");
       t.error_estimate_method = m.str();
-      t.extra_numbers.emplace_back("error_estimate_solves", levels.n_solves);
+      t.extra_numbers.emplace_back("error_estimate_solves", levels.n_solves + (stepped ? 1 : 0));
       t.extra_numbers.emplace_back("error_estimate_level_mismatch", levels.mismatch);
       // Cost growth t ~ h^-q between the coarsest level and the run, both their model's run
       // alone: the widest span the run has. (The next level, about 0.7 N, against the whole
@@ -707,7 +749,9 @@ namespace stripcheck::app
     return g.str();
   }
 
-  FemRun run_fem_at(const Scene &scene, double P)
+  namespace
+  {
+  FemRun run_fem_once(const Scene &scene, double P)
   {
     FemRun run;
     const auto t0 = std::chrono::steady_clock::now();
@@ -742,6 +786,84 @@ namespace stripcheck::app
           "error_estimate_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
         run.profile.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       }
+    return run;
+  }
+
+  // The larger of the a/a_H and p_max/p_H error bars (< 0: not estimated).
+  double largest_bar(const compare::TractionProfile &t)
+  {
+    const compare::Estimate &a = t.a_over_aH_estimate, &p = t.pmax_over_pH_estimate;
+    if (!a.estimated() || !p.estimated())
+      return -1.0;
+    return std::max(a.error, p.error);
+  }
+  } // namespace
+
+  FemRun run_fem_at(const Scene &scene, double P)
+  {
+    if (!scene.fem_automatic_resolution)
+      return run_fem_once(scene, P);
+    // Automatic N (scene.h): start where the error estimate's coarsest level (about N/2,
+    // estimate_errors) has h <= b. Below that the thin strip's raw edge is not asymptotic and
+    // the bar is the whole correction (b/a = 0.05, b/a_H = 0.0365: a/a_H bars 7.1e-3, 4.8e-3,
+    // 2.3e-3 at N = 8, 16, 48 with h_coarse > b; 8.9e-5 at N = 64, measured 2026-12-17). Then
+    // refine while a bar exceeds the target: each bar is a Richardson remainder, second
+    // order or higher in h (a/a_H: the first-order extrapolation's h^2 term; p_max/p_H: the
+    // second-order one's), so N (bar/target)^(1/2) with 10 % margin, at least 1.25 N; from
+    // the second run on with the order the bars showed, within [1, 3].
+    const auto   t0  = std::chrono::steady_clock::now();
+    const double aH  = fem::mesh_spec(fem_problem(scene, P)).hertz_half_width;
+    const double cap = fem_max_elements_per_hertz_half_width(scene);
+    const double target = scene.fem_target_error;
+    double       N      = std::min(cap, std::max(8.0, std::ceil(2.0 * aH / scene.strip_semi_thickness - 1e-9)));
+    std::ostringstream log;
+    log << "automatic N (target error " << compare::json_number(target) << "): ";
+    FemRun       run;
+    double       last_N = 0, last_bar = 0;
+    unsigned int n_runs = 0;
+    bool         met    = false;
+    for (;;)
+      {
+        const Scene sN = with_fem_resolution(scene, N);
+        run            = run_fem_once(sN, P);
+        ++n_runs;
+        const double bar = largest_bar(run.profile);
+        log << (n_runs > 1 ? ", " : "") << "N = " << compare::json_number(N) << " (bar ";
+        if (bar < 0)
+          {
+            log << "not estimated)";
+            break;
+          }
+        log << compare::json_number(bar) << ")";
+        met = bar <= target;
+        if (met || N >= cap || n_runs >= 4)
+          break;
+        double q = 2.0;
+        if (last_N > 0 && bar > 0 && last_bar > bar)
+          q = std::min(3.0, std::max(1.0, std::log(last_bar / bar) / std::log(N / last_N)));
+        else if (last_N > 0)
+          q = 1.0; // the bar did not shrink: not yet asymptotic
+        last_N   = N;
+        last_bar = bar;
+        N        = std::min(cap, std::ceil(std::max(1.25 * N, 1.1 * N * std::pow(bar / target, 1.0 / q))));
+      }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    log << (met ? ": within the target" : ": the target is not met");
+    if (!met && N >= cap)
+      log << " at the cap N = " << compare::json_number(cap) << " (N k <= " << compare::json_number(cap * scene.fem_element_order)
+          << " in regime " << scene.regime << ")";
+    else if (!met && largest_bar(run.profile) >= 0)
+      log << " after " << n_runs << " runs";
+    compare::TractionProfile &t = run.profile;
+    t.extra_numbers.emplace_back("resolution_attempts", n_runs);
+    t.extra_numbers.emplace_back("target_error", target);
+    t.extra_numbers.emplace_back("target_met", met ? 1.0 : 0.0);
+    t.extra_numbers.emplace_back("automatic_resolution_seconds", seconds);
+    t.error_estimate_method = log.str() + "; " + t.error_estimate_method;
+    if (!met)
+      t.warnings.push_back("FEM: " + log.str());
+    // The time of every run it took (wall_seconds: the solve and its error-bar levels).
+    t.wall_seconds = seconds;
     return run;
   }
 

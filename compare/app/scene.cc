@@ -92,9 +92,17 @@ namespace stripcheck::app
       prm.enter_subsection("fem");
       prm.declare_entry("element order", "2", Integer(),
                         "Degree of the Lagrange elements (Q_k quadrilaterals), 1 <= k <= 4.");
-      prm.declare_entry("elements per hertz half-width", "8", Double(),
+      prm.declare_entry("elements per hertz half-width", "0", Double(),
                         "N: element size h = a_H/N in the uniformly meshed contact zone "
-                        "(1.25 a_H square at the contact), 1 <= N <= 1000.");
+                        "(1.25 a_H square at the contact), 1 <= N <= 1000 (N k <= 128 frictionless, "
+                        "64 otherwise). 0 (default): automatic: N = max(8, 2 a_H/b), so that the error "
+                        "estimate's coarsest level (about N/2) has h <= b, then refined until the a/a_H "
+                        "and p_max/p_H error bars are at most the target error, up to that cap (each "
+                        "refinement a new run; summary.json: resolution_attempts, target_met; the echo "
+                        "shows the N used).");
+      prm.declare_entry("target error", "0.002", Double(),
+                        "Automatic N only: the largest a/a_H and p_max/p_H error bar it refines to, "
+                        "1e-6 <= target <= 0.1.");
       prm.declare_entry("strip length factor", "8", Double(),
                         "The meshed strip is 0 <= x <= L (half model) with L = 1.25 a_H + factor b; "
                         "its end x = L is free (the full model: -L <= x <= L, ends free). > 0.");
@@ -336,6 +344,7 @@ namespace stripcheck::app
     current_section = "fem/";
     const long fem_order                  = read_integer(prm, "element order");
     s.fem_elements_per_hertz_half_width   = read_double(prm, "elements per hertz half-width");
+    s.fem_target_error                    = read_double(prm, "target error");
     s.fem_strip_length_factor             = read_double(prm, "strip length factor");
     s.fem_roller_size_factor              = read_double(prm, "roller size factor");
     s.fem_grading_ratio                   = read_double(prm, "grading ratio");
@@ -440,16 +449,22 @@ namespace stripcheck::app
     require(fem_order >= 1 && fem_order <= 4, "fem/element order", std::to_string(fem_order),
             "must satisfy 1 <= order <= 4");
     s.fem_element_order = static_cast<unsigned int>(fem_order);
-    require(finite(s.fem_elements_per_hertz_half_width) && s.fem_elements_per_hertz_half_width >= 1 &&
-              s.fem_elements_per_hertz_half_width <= 1000,
+    require(finite(s.fem_elements_per_hertz_half_width) &&
+              (s.fem_elements_per_hertz_half_width == 0 ||
+               (s.fem_elements_per_hertz_half_width >= 1 && s.fem_elements_per_hertz_half_width <= 1000)),
             "fem/elements per hertz half-width", fmt(s.fem_elements_per_hertz_half_width),
-            "must satisfy 1 <= N <= 1000");
+            "must satisfy 1 <= N <= 1000 (or 0: automatic)");
+    require(finite(s.fem_target_error) && s.fem_target_error >= 1e-6 && s.fem_target_error <= 0.1,
+            "fem/target error", fmt(s.fem_target_error), "must satisfy 1e-6 <= target <= 0.1");
+    s.fem_automatic_resolution = s.fem_elements_per_hertz_half_width == 0;
+    if (s.fem_automatic_resolution)
+      s.fem_elements_per_hertz_half_width = 8; // until run_fem_at picks N (scene.h)
     {
       // The cost grows like (N k)^3 (direct factorisation of a 2D mesh): frictionless at
       // N k = 128 (N = 64, k = 2) takes about 50 s and 1 GB here; the friction regimes (a
       // condensed contact problem per load step) reach that at N k = 64.
       const double nk  = s.fem_elements_per_hertz_half_width * s.fem_element_order;
-      const double cap = s.regime == "frictionless" ? 128.0 : 64.0;
+      const double cap = fem_max_elements_per_hertz_half_width(s) * s.fem_element_order;
       require(nk <= cap, "fem/elements per hertz half-width", fmt(s.fem_elements_per_hertz_half_width),
               "with element order " + std::to_string(s.fem_element_order) + " must satisfy N k <= " + fmt(cap) +
                 " in regime " + s.regime + " (N k = " + fmt(nk) +
@@ -476,9 +491,9 @@ namespace stripcheck::app
     s.fem_max_iterations = static_cast<unsigned int>(fem_max_iterations);
     require(fem_load_increments >= 0 && fem_load_increments <= 100000, "fem/load increments",
             std::to_string(fem_load_increments), "must satisfy 0 (automatic) <= n <= 100000");
-    s.fem_load_increments = fem_load_increments > 0
-                              ? static_cast<unsigned int>(fem_load_increments)
-                              : static_cast<unsigned int>(std::max(40.0, std::ceil(4.0 * s.fem_elements_per_hertz_half_width)));
+    s.fem_automatic_load_increments = fem_load_increments == 0;
+    s.fem_load_increments           = fem_load_increments > 0 ? static_cast<unsigned int>(fem_load_increments)
+                                                              : automatic_load_increments(s.fem_elements_per_hertz_half_width);
     require(fem_tangential_increments >= 1 && fem_tangential_increments <= 100000, "fem/tangential increments",
             std::to_string(fem_tangential_increments), "must satisfy 1 <= n <= 100000");
     s.fem_tangential_increments = static_cast<unsigned int>(fem_tangential_increments);
@@ -525,14 +540,15 @@ namespace stripcheck::app
         require(aH <= 0.25 * s.roller_radius, "fem/roller model", s.fem_roller_model,
                 "needs a_H/R <= 0.25 (the scene has a_H/R about " + fmt(aH / s.roller_radius) +
                   "): the disc's paired rim, holding the contact zone 1.25 a_H, lies within |x| <= R/2");
+      // An automatic N is checked where it is picked (run_fem_at).
       const double b_over_aH = s.strip_semi_thickness / aH;
       const double n_thick   = b_over_aH * s.fem_elements_per_hertz_half_width;
-      if (n_thick < 4.0)
+      if (!s.fem_automatic_resolution && n_thick < 4.0)
         s.warnings.push_back("FEM: the strip is " + fmt(n_thick) +
                              " element sizes h = a_H/N thick (fewer than 4: its bending along x is not resolved, "
                              "whatever its layers resolve through the thickness); raise fem/elements per "
                              "hertz half-width to at least " + fmt(std::ceil(4.0 / b_over_aH)));
-      if (history && s.fem_load_increments < 4.0 * s.fem_elements_per_hertz_half_width)
+      if (!s.fem_automatic_resolution && history && s.fem_load_increments < 4.0 * s.fem_elements_per_hertz_half_width)
         s.warnings.push_back("FEM: " + std::to_string(s.fem_load_increments) +
                              " load increments for N = " + fmt(s.fem_elements_per_hertz_half_width) +
                              " (fewer than 4N): the contact edge advances more than a quarter element per step, "
@@ -579,6 +595,35 @@ namespace stripcheck::app
                                " node spacings: W* is not resolved; raise fem/elements per hertz half-width to "
                                "at least " + fmt(std::ceil(fretting_min_slip_zone_nodes / (width * s.fem_element_order))));
       }
+    std::ostringstream out;
+    prm.print_parameters(out, ParameterHandler::PRM);
+    s.resolved_prm = out.str();
+    return s;
+  }
+
+  unsigned int automatic_load_increments(double N)
+  {
+    return static_cast<unsigned int>(std::max(40.0, std::ceil(4.0 * N - 1e-9)));
+  }
+
+  double fem_max_elements_per_hertz_half_width(const Scene &s)
+  {
+    return (s.regime == "frictionless" ? 128.0 : 64.0) / s.fem_element_order;
+  }
+
+  Scene with_fem_resolution(const Scene &scene, double N)
+  {
+    Scene s                             = scene;
+    s.fem_elements_per_hertz_half_width = N;
+    s.fem_automatic_resolution          = false;
+    if (s.fem_automatic_load_increments)
+      s.fem_load_increments = automatic_load_increments(N);
+    ParameterHandler prm;
+    declare(prm);
+    prm.parse_input_from_string(scene.resolved_prm);
+    prm.enter_subsection("fem");
+    prm.set("elements per hertz half-width", N); // load increments 0 stays: max(40, 4N) at this N
+    prm.leave_subsection();
     std::ostringstream out;
     prm.print_parameters(out, ParameterHandler::PRM);
     s.resolved_prm = out.str();

@@ -45,6 +45,11 @@ namespace stripcheck::app
     // subsection fem (the finite-element model; see fem/fem.h)
     unsigned int fem_element_order = 2;                // Lagrange degree 1..4
     double fem_elements_per_hertz_half_width = 8;      // N: h = a_H/N in the contact zone
+    // The entry's 0: run_fem_at picks N (fem_automatic_resolution_start, then refines until
+    // the a/a_H and p_max/p_H error bars are at most fem_target_error); until then N = 8.
+    bool   fem_automatic_resolution = false;
+    double fem_target_error = 2e-3;                    // automatic N: the bars' target
+    bool   fem_automatic_load_increments = false;      // the entry's 0: max(40, 4N) at the N used
     double fem_strip_length_factor = 8;                // L_strip = 1.25 a_H + factor b
     double fem_roller_size_factor = 16;                // meshed roller square side = factor a_H
     double fem_grading_ratio = 1.25;                   // cell growth away from the contact
@@ -113,6 +118,16 @@ namespace stripcheck::app
 
   /// Parse SCENE.prm, then apply overrides ("path/entry=value"), then check every rule.
   Scene read_scene(const std::string &file, const std::vector<std::string> &overrides);
+
+  /// The FEM's automatic load increments at N elements per a_H: max(40, 4N), so that the
+  /// contact edge advances at most a quarter element per step.
+  unsigned int automatic_load_increments(double elements_per_hertz_half_width);
+  /// The largest N the FEM accepts for the scene's element order and regime (N k <= 128
+  /// frictionless, 64 otherwise: beyond, minutes and gigabytes on one machine).
+  double fem_max_elements_per_hertz_half_width(const Scene &scene);
+  /// The scene as run with N elements per a_H (an automatic N resolved): N set, the automatic
+  /// load increments at that N, and the echo (resolved_prm) saying so.
+  Scene with_fem_resolution(const Scene &scene, double elements_per_hertz_half_width);
 
   /// A complete scene file with every entry, its default, allowed values and meaning.
   std::string default_scene_text();

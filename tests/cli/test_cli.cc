@@ -269,3 +269,55 @@ TEST(Cli, TooCoarseIncrementsAreWarned)
   EXPECT_NE(r.err.find("stick zones where the regime has one"), std::string::npos) << r.err;
   EXPECT_NE(summary.find("stick zones where the regime has one"), std::string::npos);
 }
+
+TEST(Cli, AutomaticFemResolutionEntries)
+{
+  expect_rejected("fem/elements per hertz half-width=0.5", "fem/elements per hertz half-width", "0.5",
+                  "(or 0: automatic)");
+  expect_rejected("fem/target error=0", "fem/target error", "0", "1e-6 <= target <= 0.1");
+}
+
+// The FEM's automatic N (the entry's default 0): at nu = 0.49 the p_max/p_H bar at the
+// starting N = 8 is 7.4e-3 (near-incompressible order-2 elements), above the 2e-3 target, so
+// the run refines once (to N = 17, bar 1.1e-3, measured 2026-12-17). The summary says how it
+// got there, the echo holds the N it used, and solving the echo gives the same numbers.
+TEST(Cli, AutomaticFemResolutionRefinesToTheTargetAndEchoesItsN)
+{
+  const fs::path out = scratch("fem-auto");
+  fs::remove_all(out);
+  const double aH = 1.0 / 0.923, P = M_PI * aH * aH / (4 * 0.51 * 1000.0); // b/a_H = 0.923
+  std::ostringstream cmd;
+  cmd.precision(17);
+  cmd << "solve " << default_scene << " --solver fem --out " << out.string() << " --set \"load/b over a=0\""
+      << " --set \"load/normal load=" << P << "\" --set \"material/poisson ratio=0.49\""
+      << " --set \"fem/elements per hertz half-width=0\"";
+  const RunResult r = run(cmd.str());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string s = slurp(out / "summary.json");
+  auto num = [&](const std::string &json, const std::string &k) {
+    const auto at = json.find("\"" + k + "\": ");
+    return at == std::string::npos ? std::nan("") : std::stod(json.substr(at + k.size() + 4));
+  };
+  EXPECT_EQ(num(s, "target_met"), 1.0) << s;
+  EXPECT_EQ(num(s, "target_error"), 2e-3);
+  EXPECT_GE(num(s, "resolution_attempts"), 2.0); // N = 8 did not meet it
+  const double N = num(s, "elements_per_hertz_half_width");
+  EXPECT_GT(N, 8.0);
+  EXPECT_LE(N, 64.0); // the cap, N k <= 128 frictionless
+  EXPECT_LE(num(s, "pmax_over_pH_error"), 2e-3);
+  EXPECT_LE(num(s, "a_over_aH_error"), 2e-3);
+  EXPECT_NE(s.find("automatic N (target error 0.002): N = 8 (bar "), std::string::npos) << s;
+  const std::string echo = slurp(out / "parameters.prm");
+  std::ostringstream want;
+  want << "set elements per hertz half-width = " << N;
+  EXPECT_NE(echo.find(want.str()), std::string::npos) << echo;
+  // The echo reproduces the run (one solve at that N, no refinement).
+  const fs::path again = scratch("fem-auto-again");
+  fs::remove_all(again);
+  const RunResult r2 = run("solve " + (out / "parameters.prm").string() + " --solver fem --out " + again.string());
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  const std::string s2 = slurp(again / "summary.json");
+  EXPECT_TRUE(std::isnan(num(s2, "resolution_attempts"))) << s2;
+  for (const std::string k : {"a_over_aH", "pmax_over_pH", "a_over_aH_error", "pmax_over_pH_error"})
+    EXPECT_NEAR(num(s2, k), num(s, k), 1e-9 * std::abs(num(s, k)) + 1e-12) << k; // the same solve: round-off
+}

@@ -1,9 +1,11 @@
 // The error bars on a battery of scenes (every regime, b/a 0.05-20, nu 0-0.49): each
-// solver at its default resolution (BEM S = 20, FEM N = 8) against an independent, much
-// finer value (the BEM extrapolated from S = 640, or 160 in the history regimes, at the
-// same load). The true error must lie within the solver's error bar (plus the reference's
-// own) every time. How pessimistic the bars are is printed (README, "Error bars": measured
-// 1.2-9x for most, up to 60-200x where the true error is below 1e-4).
+// solver at its base resolution (BEM S = 20, FEM N = 8) and at its defaults (automatic S and
+// N) against an independent, much finer value (the BEM extrapolated from S = 640, or 160 in
+// the history regimes, at the same load). The true error must lie within the solver's error
+// bar (plus the reference's own) every time, and at the defaults the a/a_H and p_max/p_H
+// bars are at most 2e-3 (the FEM's automatic N refines to that target). How pessimistic the
+// bars are is printed (README, "Error bars": measured 1.2-9x for most, up to 60-200x where
+// the true error is below 1e-4).
 #include "stripcheck_cli.h"
 
 #include <gtest/gtest.h>
@@ -48,13 +50,15 @@ namespace
     std::string extra;
   };
 
-  std::string solve(const Case &c, const std::string &solver, const std::string &more)
+  std::string solve(const Case &c, const std::string &solver, const std::string &more, std::string tag = "")
   {
+    if (tag.empty() && !more.empty())
+      tag = "-ref";
     const double aH = 1.0 / c.b_over_aH; // b = 1, R = 1000, mu = 1
     const double P  = M_PI * aH * aH / (4 * (1 - c.nu) * 1000.0);
     std::ostringstream cmd;
     cmd.precision(17);
-    const fs::path out = scratch("estimates-" + c.name + "-" + solver + (more.empty() ? "" : "-ref"));
+    const fs::path out = scratch("estimates-" + c.name + "-" + solver + tag);
     fs::remove_all(out);
     cmd << "solve " << scene_path("default") << " --solver " << solver << " --out " << out.string()
         << " --set regime=" << c.regime << " --set \"load/b over a=0\" --set \"load/normal load=" << P
@@ -91,9 +95,16 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
       const bool        history = c.regime == "adhesive" || c.regime == "frictional" || c.regime == "mindlin";
       const std::string ref =
         solve(c, "bem", std::string("--set \"bem/elements per half-width=") + (history ? "160" : "640") + "\"");
-      for (const std::string solver : {"bem", "fem"})
+      for (const std::string run : {"bem", "fem", "bem-defaults", "fem-defaults"})
         {
-          const std::string got = solve(c, solver, "");
+          const bool        defaults = run.size() > 3;
+          const std::string solver   = run.substr(0, 3);
+          // The solvers' own defaults: automatic S (raised in thin strips) and automatic N
+          // (refined to the target error, scene.h).
+          const std::string got =
+            defaults ? solve(c, solver, "--set \"bem/elements per half-width=0\" --set \"fem/elements per hertz half-width=0\"",
+                             "-defaults")
+                     : solve(c, solver, "");
           for (const std::string key : {"a_over_aH", "pmax_over_pH", "e_over_a"})
             {
               const double v = number(got, key), e = number(got, key + "_error");
@@ -101,18 +112,31 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
               ASSERT_TRUE(std::isfinite(v) && std::isfinite(e) && std::isfinite(t) && std::isfinite(te))
                 << c.name << " " << solver << " " << key;
               const double truth = std::abs(v - t);
-              std::cout << c.name << " " << solver << " " << key << ": " << v << " ± " << e << ", reference " << t
+              std::cout << c.name << " " << run << " " << key << ": " << v << " ± " << e << ", reference " << t
                         << " ± " << te << ", true error " << truth << ", bar/true "
                         << (truth > 1e-9 ? e / truth : 0.0) << "\n";
-              EXPECT_LE(truth, e + te + 1e-9) << c.name << " " << solver << " " << key;
+              EXPECT_LE(truth, e + te + 1e-9) << c.name << " " << run << " " << key;
               ++n_checked;
+              // The issue's aim at the defaults: a/a_H and p_max/p_H bars at most 2e-3 (the
+              // FEM's automatic N says when its cap, N k <= 128 frictionless, stops it short).
+              // At element order 4 the cap is N = 32, and at b/a = 0.05 its coarsest level's
+              // elements still exceed b (bar 2.05e-3, measured 2026-12-17): the run must say so.
+              const bool default_order = c.extra.find("element order") == std::string::npos;
+              if (defaults && key != "e_over_a" && (default_order || solver == "bem"))
+                {
+                  EXPECT_LE(e, 2e-3) << c.name << " " << run << " " << key;
+                  if (solver == "fem")
+                    EXPECT_EQ(number(got, "target_met"), 1.0) << c.name;
+                }
+              else if (defaults && solver == "fem" && number(got, "target_met") != 1.0)
+                EXPECT_NE(got.find("the target is not met at the cap N = 32"), std::string::npos) << got;
               // The issue's aim at the defaults, met by the FEM's a/a_H where its coarse levels
               // resolve b (b/a_H >= 0.25 here): the strip's layers keep the mesh near the
               // contact the same in units of h on every level (meshes.h). With ceil(b/h) equal
               // layers the bars were up to 7.8e-3 at b/a 0.5-0.6 (measured 2026-12-16, 3e-4 to
               // 1.8e-3 now). Below, the coarse levels' elements exceed b and the bar is the
               // whole correction (README, "Error bars").
-              if (solver == "fem" && key == "a_over_aH" && c.b_over_aH >= 0.25)
+              if (!defaults && solver == "fem" && key == "a_over_aH" && c.b_over_aH >= 0.25)
                 {
                   EXPECT_LE(e, 2e-3) << c.name << ": the FEM's a/a_H bar at N = 8";
                 }
@@ -121,19 +145,19 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
                      zr = stick_numbers(ref, "stick_zones"), zre = stick_numbers(ref, "stick_zones_error");
           if (!history)
             continue;
-          ASSERT_EQ(z.size(), zr.size()) << c.name << " " << solver;
-          ASSERT_EQ(ze.size(), z.size()) << c.name << " " << solver;
+          ASSERT_EQ(z.size(), zr.size()) << c.name << " " << run;
+          ASSERT_EQ(ze.size(), z.size()) << c.name << " " << run;
           for (std::size_t i = 0; i < z.size(); ++i)
             {
               const double truth = std::abs(z[i] - zr[i]);
-              std::cout << c.name << " " << solver << " stick boundary " << i << ": " << z[i] << " ± " << ze[i]
+              std::cout << c.name << " " << run << " stick boundary " << i << ": " << z[i] << " ± " << ze[i]
                         << ", reference " << zr[i] << ", bar/true " << (truth > 1e-9 ? ze[i] / truth : 0.0) << "\n";
-              EXPECT_LE(truth, ze[i] + zre[i] + 1e-9) << c.name << " " << solver << " stick boundary " << i;
+              EXPECT_LE(truth, ze[i] + zre[i] + 1e-9) << c.name << " " << run << " stick boundary " << i;
               ++n_checked;
             }
         }
     }
-  EXPECT_GE(n_checked, 70);
+  EXPECT_GE(n_checked, 140);
 }
 
 // The BEM's Mindlin bars shrink with S and cover the truth at every S. Every level of the
