@@ -270,6 +270,10 @@ namespace stripcheck::app
                                                                 ? 1.0 / F.extra("element_size_over_aH")
                                                                 : 0.0;
       s += std::string("; about ") + (bem_dom ? "S = " : "N = ") + fmt(std::ceil(res * factor), 4);
+      if (!bem_dom && std::ceil(res * factor) > fem_max_elements_per_hertz_half_width(scene))
+        return s + ", beyond the FEM's cap N = " + fmt(fem_max_elements_per_hertz_half_width(scene), 4) + " (N k <= " +
+               fmt(fem_max_elements_per_hertz_half_width(scene) * scene.fem_element_order, 4) + " in regime " +
+               scene.regime + "): not resolvable by the FEM on one machine";
       if (!P.coarser.empty() && P.coarser.front().wall_seconds > 0 && P.coarser_h_ratio > 1.0)
         {
           // The solver's own measure where it gives one (the FEM: its coarsest level and the run,

@@ -817,7 +817,7 @@ namespace stripcheck::app
     const double target = scene.fem_target_error;
     double       N      = std::min(cap, std::max(8.0, std::ceil(2.0 * aH / scene.strip_semi_thickness - 1e-9)));
     std::ostringstream log;
-    log << "automatic N (target error " << compare::json_number(target) << "): ";
+    log << std::setprecision(2) << "automatic N (target error " << target << "): ";
     FemRun       run;
     double       last_N = 0, last_bar = 0;
     unsigned int n_runs = 0;
@@ -828,13 +828,13 @@ namespace stripcheck::app
         run            = run_fem_once(sN, P);
         ++n_runs;
         const double bar = largest_bar(run.profile);
-        log << (n_runs > 1 ? ", " : "") << "N = " << compare::json_number(N) << " (bar ";
+        log << (n_runs > 1 ? ", " : "") << "N = " << N << " (bar ";
         if (bar < 0)
           {
             log << "not estimated)";
             break;
           }
-        log << compare::json_number(bar) << ")";
+        log << bar << ")";
         met = bar <= target;
         if (met || N >= cap || n_runs >= 4)
           break;
@@ -850,8 +850,8 @@ namespace stripcheck::app
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     log << (met ? ": within the target" : ": the target is not met");
     if (!met && N >= cap)
-      log << " at the cap N = " << compare::json_number(cap) << " (N k <= " << compare::json_number(cap * scene.fem_element_order)
-          << " in regime " << scene.regime << ")";
+      log << " at the cap N = " << cap << " (N k <= " << cap * scene.fem_element_order << " in regime " << scene.regime
+          << ")";
     else if (!met && largest_bar(run.profile) >= 0)
       log << " after " << n_runs << " runs";
     compare::TractionProfile &t = run.profile;

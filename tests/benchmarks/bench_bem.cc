@@ -102,12 +102,37 @@ namespace
       if (name == "n_factorisations")
         state.counters["n_factorisations"] = value;
   }
+  // Mindlin at the front end's automatic b/a step (0.04, bem/b over a step = 0): the issue-15
+  // figure S = 160 against S = 40 (the same 103 steps at every S, so the ratio is the cost
+  // per step's growth; 16x is O(S^2) a step).
+  void BM_mindlin_automatic_step(benchmark::State &state)
+  {
+    Problem p;
+    p.regime                  = Regime::mindlin;
+    p.elements_per_half_width = state.range(0);
+    p.size                    = {ContactSize::Kind::b_over_a, 1.0};
+    p.friction_coefficient    = 0.2;
+    p.tangential_load_ratio   = 0.5;
+    p.b_over_a_step           = 0.04;
+    Solution s;
+    for (auto _ : state)
+      s = solve(p);
+    unsigned solves = 0;
+    for (const auto &r : s.steps)
+      solves += r.n_solves;
+    state.counters["n_increments"]    = s.steps.size();
+    state.counters["n_linear_solves"] = solves;
+    for (const auto &[name, value] : s.extra_numbers)
+      if (name == "n_factorisations")
+        state.counters["n_factorisations"] = value;
+  }
 } // namespace
 
 BENCHMARK_TEMPLATE(BM_history, Regime::adhesive)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_history, Regime::frictional)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_history, Regime::mindlin)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Unit(benchmark::kMillisecond);
 
+BENCHMARK(BM_mindlin_automatic_step)->Arg(40)->Arg(160)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_kernels)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_solve)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_full_solve)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
