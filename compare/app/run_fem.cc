@@ -392,6 +392,12 @@ namespace stripcheck::app
       unsigned int      n_solves = 0;
       compare::Estimate right, left; // the edges over a_H, extrapolated (half model: left = right)
       double            mismatch = 0; // the largest |edge - target| on a level, in elements
+      // With a scene of half the load increments (estimate_errors: the load stepping's
+      // error): the first pass's finer level solved again with it, beside that level as the
+      // pass solved it (the same mesh; solved with the first pass, so that under mpirun it
+      // runs beside the pass's two levels).
+      bool  stepped = false;
+      Level halved, first_pass;
     };
 
     // The matched levels, placed pass by pass (estimate_errors). Level i has N_i = N0 - k_i/A
@@ -402,7 +408,8 @@ namespace stripcheck::app
     // serves both edges (4 solves a pass with a pair per edge, 2 with the offset). Each
     // pass's new solves are independent of one another, so under mpirun they are spread over
     // the ranks (ranks.h): the same levels, N for N, as serial, where they run in order.
-    MatchedLevels matched_levels(const Scene &scene, double P, const fem::Result &r0, double k1, double k2)
+    MatchedLevels matched_levels(const Scene &scene, double P, const fem::Result &r0, double k1, double k2,
+                                 const Scene *halved_increments = nullptr)
     {
       const double  N0   = scene.fem_elements_per_hertz_half_width;
       const bool    full = r0.full_model;
@@ -439,8 +446,18 @@ namespace stripcheck::app
               offset.push_back(target_offset(N.back()));
               cost.push_back(N.back() * N.back());
             }
-          const std::vector<Level> got = ranks::spread<Level>(
-            cost, [&](std::size_t j) { return coarse_level(scene, P, N[j], offset[j]); },
+          const bool with_halved = pass == 0 && halved_increments && want.size() == 2 && want[0] == 0;
+          if (with_halved)
+            {
+              N.push_back(N[0]);
+              offset.push_back(offset[0]);
+              cost.push_back(cost[0]);
+            }
+          std::vector<Level> got = ranks::spread<Level>(
+            cost,
+            [&](std::size_t j) {
+              return coarse_level(j < want.size() ? scene : *halved_increments, P, N[j], offset[j]);
+            },
             [](ranks::Packer &p, const Level &l) {
               for (double v : {l.right, l.left, l.run_seconds})
                 p.put(v);
@@ -453,6 +470,13 @@ namespace stripcheck::app
               l.profile = ranks::unpack_profile(u);
               return l;
             });
+          if (with_halved)
+            {
+              m.stepped    = true;
+              m.halved     = got.back();
+              m.first_pass = got[0];
+              ++m.n_solves;
+            }
           for (std::size_t j = 0; j < want.size(); ++j)
             {
               m.run[want[j]]    = got[j];
@@ -507,7 +531,14 @@ namespace stripcheck::app
                                     " elements (at least 4 are needed for two coarser levels)";
           return;
         }
-      const MatchedLevels     levels = matched_levels(scene, P, r0, k1, k2);
+      // History regimes: the load stepping's own error. Every level shares the run's
+      // increments, so the levels cannot see it; the first pass's finer level is solved
+      // once more with half the increments (twice the steps' size), see below.
+      Scene halved_increments                     = scene;
+      halved_increments.fem_load_increments       = scene.fem_load_increments / 2;
+      halved_increments.fem_tangential_increments = std::max(1u, scene.fem_tangential_increments / 2);
+      const bool          step_check = is_history_regime(scene.regime) && scene.fem_load_increments >= 2;
+      const MatchedLevels levels = matched_levels(scene, P, r0, k1, k2, step_check ? &halved_increments : nullptr);
       const compare::Estimate er = with_floor(levels.right), el = with_floor(levels.left);
       compare::Estimate       a;
       a.raw   = r0.contact_half_width / r0.hertz_half_width;
@@ -566,25 +597,20 @@ namespace stripcheck::app
         e.error = 1e-12; // the half model is symmetric: e = 0 to round-off
       t.e_over_a_estimate = e;
 
-      // History regimes: the load stepping's own error. Every level shares the run's
-      // increments, so the levels cannot see it; one more solve at the next level's mesh with
-      // twice the steps' size (half the increments) measures it: first order in the step
+      // The load stepping's error (history regimes): the change between the first pass's
+      // finer level and the same mesh with half the increments. First order in the step
       // would make the error at the run's step |v(2 dt) - v(dt)|, but the stepping is not yet
       // asymptotic at the default increments (adhesive, b/a = 0.343, N = 10: p_max/p_H moved
       // by 7.4e-5 and 6.7e-5 from 40 to 80 to 160 increments, while its error against the BEM
       // was 2.6e-4 at 40 and the levels' bar 9.4e-6; at N = 16, 24 with 256, 400 increments
       // the FEM reaches the BEM's 1.33341 within 4e-5; measured 2026-12-17), so each bar gets
       // 3 |v(2 dt) - v(dt)|, the margin the levels' remainder carries too.
-      const bool stepped = is_history_regime(scene.regime) && scene.fem_load_increments >= 2;
-      Level      halved;
-      double     step_a = 0, step_p = 0, step_e = 0;
+      const bool   stepped = levels.stepped;
+      const Level &halved  = levels.halved;
+      double       step_a = 0, step_p = 0, step_e = 0;
       if (stepped)
         {
-          Scene sh                     = scene;
-          sh.fem_load_increments       = scene.fem_load_increments / 2;
-          sh.fem_tangential_increments = std::max(1u, scene.fem_tangential_increments / 2);
-          halved                       = coarse_level(sh, P, levels.N[0], levels.offset[0]);
-          const Level &l               = levels.run[0];
+          const Level &l = levels.first_pass;
           step_a = 3 * std::abs(0.5 * (halved.right + halved.left) - 0.5 * (l.right + l.left));
           step_p = 3 * std::abs(halved.profile.pmax_over_pH() - l.profile.pmax_over_pH());
           step_e = r0.full_model ? 3 * std::abs(0.5 * ((halved.right - halved.left) - (l.right - l.left))) / a.value : 0.0;
@@ -605,12 +631,12 @@ namespace stripcheck::app
           t.stick_zones_error =
             compare::stick_zone_errors(t.stick_zones, c.stick_zones, 1.0 / N0, 1.0 / levels.N[0], 0.5 * node);
           // Plus the load stepping's move of each boundary (as for the numbers above).
-          const auto &zh = halved.profile.stick_zones;
-          if (stepped && zh.size() == c.stick_zones.size() && t.stick_zones_error.size() == zh.size())
+          const auto &zh = halved.profile.stick_zones, &zf = levels.first_pass.profile.stick_zones;
+          if (stepped && zh.size() == zf.size() && t.stick_zones_error.size() == zh.size())
             for (std::size_t i = 0; i < zh.size(); ++i)
               {
-                t.stick_zones_error[i].first += 3 * std::abs(zh[i].first - c.stick_zones[i].first);
-                t.stick_zones_error[i].second += 3 * std::abs(zh[i].second - c.stick_zones[i].second);
+                t.stick_zones_error[i].first += 3 * std::abs(zh[i].first - zf[i].first);
+                t.stick_zones_error[i].second += 3 * std::abs(zh[i].second - zf[i].second);
               }
         }
       if (scene.regime == "fretting")
@@ -639,11 +665,11 @@ namespace stripcheck::app
                              "whole correction"
                            : "")
         << "; stick boundaries: max(half a node spacing, first-order change from the next level)"
-        << (stepped ? "; plus the load stepping's error, 3x the change at the next level's mesh with half the "
-                      "increments (1 solve more)"
+        << (stepped ? "; plus the load stepping's error, 3x the change of the first pass's finer level with half "
+                      "the increments (1 solve more)"
                     : "");
       t.error_estimate_method = m.str();
-      t.extra_numbers.emplace_back("error_estimate_solves", levels.n_solves + (stepped ? 1 : 0));
+      t.extra_numbers.emplace_back("error_estimate_solves", levels.n_solves);
       t.extra_numbers.emplace_back("error_estimate_level_mismatch", levels.mismatch);
       // Cost growth t ~ h^-q between the coarsest level and the run, both their model's run
       // alone: the widest span the run has. (The next level, about 0.7 N, against the whole
