@@ -42,10 +42,10 @@ namespace stripcheck::app
       Scene scene = read_scene(scene_file, overrides);
       // Each solve on its own rank (under mpirun the study's solves are spread over the ranks).
       scene.fem_on_all_ranks = false;
-      // A study prescribes its resolution: an automatic FEM N (not refined without error bars)
-      // is the automatic start's floor, N = 8, in the studies other than resolution.
-      if (scene.fem_automatic_resolution)
-        scene = with_fem_resolution(scene, scene.fem_elements_per_hertz_half_width);
+      // A study prescribes its resolution: an automatic FEM N (not refined: a study's runs
+      // are compared at one N) is its first N in the studies other than resolution.
+      if (solver == "fem" && scene.fem_automatic_resolution)
+        scene = with_fem_resolution(scene, automatic_start_elements(scene, load));
       Run r{solver, parameter, value, {}, 0};
       const auto t0 = std::chrono::steady_clock::now();
       if (solver == "bem")

@@ -825,6 +825,13 @@ namespace stripcheck::app
   }
   } // namespace
 
+  double automatic_start_elements(const Scene &scene, double P)
+  {
+    const double aH = fem::mesh_spec(fem_problem(scene, P)).hertz_half_width;
+    return std::min(fem_max_elements_per_hertz_half_width(scene),
+                    std::max(8.0, std::ceil(2.0 * aH / scene.strip_semi_thickness - 1e-9)));
+  }
+
   FemRun run_fem_at(const Scene &scene, double P)
   {
     if (!scene.fem_automatic_resolution)
@@ -837,11 +844,10 @@ namespace stripcheck::app
     // order or higher in h (a/a_H: the first-order extrapolation's h^2 term; p_max/p_H: the
     // second-order one's), so N (bar/target)^(1/2) with 10 % margin, at least 1.25 N; from
     // the second run on with the order the bars showed, within [1, 3].
-    const auto   t0  = std::chrono::steady_clock::now();
-    const double aH  = fem::mesh_spec(fem_problem(scene, P)).hertz_half_width;
-    const double cap = fem_max_elements_per_hertz_half_width(scene);
+    const auto   t0     = std::chrono::steady_clock::now();
+    const double cap    = fem_max_elements_per_hertz_half_width(scene);
     const double target = scene.fem_target_error;
-    double       N      = std::min(cap, std::max(8.0, std::ceil(2.0 * aH / scene.strip_semi_thickness - 1e-9)));
+    double       N      = automatic_start_elements(scene, P);
     std::ostringstream log;
     log << std::setprecision(2) << "automatic N (target error " << target << "): ";
     FemRun       run;
@@ -893,9 +899,13 @@ namespace stripcheck::app
     return run;
   }
 
-  std::string write_fem_mesh(const Scene &scene, const std::string &file)
+  std::string write_fem_mesh(const Scene &scene_in, const std::string &file)
   {
-    const fem::Problem p = fem_problem(scene, scene_normal_load(scene));
+    const double P     = scene_normal_load(scene_in);
+    const Scene  scene = scene_in.fem_automatic_resolution
+                           ? with_fem_resolution(scene_in, automatic_start_elements(scene_in, P))
+                           : scene_in;
+    const fem::Problem p = fem_problem(scene, P);
     const meshes::Spec s = fem::mesh_spec(p);
     meshes::Info info;
     try

@@ -27,8 +27,13 @@ namespace stripcheck::app
     compare::TractionProfile               profile;
     std::unique_ptr<fem::StripRollerModel> model; // for output_results
   };
-  /// Solve the scene with the FEM at load P (fem::InvalidArgument becomes InputError).
+  /// Solve the scene with the FEM at load P (fem::InvalidArgument becomes InputError). An
+  /// automatic N (scene.h) starts at automatic_start_elements and is refined until the
+  /// a/a_H and p_max/p_H error bars meet the scene's target error (README, "Error bars").
   FemRun run_fem_at(const Scene &scene, double normal_load);
+  /// The automatic N's first N at load P: max(8, 2 a_H/b) (the estimate's coarsest level,
+  /// about N/2, then has h <= b), at most the N k cap.
+  double automatic_start_elements(const Scene &scene, double normal_load);
   /// Solve the scene with the FEM at its own load (scene_normal_load).
   FemRun run_fem(const Scene &scene);
 
@@ -38,6 +43,7 @@ namespace stripcheck::app
   /// profile's extra files); the axis shown to 5 a_H (or b) either side of the contact.
   std::string subsurface_plot_script(const std::string &prefix, const std::string &title, double b_over_aH);
 
-  /// Write the FEM mesh of the scene (sized from its load) as VTU; returns a one-line summary.
+  /// Write the FEM mesh of the scene (sized from its load; an automatic N at its first N) as
+  /// VTU; returns a one-line summary.
   std::string write_fem_mesh(const Scene &scene, const std::string &file);
 } // namespace stripcheck::app
