@@ -78,6 +78,23 @@ namespace
     for (auto _ : state)
       benchmark::DoNotOptimize(solve(p).a_over_aH);
   }
+  // One history run timed, with its counters: increments, linear solves (the stick/slip
+  // searches'), unknowns and factorisations.
+  void run_history(benchmark::State &state, const Problem &p)
+  {
+    Solution s;
+    for (auto _ : state)
+      s = solve(p);
+    unsigned solves = 0;
+    for (const auto &r : s.steps)
+      solves += r.n_solves;
+    state.counters["n_increments"]    = s.steps.size();
+    state.counters["n_linear_solves"] = solves;
+    state.counters["n_unknowns"]      = s.n_unknowns;
+    for (const auto &[name, value] : s.extra_numbers)
+      if (name == "n_factorisations")
+        state.counters["n_factorisations"] = value;
+  }
   // The whole incremental runs of the history regimes (issue 3): b/a from 20 to 0.343
   // (adhesive, frictional f = 0.2) and to 1 then Q/(fP) = 0.5 (mindlin), steps of 1 % in a.
   template <Regime R>
@@ -89,22 +106,12 @@ namespace
     p.size                    = {ContactSize::Kind::b_over_a, R == Regime::mindlin ? 1.0 : 0.343};
     p.friction_coefficient    = 0.2;
     p.tangential_load_ratio   = 0.5;
-    Solution s;
-    for (auto _ : state)
-      s = solve(p);
-    unsigned solves = 0;
-    for (const auto &r : s.steps)
-      solves += r.n_solves;
-    state.counters["n_increments"] = s.steps.size();
-    state.counters["n_linear_solves"] = solves;
-    state.counters["n_unknowns"] = s.n_unknowns;
-    for (const auto &[name, value] : s.extra_numbers)
-      if (name == "n_factorisations")
-        state.counters["n_factorisations"] = value;
+    run_history(state, p);
   }
   // Mindlin at the front end's automatic b/a step (0.04, bem/b over a step = 0): the issue-15
   // figure S = 160 against S = 40 (the same 103 steps at every S, so the ratio is the cost
-  // per step's growth; 16x is O(S^2) a step).
+  // per step's growth; 16x is O(S^2) a step). Measured 2026-12-17: 19.6 and 385 ms, 154 and
+  // 235 solves (the Mindlin increments recede the stick zone one node a solve).
   void BM_mindlin_automatic_step(benchmark::State &state)
   {
     Problem p;
@@ -114,17 +121,7 @@ namespace
     p.friction_coefficient    = 0.2;
     p.tangential_load_ratio   = 0.5;
     p.b_over_a_step           = 0.04;
-    Solution s;
-    for (auto _ : state)
-      s = solve(p);
-    unsigned solves = 0;
-    for (const auto &r : s.steps)
-      solves += r.n_solves;
-    state.counters["n_increments"]    = s.steps.size();
-    state.counters["n_linear_solves"] = solves;
-    for (const auto &[name, value] : s.extra_numbers)
-      if (name == "n_factorisations")
-        state.counters["n_factorisations"] = value;
+    run_history(state, p);
   }
 } // namespace
 
