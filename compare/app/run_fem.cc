@@ -854,19 +854,35 @@ namespace stripcheck::app
     double       last_N = 0, last_bar = 0;
     unsigned int n_runs = 0;
     bool         met    = false;
+    bool failed = false, unestimated = false;
     for (;;)
       {
         const Scene sN = with_fem_resolution(scene, N);
-        run            = run_fem_once(sN, P);
+        log << (n_runs > 0 ? ", " : "") << "N = " << N;
+        if (n_runs == 0)
+          run = run_fem_once(sN, P);
+        else
+          try
+            {
+              run = run_fem_once(sN, P);
+            }
+          catch (const fem::NoConvergence &e)
+            {
+              // A refinement that fails leaves the last run standing, said so (the first
+              // run's failure is the run's own: exit 3).
+              log << " (no convergence: " << e.what() << "; the run at the previous N is kept)";
+              failed = true;
+              break;
+            }
         ++n_runs;
         const double bar = largest_bar(run.profile);
-        log << (n_runs > 1 ? ", " : "") << "N = " << N << " (bar ";
         if (bar < 0)
           {
-            log << "not estimated)";
+            log << " (no error bars: not refined)";
+            unestimated = true;
             break;
           }
-        log << bar << ")";
+        log << " (bar " << bar << ")";
         met = bar <= target;
         if (met || N >= cap || n_runs >= 4)
           break;
@@ -881,10 +897,10 @@ namespace stripcheck::app
       }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     log << (met ? ": within the target" : ": the target is not met");
-    if (!met && N >= cap)
+    if (!met && !failed && !unestimated && N >= cap)
       log << " at the cap N = " << cap << " (N k <= " << cap * scene.fem_element_order << " in regime " << scene.regime
           << ")";
-    else if (!met && largest_bar(run.profile) >= 0)
+    else if (!met && !failed && !unestimated)
       log << " after " << n_runs << " runs";
     compare::TractionProfile &t = run.profile;
     t.extra_numbers.emplace_back("resolution_attempts", n_runs);
