@@ -235,40 +235,35 @@ namespace stripcheck::bem
       const double h = 1.0 / (S * t.b_over_a());
       Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
       Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+      // The rows' single entries first, noting the rows that carry kernel sums (the normal
+      // rows m = -S..S, one tangential row per stick node, the equilibrium row); then the
+      // kernel sums column by column, so that the writes run along K's column-major storage
+      // (row by row they strided by n: S = 160, n = 641, 0.8 M strided writes a solve). The
+      // same entries as row by row, bit for bit.
+      std::vector<std::pair<int, int>> u_rows; // (row, m): the tangential rows
       int row = 0;
       for (int m = -S; m <= S; ++m, ++row)
         {
-          for (int k = -(S - 1); k <= S - 1; ++k)
-            {
-              K(row, iP + k + S - 1) = h * t.kp(m - k);
-              K(row, iQ + k + S - 1) = h * t.kq(m - k);
-            }
           const double x = m * h;
           K(row, iD) = -1.0;
           K(row, ie) = -2.0 * x;
           rhs(row) = -x * x;
         }
-      auto u_row = [&](int m) {
-        for (int k = -(S - 1); k <= S - 1; ++k)
-          {
-            K(row, iP + k + S - 1) = h * t.kq(m - k);
-            K(row, iQ + k + S - 1) = h * t.ku(m - k);
-          }
-        K(row, id) = -1.0;
-      };
       for (int m = -S; m <= S; ++m)
         {
           const NodeCondition &nc = c.node[m + S];
           if (nc.row == Row::stick_known || nc.row == Row::stick_material)
             {
-              u_row(m);
+              u_rows.emplace_back(row, m);
+              K(row, id) = -1.0;
               if (nc.row == Row::stick_material)
                 K(row, ie) = nc.alpha;
               rhs(row++) = nc.U;
             }
           if (nc.row == Row::stick_new || nc.row == Row::stick_new_limit)
             {
-              u_row(m);
+              u_rows.emplace_back(row, m);
+              K(row, id) = -1.0;
               K(row, nc.side > 0 ? iUp : iUn) = -nc.alpha;
               rhs(row++) = nc.U;
             }
@@ -281,12 +276,23 @@ namespace stripcheck::bem
               ++row;
             }
         }
-      for (int k = 0; k < ni; ++k)
+      const int equilibrium_row = row++;
+      for (int k = -(S - 1); k <= S - 1; ++k)
         {
-          K(row, iQ + k) = 1.0;
-          K(row, iP + k) = -c.load_ratio * f;
+          double *cP = K.col(iP + k + S - 1).data(), *cQ = K.col(iQ + k + S - 1).data();
+          for (int m = -S; m <= S; ++m)
+            {
+              cP[m + S] = h * t.kp(m - k);
+              cQ[m + S] = h * t.kq(m - k);
+            }
+          for (const auto &[r, m] : u_rows)
+            {
+              cP[r] = h * t.kq(m - k);
+              cQ[r] = h * t.ku(m - k);
+            }
+          cQ[equilibrium_row] = 1.0;
+          cP[equilibrium_row] = -c.load_ratio * f;
         }
-      ++row;
 
       double r_norm = 0.0;
       const Eigen::VectorXd x = solver ? solver->solve(K, rhs, &r_norm) : Eigen::PartialPivLU<Eigen::MatrixXd>(K).solve(rhs);

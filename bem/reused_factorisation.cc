@@ -29,22 +29,26 @@ namespace stripcheck::bem::internal
     // Changed rows, read column by column (the storage order: a row-wise scan strides),
     // stopping once more than k_max rows differ (a new kernel changes every row: the first
     // column tells).
-    std::vector<char> changed(n, 0);
-    Eigen::Index      n_changed = 0;
-    const double     *a = K.data(), *b = K0->second.data();
+    // The flags are or-ed without a branch (the loop vectorises) and counted every 16
+    // columns: the same rows, and the same verdicts, as a count after every column.
+    std::vector<unsigned char> changed(n, 0);
+    const double              *a = K.data(), *b = K0->second.data();
+    auto                       count = [&] {
+      Eigen::Index c = 0;
+      for (Eigen::Index i = 0; i < n; ++i)
+        c += changed[i];
+      return c;
+    };
     for (Eigen::Index j = 0; j < n; ++j, a += n, b += n)
       {
+        unsigned char *ch = changed.data();
         for (Eigen::Index i = 0; i < n; ++i)
-          if (!changed[i] && a[i] != b[i])
-            {
-              changed[i] = 1;
-              ++n_changed;
-            }
+          ch[i] |= static_cast<unsigned char>(a[i] != b[i]);
         // A new kernel (the next load step) changes every row: the first column tells, and
         // that is no run of row changes that outgrew the reference.
-        if (j == 0 && 2 * n_changed > n)
+        if (j == 0 && 2 * count() > n)
           return false;
-        if (n_changed > k_max)
+        if ((j % 16 == 15 || j + 1 == n) && count() > k_max)
           {
             too_many = true;
             return false;
@@ -68,7 +72,13 @@ namespace stripcheck::bem::internal
             if (c == cache.end())
               c = cache.emplace(rows[j], lu->second.solve(Eigen::VectorXd::Unit(n, rows[j]))).first;
             Z.col(j) = c->second;
-            D.row(j) = K.row(rows[j]) - K0->second.row(rows[j]);
+          }
+        // D gathered column by column (K's storage order; a row of K strides by n).
+        for (Eigen::Index col = 0; col < n; ++col)
+          {
+            const double *kc = K.col(col).data(), *k0c = K0->second.col(col).data();
+            for (Eigen::Index j = 0; j < k; ++j)
+              D(j, col) = kc[rows[j]] - k0c[rows[j]];
           }
         const Eigen::MatrixXd C = Eigen::MatrixXd::Identity(k, k) + D * Z;
         x = y - Z * C.partialPivLu().solve(D * y);
