@@ -209,11 +209,22 @@ namespace stripcheck::bem
       return s;
     }
 
-    // `solver`: the march's reused factorisation (bem/reused_factorisation.h); without one, a
-    // direct LU.
-    State solve_config(const InfluenceTable &t, const Config &c, double f,
-                       internal::ReusedFactorisation *solver = nullptr)
+    // A configuration's collocation system and where its unknowns sit.
+    struct ConfigSystem
     {
+      Eigen::MatrixXd K;
+      Eigen::VectorXd rhs;
+      int             S = 0, iP = 0, iQ = 0, iD = 0, ie = 0, id = 0, iUp = 0, iUn = 0;
+      bool            use_pos = false, use_neg = false;
+      double          h = 0;
+      // The row of node m's tangential condition in a configuration whose nodes -(S-1)..S-1
+      // each have one (stick or slip: tangential_config's).
+      int tangential_row(int m) const { return 2 * S + 1 + (m + S - 1); }
+    };
+
+    ConfigSystem assemble_config(const InfluenceTable &t, const Config &c, double f)
+    {
+      ConfigSystem sys;
       const int S = static_cast<int>(t.elements_per_half_width());
       const int ni = 2 * S - 1;
       bool use_pos = false, use_neg = false;
@@ -233,8 +244,12 @@ namespace stripcheck::bem
                               " equations for " + std::to_string(n) + " unknowns",
                             0, 0.0);
       const double h = 1.0 / (S * t.b_over_a());
-      Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
-      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+      sys.K   = Eigen::MatrixXd::Zero(n, n);
+      sys.rhs = Eigen::VectorXd::Zero(n);
+      Eigen::MatrixXd &K = sys.K;
+      Eigen::VectorXd &rhs = sys.rhs;
+      sys.S = S, sys.iP = iP, sys.iQ = iQ, sys.iD = iD, sys.ie = ie, sys.id = id, sys.iUp = iUp, sys.iUn = iUn;
+      sys.use_pos = use_pos, sys.use_neg = use_neg, sys.h = h;
       // The rows' single entries first, noting the rows that carry kernel sums (the normal
       // rows m = -S..S, one tangential row per stick node, the equilibrium row); then the
       // kernel sums column by column, so that the writes run along K's column-major storage
@@ -293,35 +308,60 @@ namespace stripcheck::bem
           cQ[equilibrium_row] = 1.0;
           cP[equilibrium_row] = -c.load_ratio * f;
         }
+      return sys;
+    }
 
-      double r_norm = 0.0;
-      const Eigen::VectorXd x = solver ? solver->solve(K, rhs, &r_norm) : Eigen::PartialPivLU<Eigen::MatrixXd>(K).solve(rhs);
-      if (!solver)
-        r_norm = (K * x - rhs).norm();
-      State s = checked_empty_state(t, x, r_norm, rhs, h);
-      for (int k = -(S - 1); k <= S - 1; ++k)
-        {
-          s.P[k + S] = x(iP + k + S - 1);
-          s.Q[k + S] = x(iQ + k + S - 1);
-        }
-      s.Dp = x(iD);
-      s.e = x(ie);
-      s.delta = x(id);
-      s.has_U_pos = use_pos;
-      s.has_U_neg = use_neg;
-      if (use_pos)
-        s.U_pos = x(iUp);
-      if (use_neg)
-        s.U_neg = x(iUn);
+    // u~ at every node from the state's tractions (the tangential rows' sums).
+    void fill_u(const InfluenceTable &t, State &s)
+    {
+      const int S = (static_cast<int>(s.P.size()) - 1) / 2;
       s.u.assign(2 * S + 1, 0.0);
       for (int m = -S; m <= S; ++m)
         {
           double v = -s.delta;
           for (int k = -(S - 1); k <= S - 1; ++k)
-            v += h * (s.P[k + S] * t.kq(m - k) + s.Q[k + S] * t.ku(m - k));
+            v += s.h * (s.P[k + S] * t.kq(m - k) + s.Q[k + S] * t.ku(m - k));
           s.u[m + S] = v;
         }
+    }
+
+    // The state of a solution x of the system (checked); u~ only when asked (with_u).
+    State state_of(const InfluenceTable &t, const ConfigSystem &sys, const Eigen::VectorXd &x, double r_norm,
+                   bool with_u)
+    {
+      const int S = sys.S;
+      State s = checked_empty_state(t, x, r_norm, sys.rhs, sys.h);
+      for (int k = -(S - 1); k <= S - 1; ++k)
+        {
+          s.P[k + S] = x(sys.iP + k + S - 1);
+          s.Q[k + S] = x(sys.iQ + k + S - 1);
+        }
+      s.Dp = x(sys.iD);
+      s.e = x(sys.ie);
+      s.delta = x(sys.id);
+      s.has_U_pos = sys.use_pos;
+      s.has_U_neg = sys.use_neg;
+      if (sys.use_pos)
+        s.U_pos = x(sys.iUp);
+      if (sys.use_neg)
+        s.U_neg = x(sys.iUn);
+      if (with_u)
+        fill_u(t, s);
       return s;
+    }
+
+    // `solver`: the march's reused factorisation (bem/reused_factorisation.h); without one, a
+    // direct LU.
+    State solve_config(const InfluenceTable &t, const Config &c, double f,
+                       internal::ReusedFactorisation *solver = nullptr)
+    {
+      const ConfigSystem sys = assemble_config(t, c, f);
+      double r_norm = 0.0;
+      const Eigen::VectorXd x = solver ? solver->solve(sys.K, sys.rhs, &r_norm)
+                                       : Eigen::PartialPivLU<Eigen::MatrixXd>(sys.K).solve(sys.rhs);
+      if (!solver)
+        r_norm = (sys.K * x - sys.rhs).norm();
+      return state_of(t, sys, x, r_norm, true);
     }
 
     // The normal loading's configurations are symmetric (note 8): node m and -m have the same
@@ -494,14 +534,31 @@ namespace stripcheck::bem
     {
       const int S = static_cast<int>(t.elements_per_half_width());
       n_solves = 0;
+      // The system is assembled once; each recession turns the receded node's stick row into
+      // its slip row in place (the entries assemble_config gives that configuration, bit for
+      // bit), and the solver extends its last row update by that row (solve_row_replaced).
+      ConfigSystem sys;
+      int          receded_row = -1;
       for (;;)
         {
           cfg = tangential_config(S, m1, m2, U, slip_sign, ratio);
-          State s = solve_config(t, cfg, f, &solver);
+          double          r_norm = 0.0;
+          Eigen::VectorXd x;
+          if (receded_row < 0)
+            {
+              sys = assemble_config(t, cfg, f);
+              x   = solver.solve(sys.K, sys.rhs, &r_norm);
+            }
+          else
+            x = solver.solve_row_replaced(sys.K, sys.rhs, receded_row, &r_norm);
+          State s = state_of(t, sys, x, r_norm, false);
           ++n_solves;
           const auto [worst, excess] = largest_violation(s, m1, m2, f);
           if (excess == 0.0)
-            return s;
+            {
+              fill_u(t, s);
+              return s;
+            }
           if (m1 == m2)
             throw NoConvergence("Q/(fP) = " + std::to_string(ratio) + " leaves no stick node at S = " +
                                   std::to_string(S) + " (the stick zone is narrower than a node spacing: raise S)",
@@ -509,6 +566,18 @@ namespace stripcheck::bem
           const int end = (worst - m1 <= m2 - worst) ? m1 : m2;
           slip_sign[end + S] = s.Q[end + S] >= 0 ? 1.0 : -1.0;
           (end == m1 ? m1 : m2) = (end == m1 ? m1 + 1 : m2 - 1);
+          if (std::abs(end) == S)
+            {
+              // An edge node has no tangential row: the next configuration's system is this
+              // one, solved again in full as before.
+              receded_row = -1;
+              continue;
+            }
+          receded_row = sys.tangential_row(end);
+          sys.K.row(receded_row).setZero();
+          sys.K(receded_row, sys.iQ + end + S - 1) = 1.0;
+          sys.K(receded_row, sys.iP + end + S - 1) = -slip_sign[end + S] * f;
+          sys.rhs(receded_row) = 0.0;
         }
     }
 

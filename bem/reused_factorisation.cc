@@ -1,5 +1,6 @@
 #include "bem/reused_factorisation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -13,6 +14,7 @@ namespace stripcheck::bem::internal
     since_[K.rows()] = Since{};
     reference_matrix_[K.rows()] = K;
     z_[K.rows()].clear();
+    last_row_update_.erase(K.rows());
     return it->second.solve(rhs);
   }
 
@@ -59,6 +61,7 @@ namespace stripcheck::bem::internal
       if (changed[i])
         rows.push_back(i);
     const Eigen::VectorXd y = lu->second.solve(rhs);
+    RowUpdate             kept;
     if (rows.empty())
       x = y;
     else
@@ -80,13 +83,100 @@ namespace stripcheck::bem::internal
             for (Eigen::Index j = 0; j < k; ++j)
               D(j, col) = kc[rows[j]] - k0c[rows[j]];
           }
-        const Eigen::MatrixXd C = Eigen::MatrixXd::Identity(k, k) + D * Z;
+        kept.DZ = D * Z;
+        const Eigen::MatrixXd C = Eigen::MatrixXd::Identity(k, k) + kept.DZ;
         x = y - Z * C.partialPivLu().solve(D * y);
+        kept.D = std::move(D);
       }
     if (!x.allFinite())
       return false;
     residual = (K * x - rhs).norm();
-    return residual <= options_.relative_tolerance * rhs.norm();
+    if (!(residual <= options_.relative_tolerance * rhs.norm()))
+      return false;
+    kept.rows = std::move(rows);
+    kept.y    = y;
+    kept.rhs  = rhs;
+    last_row_update_[n] = std::move(kept);
+    return true;
+  }
+
+  Eigen::VectorXd ReusedFactorisation::solve_row_replaced(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs,
+                                                          Eigen::Index row, double *residual_norm)
+  {
+    const Eigen::Index n    = K.rows();
+    const auto         last = last_row_update_.find(n);
+    const auto         lu   = reference_.find(n);
+    const auto         K0   = reference_matrix_.find(n);
+    if (row < 0 || row >= n || last == last_row_update_.end() || lu == reference_.end() ||
+        K0 == reference_matrix_.end())
+      return solve(K, rhs, residual_norm);
+    RowUpdate         &u  = last->second;
+    const auto         at = std::lower_bound(u.rows.begin(), u.rows.end(), row);
+    const bool         is_new = at == u.rows.end() || *at != row;
+    const Eigen::Index p      = at - u.rows.begin();
+    const Eigen::Index k      = static_cast<Eigen::Index>(u.rows.size()) + (is_new ? 1 : 0);
+    if (k > static_cast<Eigen::Index>(options_.max_changed_rows_per_unknown * n))
+      return solve(K, rhs, residual_norm); // outgrown: solve() refactorises
+    ++n_solves_;
+    auto &cache = z_[n];
+    auto  z_of  = [&](Eigen::Index r) -> const Eigen::VectorXd & {
+      auto c = cache.find(r);
+      if (c == cache.end())
+        c = cache.emplace(r, lu->second.solve(Eigen::VectorXd::Unit(n, r))).first;
+      return c->second;
+    };
+    Eigen::VectorXd d(n); // the new row of D
+    for (Eigen::Index col = 0; col < n; ++col)
+      d(col) = K(row, col) - K0->second(row, col);
+    std::vector<Eigen::Index> rows = u.rows;
+    if (is_new)
+      rows.insert(rows.begin() + p, row);
+    Eigen::MatrixXd D(k, n), DZ(k, k), Z(n, k);
+    for (Eigen::Index j = 0, old = 0; j < k; ++j)
+      {
+        Z.col(j) = z_of(rows[j]);
+        if (j == p)
+          D.row(j) = d.transpose();
+        else
+          D.row(j) = u.D.row(old);
+        if (j != p || !is_new)
+          ++old;
+      }
+    // D Z: the old entries stay; row p (and, for a new row, column p) are new.
+    for (Eigen::Index i = 0, oi = 0; i < k; ++i)
+      {
+        for (Eigen::Index j = 0, oj = 0; j < k; ++j)
+          {
+            if (i == p || j == p)
+              DZ(i, j) = i == p ? d.dot(Z.col(j)) : D.row(i).dot(Z.col(j));
+            else
+              DZ(i, j) = u.DZ(oi, oj);
+            if (j != p || !is_new)
+              ++oj;
+          }
+        if (i != p || !is_new)
+          ++oi;
+      }
+    Eigen::VectorXd y = u.y + z_of(row) * (rhs(row) - u.rhs(row));
+    const Eigen::MatrixXd C = Eigen::MatrixXd::Identity(k, k) + DZ;
+    Eigen::VectorXd       x = y - Z * C.partialPivLu().solve(D * y);
+    const double          residual = (K * x - rhs).norm();
+    if (!x.allFinite() || !(residual <= options_.relative_tolerance * rhs.norm()))
+      {
+        --n_solves_;
+        last_row_update_.erase(n);
+        return solve(K, rhs, residual_norm);
+      }
+    ++n_row_updates_;
+    last_by_rows_[n] = true;
+    u.rows           = std::move(rows);
+    u.D              = std::move(D);
+    u.DZ             = std::move(DZ);
+    u.y              = std::move(y);
+    u.rhs(row)       = rhs(row);
+    if (residual_norm)
+      *residual_norm = residual;
+    return last_solution_[n] = x;
   }
 
   bool ReusedFactorisation::gmres(const Eigen::PartialPivLU<Eigen::MatrixXd> &lu, const Eigen::MatrixXd &K,
@@ -175,6 +265,7 @@ namespace stripcheck::bem::internal
             *residual_norm = residual;
           return last_solution_[K.rows()] = x;
         }
+      last_row_update_.erase(K.rows());
       // A run of row updates that has outgrown its reference: GMRES would need about k
       // iterations a solve from here, so the matrix is factorised as the new reference.
       const bool outgrown = too_many && by_rows;

@@ -71,6 +71,15 @@ namespace stripcheck::bem::internal
     /// check of the solve costs no further product with K).
     Eigen::VectorXd solve(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs, double *residual_norm = nullptr);
 
+    /// As solve, for a K and rhs that differ from those of the last solve of their size in
+    /// row `row` alone (the caller's promise: a Mindlin increment's recession turns one stick
+    /// row into a slip row). When that last solve was a row update, this one extends it by
+    /// the row: O(n k) for the update and one product with K for the residual check, against
+    /// the O(n^2) scan of K and the O(n k^2) product of a row update from scratch. Otherwise,
+    /// or when the check fails, it is solve().
+    Eigen::VectorXd solve_row_replaced(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs, Eigen::Index row,
+                                       double *residual_norm = nullptr);
+
     unsigned int n_factorisations() const { return n_factorisations_; }
     unsigned int n_iterations() const { return n_iterations_; }
     unsigned int n_solves() const { return n_solves_; }
@@ -98,6 +107,16 @@ namespace stripcheck::bem::internal
     std::map<Eigen::Index, Eigen::MatrixXd> reference_matrix_;              // K_0 by system size
     std::map<Eigen::Index, std::map<Eigen::Index, Eigen::VectorXd>> z_;     // K_0^{-1} e_i by size, row
     std::map<Eigen::Index, bool> last_by_rows_; // the last solve of the size was a row update
+    // The last row update of a size, kept for solve_row_replaced: its changed rows
+    // (ascending), D = E^T (K - K_0), D Z, y = K_0^{-1} rhs and rhs. Dropped whenever a solve
+    // of the size is not a row update.
+    struct RowUpdate
+    {
+      std::vector<Eigen::Index> rows;
+      Eigen::MatrixXd           D, DZ;
+      Eigen::VectorXd           y, rhs;
+    };
+    std::map<Eigen::Index, RowUpdate> last_row_update_;
     unsigned int n_row_updates_ = 0;
     std::map<Eigen::Index, Eigen::PartialPivLU<Eigen::MatrixXd>> reference_; // by system size
     std::map<Eigen::Index, Eigen::VectorXd> last_solution_;                  // by system size

@@ -110,8 +110,10 @@ namespace
   }
   // Mindlin at the front end's automatic b/a step (0.04, bem/b over a step = 0): the issue-15
   // figure S = 160 against S = 40 (the same 103 steps at every S, so the ratio is the cost
-  // per step's growth; 16x is O(S^2) a step). Measured 2026-12-17: 19.6 and 385 ms, 154 and
-  // 235 solves (the Mindlin increments recede the stick zone one node a solve).
+  // per step's growth; 16x is O(S^2) a step). Measured 2026-12-17: 19.6 and 385 ms (19.6x)
+  // before a recession's solve extended the last row update by its one row
+  // (ReusedFactorisation::solve_row_replaced); after, 18.7-19.8 and 231-290 ms (12.4-14.6x,
+  // three runs), the same 154 and 235 solves.
   void BM_mindlin_automatic_step(benchmark::State &state)
   {
     Problem p;

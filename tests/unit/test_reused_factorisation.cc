@@ -72,3 +72,43 @@ TEST(ReusedFactorisation, RowUpdatesGiveTheDirectSolutionWithoutRefactorising)
   expect_direct(K, r, s.solve(K, r));
   EXPECT_EQ(s.n_row_updates(), 9u);
 }
+
+// solve_row_replaced: the caller says which one row changed since the last solve (and its
+// rhs entry with it); the update extends the last row update by that row. Every solution is
+// the direct LU's, a row replaced twice keeps its one slot, and the same n/8 limit refactorises.
+TEST(ReusedFactorisation, RowReplacedExtendsTheLastRowUpdate)
+{
+  const int       n = 64;
+  std::mt19937    g(11);
+  Eigen::MatrixXd K(n, n);
+  for (int i = 0; i < n; ++i)
+    K.row(i) = random_row(n, i, g);
+  Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+
+  ReusedFactorisation s;
+  expect_direct(K, r, s.solve(K, r)); // the reference
+  K.row(5) = random_row(n, 5, g);
+  expect_direct(K, r, s.solve(K, r)); // a row update from scratch: rows {5}
+  const unsigned updates = s.n_row_updates();
+  for (int row : {9, 2, 9, 30, 5, 61, 17}) // new rows, before and after the kept ones, and repeats
+    {
+      K.row(row) = random_row(n, row, g);
+      r(row) += 0.25;
+      expect_direct(K, r, s.solve_row_replaced(K, r, row));
+    }
+  EXPECT_EQ(s.n_factorisations(), 1u);
+  EXPECT_EQ(s.n_row_updates(), updates + 7); // rows {2, 5, 9, 17, 30, 61}: 6 of at most 8
+  for (int row : {40, 50}) // the 7th and 8th rows
+    {
+      K.row(row) = random_row(n, row, g);
+      expect_direct(K, r, s.solve_row_replaced(K, r, row));
+    }
+  EXPECT_EQ(s.n_factorisations(), 1u);
+  K.row(45) = random_row(n, 45, g); // a 9th: outgrown, refactorised
+  expect_direct(K, r, s.solve_row_replaced(K, r, 45));
+  EXPECT_EQ(s.n_factorisations(), 2u);
+  // With no row update to extend (the last solve factorised), it is a plain solve.
+  K.row(7) = random_row(n, 7, g);
+  expect_direct(K, r, s.solve_row_replaced(K, r, 7));
+  EXPECT_EQ(s.n_factorisations(), 2u);
+}
