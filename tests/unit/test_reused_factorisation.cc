@@ -23,6 +23,15 @@ namespace
     return r;
   }
 
+  // An n x n matrix of such rows.
+  Eigen::MatrixXd random_matrix(int n, std::mt19937 &g)
+  {
+    Eigen::MatrixXd K(n, n);
+    for (int i = 0; i < n; ++i)
+      K.row(i) = random_row(n, i, g);
+    return K;
+  }
+
   // |x - K^{-1} r| against the direct LU: 1e-12 relative, the solver's own tolerance
   // (residual <= 1e-13 |r|) times the condition number of these matrices (about 3).
   void expect_direct(const Eigen::MatrixXd &K, const Eigen::VectorXd &r, const Eigen::VectorXd &x)
@@ -36,9 +45,7 @@ TEST(ReusedFactorisation, RowUpdatesGiveTheDirectSolutionWithoutRefactorising)
 {
   const int       n = 64; // k_max = n/8 = 8 changed rows
   std::mt19937    g(7);
-  Eigen::MatrixXd K(n, n);
-  for (int i = 0; i < n; ++i)
-    K.row(i) = random_row(n, i, g);
+  Eigen::MatrixXd K = random_matrix(n, g);
   Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
 
   ReusedFactorisation s;
@@ -80,9 +87,7 @@ TEST(ReusedFactorisation, RowReplacedExtendsTheLastRowUpdate)
 {
   const int       n = 64;
   std::mt19937    g(11);
-  Eigen::MatrixXd K(n, n);
-  for (int i = 0; i < n; ++i)
-    K.row(i) = random_row(n, i, g);
+  Eigen::MatrixXd K = random_matrix(n, g);
   Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
 
   ReusedFactorisation s;
