@@ -220,6 +220,12 @@ namespace stripcheck::bem
       // The row of node m's tangential condition in a configuration whose nodes -(S-1)..S-1
       // each have one (stick or slip: tangential_config's).
       int tangential_row(int m) const { return 2 * S + 1 + (m + S - 1); }
+      // Row `row` the slip condition of node m: Q_m - slip_sign f P_m = 0 (its rhs is 0).
+      void set_slip_row(int row, int m, double slip_sign, double f)
+      {
+        K(row, iQ + m + S - 1) = 1.0;
+        K(row, iP + m + S - 1) = -slip_sign * f;
+      }
     };
 
     ConfigSystem assemble_config(const InfluenceTable &t, const Config &c, double f)
@@ -286,9 +292,7 @@ namespace stripcheck::bem
             {
               if (std::abs(m) == S)
                 throw NoConvergence("internal: slip condition at an edge node", 0, 0.0);
-              K(row, iQ + m + S - 1) = 1.0;
-              K(row, iP + m + S - 1) = -nc.slip_sign * f;
-              ++row;
+              sys.set_slip_row(row++, m, nc.slip_sign, f);
             }
         }
       const int equilibrium_row = row++;
@@ -575,8 +579,7 @@ namespace stripcheck::bem
             }
           receded_row = sys.tangential_row(end);
           sys.K.row(receded_row).setZero();
-          sys.K(receded_row, sys.iQ + end + S - 1) = 1.0;
-          sys.K(receded_row, sys.iP + end + S - 1) = -slip_sign[end + S] * f;
+          sys.set_slip_row(receded_row, end, slip_sign[end + S], f);
           sys.rhs(receded_row) = 0.0;
         }
     }

@@ -18,6 +18,15 @@ namespace stripcheck::bem::internal
     return it->second.solve(rhs);
   }
 
+  const Eigen::VectorXd &ReusedFactorisation::z_column(Eigen::Index n, Eigen::Index row)
+  {
+    auto &cache = z_[n];
+    auto  c     = cache.find(row);
+    if (c == cache.end())
+      c = cache.emplace(row, reference_.at(n).solve(Eigen::VectorXd::Unit(n, row))).first;
+    return c->second;
+  }
+
   bool ReusedFactorisation::row_update(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs, Eigen::VectorXd &x,
                                        double &residual, bool &too_many)
   {
@@ -67,15 +76,9 @@ namespace stripcheck::bem::internal
     else
       {
         const Eigen::Index k = static_cast<Eigen::Index>(rows.size());
-        auto              &cache = z_[n];
         Eigen::MatrixXd    Z(n, k), D(k, n);
         for (Eigen::Index j = 0; j < k; ++j)
-          {
-            auto c = cache.find(rows[j]);
-            if (c == cache.end())
-              c = cache.emplace(rows[j], lu->second.solve(Eigen::VectorXd::Unit(n, rows[j]))).first;
-            Z.col(j) = c->second;
-          }
+          Z.col(j) = z_column(n, rows[j]);
         // D gathered column by column (K's storage order; a row of K strides by n).
         for (Eigen::Index col = 0; col < n; ++col)
           {
@@ -118,13 +121,6 @@ namespace stripcheck::bem::internal
     if (k > static_cast<Eigen::Index>(options_.max_changed_rows_per_unknown * n))
       return solve(K, rhs, residual_norm); // outgrown: solve() refactorises
     ++n_solves_;
-    auto &cache = z_[n];
-    auto  z_of  = [&](Eigen::Index r) -> const Eigen::VectorXd & {
-      auto c = cache.find(r);
-      if (c == cache.end())
-        c = cache.emplace(r, lu->second.solve(Eigen::VectorXd::Unit(n, r))).first;
-      return c->second;
-    };
     Eigen::VectorXd d(n); // the new row of D
     for (Eigen::Index col = 0; col < n; ++col)
       d(col) = K(row, col) - K0->second(row, col);
@@ -134,7 +130,7 @@ namespace stripcheck::bem::internal
     Eigen::MatrixXd D(k, n), DZ(k, k), Z(n, k);
     for (Eigen::Index j = 0, old = 0; j < k; ++j)
       {
-        Z.col(j) = z_of(rows[j]);
+        Z.col(j) = z_column(n, rows[j]);
         if (j == p)
           D.row(j) = d.transpose();
         else
@@ -157,7 +153,7 @@ namespace stripcheck::bem::internal
         if (i != p || !is_new)
           ++oi;
       }
-    Eigen::VectorXd y = u.y + z_of(row) * (rhs(row) - u.rhs(row));
+    Eigen::VectorXd y = u.y + z_column(n, row) * (rhs(row) - u.rhs(row));
     const Eigen::MatrixXd C = Eigen::MatrixXd::Identity(k, k) + DZ;
     Eigen::VectorXd       x = y - Z * C.partialPivLu().solve(D * y);
     const double          residual = (K * x - rhs).norm();
@@ -168,7 +164,6 @@ namespace stripcheck::bem::internal
         return solve(K, rhs, residual_norm);
       }
     ++n_row_updates_;
-    last_by_rows_[n] = true;
     u.rows           = std::move(rows);
     u.D              = std::move(D);
     u.DZ             = std::move(DZ);
@@ -256,11 +251,11 @@ namespace stripcheck::bem::internal
       Eigen::VectorXd x;
       double          residual = 0;
       bool            too_many = false;
-      bool           &by_rows  = last_by_rows_[K.rows()];
+      // Whether the last solve of the size was a row update (its state is kept then alone).
+      const bool      by_rows  = last_row_update_.count(K.rows()) > 0;
       if (row_update(K, rhs, x, residual, too_many))
         {
           ++n_row_updates_;
-          by_rows = true;
           if (residual_norm)
             *residual_norm = residual;
           return last_solution_[K.rows()] = x;
@@ -269,7 +264,6 @@ namespace stripcheck::bem::internal
       // A run of row updates that has outgrown its reference: GMRES would need about k
       // iterations a solve from here, so the matrix is factorised as the new reference.
       const bool outgrown = too_many && by_rows;
-      by_rows             = false;
       if (outgrown)
         return direct_solve();
     }

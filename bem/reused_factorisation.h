@@ -103,13 +103,16 @@ namespace stripcheck::bem::internal
     bool row_update(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs, Eigen::VectorXd &x, double &residual,
                     bool &too_many);
 
+    // Z's column K_0^{-1} e_row of the size's reference, solved once and kept in z_.
+    const Eigen::VectorXd &z_column(Eigen::Index n, Eigen::Index row);
+
     Options options_;
     std::map<Eigen::Index, Eigen::MatrixXd> reference_matrix_;              // K_0 by system size
     std::map<Eigen::Index, std::map<Eigen::Index, Eigen::VectorXd>> z_;     // K_0^{-1} e_i by size, row
-    std::map<Eigen::Index, bool> last_by_rows_; // the last solve of the size was a row update
     // The last row update of a size, kept for solve_row_replaced: its changed rows
     // (ascending), D = E^T (K - K_0), D Z, y = K_0^{-1} rhs and rhs. Dropped whenever a solve
-    // of the size is not a row update.
+    // of the size is not a row update (so it is there exactly when the last solve of the
+    // size was one).
     struct RowUpdate
     {
       std::vector<Eigen::Index> rows;

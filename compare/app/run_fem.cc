@@ -607,13 +607,16 @@ namespace stripcheck::app
       // 3 |v(2 dt) - v(dt)|, the margin the levels' remainder carries too.
       const bool   stepped = levels.stepped;
       const Level &halved  = levels.halved;
+      const double step_margin = 3.0;
       double       step_a = 0, step_p = 0, step_e = 0;
       if (stepped)
         {
           const Level &l = levels.first_pass;
-          step_a = 3 * std::abs(0.5 * (halved.right + halved.left) - 0.5 * (l.right + l.left));
-          step_p = 3 * std::abs(halved.profile.pmax_over_pH() - l.profile.pmax_over_pH());
-          step_e = r0.full_model ? 3 * std::abs(0.5 * ((halved.right - halved.left) - (l.right - l.left))) / a.value : 0.0;
+          step_a = step_margin * std::abs(0.5 * (halved.right + halved.left) - 0.5 * (l.right + l.left));
+          step_p = step_margin * std::abs(halved.profile.pmax_over_pH() - l.profile.pmax_over_pH());
+          step_e = r0.full_model
+                     ? step_margin * std::abs(0.5 * ((halved.right - halved.left) - (l.right - l.left))) / a.value
+                     : 0.0;
           t.a_over_aH_estimate.error += step_a;
           t.pmax_over_pH_estimate.error += step_p;
           t.e_over_a_estimate.error += step_e;
@@ -635,8 +638,8 @@ namespace stripcheck::app
           if (stepped && zh.size() == zf.size() && t.stick_zones_error.size() == zh.size())
             for (std::size_t i = 0; i < zh.size(); ++i)
               {
-                t.stick_zones_error[i].first += 3 * std::abs(zh[i].first - zf[i].first);
-                t.stick_zones_error[i].second += 3 * std::abs(zh[i].second - zf[i].second);
+                t.stick_zones_error[i].first += step_margin * std::abs(zh[i].first - zf[i].first);
+                t.stick_zones_error[i].second += step_margin * std::abs(zh[i].second - zf[i].second);
               }
         }
       if (scene.regime == "fretting")
@@ -854,7 +857,8 @@ namespace stripcheck::app
     double       last_N = 0, last_bar = 0;
     unsigned int n_runs = 0;
     bool         met    = false;
-    bool failed = false, unestimated = false;
+    bool  failed = false, unestimated = false;
+    Scene used; // the scene of the run kept
     for (;;)
       {
         const Scene sN = with_fem_resolution(scene, N);
@@ -875,6 +879,7 @@ namespace stripcheck::app
               break;
             }
         ++n_runs;
+        used             = sN;
         const double bar = largest_bar(run.profile);
         if (bar < 0)
           {
@@ -910,6 +915,10 @@ namespace stripcheck::app
     t.error_estimate_method = log.str() + "; " + t.error_estimate_method;
     if (!met)
       t.warnings.push_back("FEM: " + log.str());
+    // Increments the scene gave explicitly, checked at the N used (scene.cc checks an
+    // explicit N).
+    if (!coarse_increments_warning(used).empty())
+      t.warnings.push_back(coarse_increments_warning(used));
     // The time of every run it took (wall_seconds: the solve and its error-bar levels).
     t.wall_seconds = seconds;
     return run;

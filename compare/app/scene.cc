@@ -540,7 +540,9 @@ namespace stripcheck::app
         require(aH <= 0.25 * s.roller_radius, "fem/roller model", s.fem_roller_model,
                 "needs a_H/R <= 0.25 (the scene has a_H/R about " + fmt(aH / s.roller_radius) +
                   "): the disc's paired rim, holding the contact zone 1.25 a_H, lies within |x| <= R/2");
-      // An automatic N is checked where it is picked (run_fem_at).
+      // An automatic N gets no thin-strip warning (its own bars decide how far it refines,
+      // and say when the cap stops it); its increments are checked at the N it picks
+      // (run_fem_at).
       const double b_over_aH = s.strip_semi_thickness / aH;
       const double n_thick   = b_over_aH * s.fem_elements_per_hertz_half_width;
       if (!s.fem_automatic_resolution && n_thick < 4.0)
@@ -548,11 +550,8 @@ namespace stripcheck::app
                              " element sizes h = a_H/N thick (fewer than 4: its bending along x is not resolved, "
                              "whatever its layers resolve through the thickness); raise fem/elements per "
                              "hertz half-width to at least " + fmt(std::ceil(4.0 / b_over_aH)));
-      if (!s.fem_automatic_resolution && history && s.fem_load_increments < 4.0 * s.fem_elements_per_hertz_half_width)
-        s.warnings.push_back("FEM: " + std::to_string(s.fem_load_increments) +
-                             " load increments for N = " + fmt(s.fem_elements_per_hertz_half_width) +
-                             " (fewer than 4N): the contact edge advances more than a quarter element per step, "
-                             "which can split a stick zone; set fem/load increments = 0 (automatic)");
+      if (!s.fem_automatic_resolution && !coarse_increments_warning(s).empty())
+        s.warnings.push_back(coarse_increments_warning(s));
     }
 
     if (S == 0)
@@ -599,6 +598,16 @@ namespace stripcheck::app
     prm.print_parameters(out, ParameterHandler::PRM);
     s.resolved_prm = out.str();
     return s;
+  }
+
+  std::string coarse_increments_warning(const Scene &s)
+  {
+    if (!is_history_regime(s.regime) || s.fem_load_increments >= 4.0 * s.fem_elements_per_hertz_half_width)
+      return "";
+    return "FEM: " + std::to_string(s.fem_load_increments) + " load increments for N = " +
+           fmt(s.fem_elements_per_hertz_half_width) +
+           " (fewer than 4N): the contact edge advances more than a quarter element per step, "
+           "which can split a stick zone; set fem/load increments = 0 (automatic)";
   }
 
   unsigned int automatic_load_increments(double N)

@@ -122,6 +122,9 @@ namespace stripcheck::app
   /// The FEM's automatic load increments at N elements per a_H: max(40, 4N), so that the
   /// contact edge advances at most a quarter element per step.
   unsigned int automatic_load_increments(double elements_per_hertz_half_width);
+  /// The warning of FEM load increments too few for the scene's N (fewer than 4N in a
+  /// history regime), or "".
+  std::string coarse_increments_warning(const Scene &scene);
   /// The largest N the FEM accepts for the scene's element order and regime (N k <= 128
   /// frictionless, 64 otherwise: beyond, minutes and gigabytes on one machine).
   double fem_max_elements_per_hertz_half_width(const Scene &scene);
