@@ -173,6 +173,12 @@ namespace stripcheck::fem
     /// output_results writes from this rank): for independent solves spread over the ranks,
     /// as `converge` does. In a serial run the two are the same.
     bool use_all_ranks = true;
+    /// History regimes with more than one step: also march the same condensed system once
+    /// more with half the load and tangential increments (at least 1 each), reusing the run's
+    /// factorisation, and report it in Result::halved_increments: the load stepping's own
+    /// error at the run's mesh, for the front end's error bars. Under mpirun with
+    /// use_all_ranks the two marches run on ranks 0 and 1 side by side.
+    bool step_check = false;
   };
 
   enum class NodeState
@@ -271,6 +277,21 @@ namespace stripcheck::fem
     unsigned int n_cycle_breaks = 0;
     double max_coulomb_violation = 0, max_complementarity = 0; // over every step
     std::vector<Step> steps;          // every converged step (history regimes)
+
+    /// Problem::step_check: the final state of the same history marched with half the
+    /// increments (computed false where not asked, or not applicable: a one-step regime;
+    /// failure holds why it did not converge, its nodes then empty).
+    struct HalvedIncrements
+    {
+      bool computed = false;
+      std::string failure;
+      double contact_half_width = 0, eccentricity = 0; // as Result's
+      double contact_half_width_left = 0, contact_half_width_right = 0;
+      std::vector<ContactNode> nodes; // the final step's
+      unsigned int n_steps = 0;
+      double seconds = 0; // its march alone, on the rank that marched it
+      bool concurrent = false; // marched on another rank beside the run's march (mpirun)
+    } halved_increments;
   };
 
   /// The model in deal.II tutorial structure (make_grid / setup_system / assemble_system /

@@ -19,6 +19,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace stripcheck::fem
@@ -30,6 +31,192 @@ namespace stripcheck::fem
     double seconds_since(std::chrono::steady_clock::time_point t0)
     {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+
+    // A march's outcome as doubles, for one MPI broadcast (counts, flags and enums are
+    // small integers, exact in a double; the replicated model gives every rank the same
+    // candidates, so the sizes agree).
+    struct Buffer
+    {
+      std::vector<double> v;
+      std::size_t         at = 0;
+      void                put(double x) { v.push_back(x); }
+      double              get() { return v.at(at++); }
+      template <typename T>
+      void put_all(const std::vector<T> &xs)
+      {
+        put(static_cast<double>(xs.size()));
+        for (const auto x : xs)
+          put(static_cast<double>(x));
+      }
+      template <typename T>
+      void get_all(std::vector<T> &xs)
+      {
+        xs.resize(static_cast<std::size_t>(get()));
+        for (auto &&x : xs)
+          x = static_cast<T>(get());
+      }
+      void put_states(const std::vector<NodeState> &xs)
+      {
+        put(static_cast<double>(xs.size()));
+        for (const auto x : xs)
+          put(static_cast<int>(x));
+      }
+      void get_states(std::vector<NodeState> &xs)
+      {
+        xs.resize(static_cast<std::size_t>(get()));
+        for (auto &x : xs)
+          x = static_cast<NodeState>(static_cast<int>(get()));
+      }
+      void put_string(const std::string &s)
+      {
+        std::vector<double> c(s.begin(), s.end());
+        put_all(c);
+      }
+      std::string get_string()
+      {
+        std::vector<double> c;
+        get_all(c);
+        std::string s;
+        for (const double x : c)
+          s.push_back(static_cast<char>(x));
+        return s;
+      }
+      void broadcast(MPI_Comm comm, unsigned int root)
+      {
+        unsigned long long n = v.size();
+        MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, static_cast<int>(root), comm);
+        v.resize(n);
+        MPI_Bcast(v.data(), static_cast<int>(n), MPI_DOUBLE, static_cast<int>(root), comm);
+        at = 0;
+      }
+    };
+
+    void pack_nodes(Buffer &b, const std::vector<ContactNode> &nodes)
+    {
+      b.put(static_cast<double>(nodes.size()));
+      for (const auto &n : nodes)
+        for (const double x : {n.x, n.pressure, n.gap, double(n.active), n.shear, double(static_cast<int>(n.state)),
+                               n.slip, n.normal_force, n.tangential_force})
+          b.put(x);
+    }
+    std::vector<ContactNode> unpack_nodes(Buffer &b)
+    {
+      std::vector<ContactNode> nodes(static_cast<std::size_t>(b.get()));
+      for (auto &n : nodes)
+        {
+          n.x                = b.get();
+          n.pressure         = b.get();
+          n.gap              = b.get();
+          n.active           = b.get() != 0.0;
+          n.shear            = b.get();
+          n.state            = static_cast<NodeState>(static_cast<int>(b.get()));
+          n.slip             = b.get();
+          n.normal_force     = b.get();
+          n.tangential_force = b.get();
+        }
+      return nodes;
+    }
+
+    void pack_march(Buffer &b, const std::vector<HistoryState> &states, const std::vector<Step> &steps,
+                    const std::vector<bool> &active, const std::vector<double> &counters)
+    {
+      b.put(static_cast<double>(states.size()));
+      for (const auto &s : states)
+        {
+          for (const double x : {s.P, s.Q, s.delta_n, s.delta_t, s.a_right, s.a_left})
+            b.put(x);
+          b.put_all(s.lambda_n);
+          b.put_all(s.lambda_t);
+          b.put_states(s.state);
+          b.put_all(s.direction);
+          b.put_all(s.gap);
+          b.put_all(s.u_rel);
+          b.put_all(s.anchor);
+        }
+      b.put(static_cast<double>(steps.size()));
+      for (const auto &s : steps)
+        {
+          for (const double x : {double(s.index), s.normal_load, s.tangential_load, s.contact_half_width, s.eccentricity,
+                                 s.tangential_shift, double(s.n_iterations), double(s.n_cutbacks),
+                                 double(s.n_cycle_breaks), double(s.n_stick), double(s.n_slip), double(s.n_open),
+                                 s.coulomb_violation, s.complementarity, s.tangential_equilibrium,
+                                 s.normal_equilibrium, s.seconds})
+            b.put(x);
+          pack_nodes(b, s.nodes);
+        }
+      b.put_all(active);
+      b.put_all(counters);
+    }
+    void unpack_march(Buffer &b, std::vector<HistoryState> &states, std::vector<Step> &steps, std::vector<bool> &active,
+                      std::vector<double> &counters)
+    {
+      states.resize(static_cast<std::size_t>(b.get()));
+      for (auto &s : states)
+        {
+          for (double *x : {&s.P, &s.Q, &s.delta_n, &s.delta_t, &s.a_right, &s.a_left})
+            *x = b.get();
+          b.get_all(s.lambda_n);
+          b.get_all(s.lambda_t);
+          b.get_states(s.state);
+          b.get_all(s.direction);
+          b.get_all(s.gap);
+          b.get_all(s.u_rel);
+          b.get_all(s.anchor);
+        }
+      steps.resize(static_cast<std::size_t>(b.get()));
+      for (auto &s : steps)
+        {
+          s.index           = static_cast<unsigned int>(b.get());
+          s.normal_load     = b.get();
+          s.tangential_load = b.get();
+          s.contact_half_width = b.get();
+          s.eccentricity       = b.get();
+          s.tangential_shift   = b.get();
+          for (unsigned int *k : {&s.n_iterations, &s.n_cutbacks, &s.n_cycle_breaks, &s.n_stick, &s.n_slip, &s.n_open})
+            *k = static_cast<unsigned int>(b.get());
+          for (double *x : {&s.coulomb_violation, &s.complementarity, &s.tangential_equilibrium, &s.normal_equilibrium,
+                            &s.seconds})
+            *x = b.get();
+          s.nodes = unpack_nodes(b);
+        }
+      b.get_all(active);
+      b.get_all(counters);
+    }
+
+    void pack_failure(Buffer &b, const NoConvergence &e)
+    {
+      b.put_string(e.what());
+      for (const double x : {double(e.n_iterations), e.residual, double(e.n_active), double(e.n_open)})
+        b.put(x);
+    }
+    NoConvergence unpack_failure(Buffer &b)
+    {
+      const std::string  what = b.get_string();
+      const unsigned int it   = static_cast<unsigned int>(b.get());
+      const double       res  = b.get();
+      const unsigned int na = static_cast<unsigned int>(b.get()), no = static_cast<unsigned int>(b.get());
+      return NoConvergence(what, it, res, na, no);
+    }
+
+    void pack_halved(Buffer &b, const Result::HalvedIncrements &h)
+    {
+      for (const double x : {double(h.computed), h.contact_half_width, h.eccentricity, h.contact_half_width_left,
+                             h.contact_half_width_right, double(h.n_steps), h.seconds, double(h.concurrent)})
+        b.put(x);
+      b.put_string(h.failure);
+      pack_nodes(b, h.nodes);
+    }
+    void unpack_halved(Buffer &b, Result::HalvedIncrements &h)
+    {
+      h.computed = b.get() != 0.0;
+      for (double *x : {&h.contact_half_width, &h.eccentricity, &h.contact_half_width_left, &h.contact_half_width_right})
+        *x = b.get();
+      h.n_steps    = static_cast<unsigned int>(b.get());
+      h.seconds    = b.get();
+      h.concurrent = b.get() != 0.0;
+      h.failure    = b.get_string();
+      h.nodes      = unpack_nodes(b);
     }
   } // namespace
 
@@ -809,164 +996,286 @@ namespace stripcheck::fem
     // ---- the load history
     const double w = full ? 1.0 : 0.5, P = prm.normal_load, fr = prm.friction_coefficient;
     result.condensation_seconds = seconds_since(ts);
-    HistorySolver solver(c, prm, w, centre);
-    State         prev;
-    prev.lambda_n.assign(c.m, 0.0);
-    prev.lambda_t.assign(c.m, 0.0);
-    prev.state.assign(c.m, NodeState::open);
-    prev.direction.assign(c.m, 0);
-    prev.gap   = c.g0;
-    prev.u_rel.assign(c.m, 0.0);
-    prev.anchor.assign(c.m, 0.0);
-    states.clear();
-    result.steps.clear();
-    unsigned int total_iterations = 0;
+    // One march of the load history over the condensed system: the targets' (P, Q) in order,
+    // each step cut back as needed (the sub-steps are recorded as steps).
+    struct March
+    {
+      std::vector<State> states;
+      std::vector<Step>  steps;
+      std::vector<bool>  active; // per pair, in the last step
+      unsigned int       n_cutbacks = 0, n_cycle_breaks = 0, total_iterations = 0;
+      double             max_coulomb_violation = 0, max_complementarity = 0, contact_moment = 0;
+      double             seconds = 0;
+    };
+    const bool one_step = prm.regime == Regime::sliding || prm.regime == Regime::frictionless;
+    State      start;
+    start.lambda_n.assign(c.m, 0.0);
+    start.lambda_t.assign(c.m, 0.0);
+    start.state.assign(c.m, NodeState::open);
+    start.direction.assign(c.m, 0);
+    start.gap = c.g0;
+    start.u_rel.assign(c.m, 0.0);
+    start.anchor.assign(c.m, 0.0);
+    if (one_step)
+      // Gross slip (and frictionless contact) does not depend on the history: one step.
+      for (unsigned int i = 0; i < c.m; ++i)
+        if (std::abs(c.x[i]) <= 0.8 * aH)
+          {
+            start.state[i]     = NodeState::slip;
+            start.direction[i] = prm.regime == Regime::sliding ? 1 : 0;
+          }
+    // (P, Q) of each step, with nP normal and nQ tangential increments.
+    auto targets_of = [&](unsigned int nP, unsigned int nQ) {
+      std::vector<std::pair<double, double>> targets;
+      if (one_step)
+        {
+          targets.emplace_back(P, prm.regime == Regime::sliding ? fr * P : 0.0);
+          return targets;
+        }
+      for (unsigned int k = 1; k <= nP; ++k)
+        targets.emplace_back(P * (double(k) / nP) * (double(k) / nP), 0.0);
+      if (prm.regime == Regime::mindlin || prm.regime == Regime::fretting)
+        for (unsigned int k = 1; k <= nQ; ++k)
+          targets.emplace_back(P, prm.tangential_load_ratio * fr * P * k / nQ);
+      if (prm.regime == Regime::fretting)
+        {
+          // Each half cycle in 2 n equal steps (the quarter cycle's n twice); the stick
+          // test of every step is against the last converged u_rel, so a reversal re-sticks
+          // the contact and reverse slip grows from the edges by itself.
+          const double       Qs = prm.tangential_load_ratio * fr * P;
+          const unsigned int n2 = 2 * nQ;
+          for (unsigned int c = 0; c < prm.n_cycles; ++c)
+            for (int dir : {-1, 1})
+              for (unsigned int k = 1; k <= n2; ++k)
+                targets.emplace_back(P, -dir * Qs + dir * 2.0 * Qs * k / n2);
+        }
+      return targets;
+    };
+    auto march = [&](const std::vector<std::pair<double, double>> &targets) {
+      const auto    tm = std::chrono::steady_clock::now();
+      HistorySolver solver(c, prm, w, centre);
+      State         prev = start;
+      March         M;
+        for (const auto &[Pb, Qb] : targets)
+          {
+            const double Pa = prev.P, Qa = prev.Q;
+            double       th_done = 0, th_try = 1;
+            unsigned int cuts = 0, cuts_in_a_row = 0;
+            while (th_done < 1)
+              {
+                const auto   tstep = std::chrono::steady_clock::now();
+                const double Pk = Pa + th_try * (Pb - Pa), Qk = Qa + th_try * (Qb - Qa);
+                State        next;
+                Attempt      info;
+                if (!solver.step(Pk, Qk, prev, M.states.empty() ? nullptr : (M.states.size() > 1 ? &M.states[M.states.size() - 2] : nullptr), next, info))
+                  {
+                    ++M.n_cutbacks;
+                    ++cuts;
+                    if (++cuts_in_a_row > prm.max_cutbacks)
+                      {
+                        unsigned int n_closed = 0;
+                        for (auto s : prev.state)
+                          n_closed += s != NodeState::open;
+                        throw NoConvergence("load step to P = " + fmt(Pk) + ", Q = " + fmt(Qk) + " failed (" + info.why +
+                                              ") after " + std::to_string(prm.max_cutbacks) +
+                                              " cutbacks from the last converged state",
+                                            info.n_iterations, th_try - th_done, n_closed, c.m - n_closed);
+                      }
+                    th_try = th_done + 0.5 * (th_try - th_done);
+                    continue;
+                  }
+                M.total_iterations += info.n_iterations;
+                M.n_cycle_breaks += info.n_cycle_breaks;
+                // After a success, grow the sub-step again (doubling, up to the rest of the
+                // step); `max cutbacks` counts consecutive halvings, so a long run of small
+                // sub-steps is not mistaken for a failure.
+                const double done_now = th_try - th_done;
+                th_done               = th_try;
+                th_try                = std::min(1.0, th_done + 2 * done_now);
+                cuts_in_a_row         = 0;
+                prev    = next;
+                M.states.push_back(next);
 
-    std::vector<std::pair<double, double>> targets; // (P, Q) of each step
-    if (prm.regime == Regime::sliding || prm.regime == Regime::frictionless)
+                // The step's record: nodes, edges, checks (`active`, the member, is what
+                // consistent_pressure and edge_aware_pressure read).
+                Step s;
+                s.index           = static_cast<unsigned int>(M.states.size());
+                s.normal_load     = next.P;
+                s.tangential_load = next.Q;
+                s.n_iterations    = info.n_iterations;
+                s.n_cutbacks      = cuts;
+                s.n_cycle_breaks  = info.n_cycle_breaks;
+                s.n_stick = s.n_slip = s.n_open = 0;
+                active.assign(pairs.size(), false);
+                std::vector<double> ln(pairs.size(), 0.0);
+                double sum_n = 0, sum_t = 0, coulomb = 0, compl_ = 0, moment = 0;
+                for (unsigned int i = 0; i < c.m; ++i)
+                  {
+                    const std::size_t pi = candidates[i];
+                    active[pi]        = next.state[i] != NodeState::open;
+                    ln[pi]              = next.lambda_n[i];
+                    sum_n += next.lambda_n[i];
+                    sum_t += next.lambda_t[i];
+                    moment += c.x[i] * next.lambda_n[i];
+                    (next.state[i] == NodeState::stick ? s.n_stick : next.state[i] == NodeState::slip ? s.n_slip : s.n_open)++;
+                    if (active[pi] && fr > 0 && prm.regime != Regime::adhesive && prm.regime != Regime::frictionless)
+                      coulomb = std::max(coulomb, (std::abs(next.lambda_t[i]) - fr * next.lambda_n[i]) / (fr * w * next.P));
+                    compl_ = std::max({compl_, std::min(std::abs(next.lambda_n[i]) / (w * next.P), std::abs(next.gap[i]) / aH),
+                                       -next.lambda_n[i] / (w * next.P), -next.gap[i] / aH});
+                  }
+                s.coulomb_violation      = std::max(0.0, coulomb);
+                s.complementarity        = compl_;
+                s.normal_equilibrium     = std::abs(sum_n - w * next.P) / (w * next.P);
+                s.tangential_equilibrium = full ? std::abs(sum_t + next.Q) / next.P : 0.0;
+                std::vector<double> pc = consistent_pressure(ln);
+                for (std::size_t i = 0; i < pairs.size(); ++i)
+                  if (active[i])
+                    {
+                      const bool edge = (i + 1 == pairs.size() || !active[i + 1]) || (full && (i == 0 || !active[i - 1]));
+                      if (edge)
+                        pc[i] = ln[i] / pairs[i].weight;
+                    }
+                const double ar = next.a_right, al = next.a_left; // the FE's own edges
+                pc = edge_aware_pressure(ln, ar, full ? al : ar);
+                s.contact_half_width = 0.5 * (ar + al);
+                s.eccentricity       = full ? -0.5 * (ar - al) : 0.0;
+                s.tangential_shift   = next.delta_t;
+                for (unsigned int i = 0; i < c.m; ++i)
+                  {
+                    const std::size_t pi = candidates[i];
+                    ContactNode       nd;
+                    nd.x                = c.x[i];
+                    nd.pressure         = active[pi] ? pc[pi] : 0.0;
+                    nd.gap              = next.gap[i];
+                    nd.active           = active[pi];
+                    // q from the recovered pressure and the nodal force ratio: |q| <= f p holds
+                    // exactly (the consistent projection of lambda_t overshoots at the stick/slip
+                    // kink), and q = -+f p in the slip zones.
+                    nd.shear = active[pi] && next.lambda_n[i] > 0 ? -next.lambda_t[i] / next.lambda_n[i] * nd.pressure : 0.0;
+                    nd.state            = next.state[i];
+                    nd.slip             = next.u_rel[i];
+                    nd.normal_force     = next.lambda_n[i];
+                    nd.tangential_force = next.lambda_t[i];
+                    s.nodes.push_back(nd);
+                  }
+                s.seconds = seconds_since(tstep);
+                M.max_coulomb_violation = std::max(M.max_coulomb_violation, s.coulomb_violation);
+                M.max_complementarity   = std::max(M.max_complementarity, s.complementarity);
+                M.steps.push_back(s);
+                M.contact_moment = full ? moment / (next.P * aH) : 0.0;
+              }
+          }
+      M.active  = active;
+      M.seconds = seconds_since(tm);
+      return M;
+    };
+
+    // The run's march, and with Problem::step_check the same with half the increments (the
+    // load stepping's error at this mesh; the condensed system is the run's). Under mpirun
+    // (replicated model) rank 0 marches the run's and rank 1 the halved one side by side, and
+    // each broadcasts what it got; a failure is thrown on every rank after both broadcasts.
+    const bool check = prm.step_check && !one_step;
+    const auto targets = targets_of(prm.load_increments, prm.tangential_increments);
+    const auto halved_targets =
+      check ? targets_of(std::max(1u, prm.load_increments / 2), std::max(1u, prm.tangential_increments / 2)) :
+              std::vector<std::pair<double, double>>{};
+    March      M;
+    Result::HalvedIncrements &hv = result.halved_increments;
+    hv = Result::HalvedIncrements{};
+    auto summarise_halved = [&](const March &H) {
+      hv.computed                 = true;
+      hv.contact_half_width       = H.steps.back().contact_half_width;
+      hv.eccentricity             = H.steps.back().eccentricity;
+      hv.contact_half_width_right = H.states.back().a_right;
+      hv.contact_half_width_left  = H.states.back().a_left;
+      hv.nodes                    = H.steps.back().nodes;
+      hv.n_steps                  = static_cast<unsigned int>(H.steps.size());
+      hv.seconds                  = H.seconds;
+    };
+    if (n_ranks > 1 && check)
       {
-        // Gross slip (and frictionless contact) does not depend on the history: one step.
-        const bool sliding = prm.regime == Regime::sliding;
-        for (unsigned int i = 0; i < c.m; ++i)
-          if (std::abs(c.x[i]) <= 0.8 * aH)
+        hv.concurrent = true;
+        std::optional<NoConvergence> failed;
+        if (rank == 0)
+          try
             {
-              prev.state[i]     = NodeState::slip;
-              prev.direction[i] = sliding ? 1 : 0;
+              M = march(targets);
             }
-        targets.emplace_back(P, sliding ? fr * P : 0.0);
+          catch (const NoConvergence &e)
+            {
+              failed = e;
+            }
+        if (rank == 1)
+          try
+            {
+              summarise_halved(march(halved_targets));
+            }
+          catch (const NoConvergence &e)
+            {
+              hv.failure = e.what();
+            }
+        Buffer b;
+        if (rank == 0)
+          {
+            b.put(failed ? 1.0 : 0.0);
+            if (failed)
+              pack_failure(b, *failed);
+            else
+              pack_march(b, M.states, M.steps, M.active,
+                         {double(M.n_cutbacks), double(M.n_cycle_breaks), double(M.total_iterations),
+                          M.max_coulomb_violation, M.max_complementarity, M.contact_moment, M.seconds});
+          }
+        b.broadcast(comm, 0);
+        if (rank != 0)
+          {
+            if (b.get() != 0.0)
+              failed = unpack_failure(b);
+            else
+              {
+                std::vector<double> counters;
+                unpack_march(b, M.states, M.steps, M.active, counters);
+                M.n_cutbacks            = static_cast<unsigned int>(counters[0]);
+                M.n_cycle_breaks        = static_cast<unsigned int>(counters[1]);
+                M.total_iterations      = static_cast<unsigned int>(counters[2]);
+                M.max_coulomb_violation = counters[3];
+                M.max_complementarity   = counters[4];
+                M.contact_moment        = counters[5];
+                M.seconds               = counters[6];
+              }
+          }
+        Buffer h;
+        if (rank == 1)
+          pack_halved(h, hv);
+        h.broadcast(comm, 1);
+        if (rank != 1)
+          unpack_halved(h, hv);
+        if (failed)
+          throw *failed;
       }
     else
       {
-        const unsigned int nP = prm.load_increments;
-        for (unsigned int k = 1; k <= nP; ++k)
-          targets.emplace_back(P * (double(k) / nP) * (double(k) / nP), 0.0);
-        if (prm.regime == Regime::mindlin || prm.regime == Regime::fretting)
-          for (unsigned int k = 1; k <= prm.tangential_increments; ++k)
-            targets.emplace_back(P, prm.tangential_load_ratio * fr * P * k / prm.tangential_increments);
-        if (prm.regime == Regime::fretting)
-          {
-            // Each half cycle in 2 n equal steps (the quarter cycle's n twice); the stick
-            // test of every step is against the last converged u_rel, so a reversal re-sticks
-            // the contact and reverse slip grows from the edges by itself.
-            const double       Qs = prm.tangential_load_ratio * fr * P;
-            const unsigned int n2 = 2 * prm.tangential_increments;
-            for (unsigned int c = 0; c < prm.n_cycles; ++c)
-              for (int dir : {-1, 1})
-                for (unsigned int k = 1; k <= n2; ++k)
-                  targets.emplace_back(P, -dir * Qs + dir * 2.0 * Qs * k / n2);
-          }
+        M = march(targets);
+        if (check)
+          try
+            {
+              summarise_halved(march(halved_targets));
+            }
+          catch (const NoConvergence &e)
+            {
+              hv.failure = e.what();
+            }
       }
-
-    for (const auto &[Pb, Qb] : targets)
-      {
-        const double Pa = prev.P, Qa = prev.Q;
-        double       th_done = 0, th_try = 1;
-        unsigned int cuts = 0, cuts_in_a_row = 0;
-        while (th_done < 1)
-          {
-            const auto   tstep = std::chrono::steady_clock::now();
-            const double Pk = Pa + th_try * (Pb - Pa), Qk = Qa + th_try * (Qb - Qa);
-            State        next;
-            Attempt      info;
-            if (!solver.step(Pk, Qk, prev, states.empty() ? nullptr : (states.size() > 1 ? &states[states.size() - 2] : nullptr), next, info))
-              {
-                ++result.n_cutbacks;
-                ++cuts;
-                if (++cuts_in_a_row > prm.max_cutbacks)
-                  {
-                    unsigned int n_closed = 0;
-                    for (auto s : prev.state)
-                      n_closed += s != NodeState::open;
-                    throw NoConvergence("load step to P = " + fmt(Pk) + ", Q = " + fmt(Qk) + " failed (" + info.why +
-                                          ") after " + std::to_string(prm.max_cutbacks) +
-                                          " cutbacks from the last converged state",
-                                        info.n_iterations, th_try - th_done, n_closed, c.m - n_closed);
-                  }
-                th_try = th_done + 0.5 * (th_try - th_done);
-                continue;
-              }
-            total_iterations += info.n_iterations;
-            result.n_cycle_breaks += info.n_cycle_breaks;
-            // After a success, grow the sub-step again (doubling, up to the rest of the
-            // step); `max cutbacks` counts consecutive halvings, so a long run of small
-            // sub-steps is not mistaken for a failure.
-            const double done_now = th_try - th_done;
-            th_done               = th_try;
-            th_try                = std::min(1.0, th_done + 2 * done_now);
-            cuts_in_a_row         = 0;
-            prev    = next;
-            states.push_back(next);
-
-            // The step's record: nodes, edges, checks.
-            Step s;
-            s.index           = static_cast<unsigned int>(states.size());
-            s.normal_load     = next.P;
-            s.tangential_load = next.Q;
-            s.n_iterations    = info.n_iterations;
-            s.n_cutbacks      = cuts;
-            s.n_cycle_breaks  = info.n_cycle_breaks;
-            s.n_stick = s.n_slip = s.n_open = 0;
-            active.assign(pairs.size(), false);
-            std::vector<double> ln(pairs.size(), 0.0);
-            double sum_n = 0, sum_t = 0, coulomb = 0, compl_ = 0, moment = 0;
-            for (unsigned int i = 0; i < c.m; ++i)
-              {
-                const std::size_t pi = candidates[i];
-                active[pi]          = next.state[i] != NodeState::open;
-                ln[pi]              = next.lambda_n[i];
-                sum_n += next.lambda_n[i];
-                sum_t += next.lambda_t[i];
-                moment += c.x[i] * next.lambda_n[i];
-                (next.state[i] == NodeState::stick ? s.n_stick : next.state[i] == NodeState::slip ? s.n_slip : s.n_open)++;
-                if (active[pi] && fr > 0 && prm.regime != Regime::adhesive && prm.regime != Regime::frictionless)
-                  coulomb = std::max(coulomb, (std::abs(next.lambda_t[i]) - fr * next.lambda_n[i]) / (fr * w * next.P));
-                compl_ = std::max({compl_, std::min(std::abs(next.lambda_n[i]) / (w * next.P), std::abs(next.gap[i]) / aH),
-                                   -next.lambda_n[i] / (w * next.P), -next.gap[i] / aH});
-              }
-            s.coulomb_violation      = std::max(0.0, coulomb);
-            s.complementarity        = compl_;
-            s.normal_equilibrium     = std::abs(sum_n - w * next.P) / (w * next.P);
-            s.tangential_equilibrium = full ? std::abs(sum_t + next.Q) / next.P : 0.0;
-            std::vector<double> pc = consistent_pressure(ln);
-            for (std::size_t i = 0; i < pairs.size(); ++i)
-              if (active[i])
-                {
-                  const bool edge = (i + 1 == pairs.size() || !active[i + 1]) || (full && (i == 0 || !active[i - 1]));
-                  if (edge)
-                    pc[i] = ln[i] / pairs[i].weight;
-                }
-            const double ar = next.a_right, al = next.a_left; // the FE's own edges
-            pc = edge_aware_pressure(ln, ar, full ? al : ar);
-            s.contact_half_width = 0.5 * (ar + al);
-            s.eccentricity       = full ? -0.5 * (ar - al) : 0.0;
-            s.tangential_shift   = next.delta_t;
-            for (unsigned int i = 0; i < c.m; ++i)
-              {
-                const std::size_t pi = candidates[i];
-                ContactNode       nd;
-                nd.x                = c.x[i];
-                nd.pressure         = active[pi] ? pc[pi] : 0.0;
-                nd.gap              = next.gap[i];
-                nd.active           = active[pi];
-                // q from the recovered pressure and the nodal force ratio: |q| <= f p holds
-                // exactly (the consistent projection of lambda_t overshoots at the stick/slip
-                // kink), and q = -+f p in the slip zones.
-                nd.shear = active[pi] && next.lambda_n[i] > 0 ? -next.lambda_t[i] / next.lambda_n[i] * nd.pressure : 0.0;
-                nd.state            = next.state[i];
-                nd.slip             = next.u_rel[i];
-                nd.normal_force     = next.lambda_n[i];
-                nd.tangential_force = next.lambda_t[i];
-                s.nodes.push_back(nd);
-              }
-            s.seconds = seconds_since(tstep);
-            result.max_coulomb_violation = std::max(result.max_coulomb_violation, s.coulomb_violation);
-            result.max_complementarity   = std::max(result.max_complementarity, s.complementarity);
-            result.steps.push_back(s);
-            result.contact_moment = full ? moment / (next.P * aH) : 0.0;
-            result.contact_half_width_right = ar;
-            result.contact_half_width_left  = al;
-          }
-      }
+    states                          = std::move(M.states);
+    result.steps                    = std::move(M.steps);
+    active                          = M.active;
+    result.n_cutbacks               = M.n_cutbacks;
+    result.n_cycle_breaks           = M.n_cycle_breaks;
+    result.max_coulomb_violation    = M.max_coulomb_violation;
+    result.max_complementarity      = M.max_complementarity;
+    result.contact_moment           = M.contact_moment;
+    result.contact_half_width_right = states.back().a_right;
+    result.contact_half_width_left  = states.back().a_left;
+    const unsigned int total_iterations = M.total_iterations;
 
     // Final state: the result, and the pairs outside the candidate zone must be open.
     const State &last = states.back();

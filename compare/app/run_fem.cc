@@ -392,12 +392,6 @@ namespace stripcheck::app
       unsigned int      n_solves = 0;
       compare::Estimate right, left; // the edges over a_H, extrapolated (half model: left = right)
       double            mismatch = 0; // the largest |edge - target| on a level, in elements
-      // With a scene of half the load increments (estimate_errors: the load stepping's
-      // error): the first pass's finer level solved again with it, beside that level as the
-      // pass solved it (the same mesh; solved with the first pass, so that under mpirun it
-      // runs beside the pass's two levels).
-      bool  stepped = false;
-      Level halved, first_pass;
     };
 
     // The matched levels, placed pass by pass (estimate_errors). Level i has N_i = N0 - k_i/A
@@ -408,8 +402,7 @@ namespace stripcheck::app
     // serves both edges (4 solves a pass with a pair per edge, 2 with the offset). Each
     // pass's new solves are independent of one another, so under mpirun they are spread over
     // the ranks (ranks.h): the same levels, N for N, as serial, where they run in order.
-    MatchedLevels matched_levels(const Scene &scene, double P, const fem::Result &r0, double k1, double k2,
-                                 const Scene *halved_increments = nullptr)
+    MatchedLevels matched_levels(const Scene &scene, double P, const fem::Result &r0, double k1, double k2)
     {
       const double  N0   = scene.fem_elements_per_hertz_half_width;
       const bool    full = r0.full_model;
@@ -446,17 +439,10 @@ namespace stripcheck::app
               offset.push_back(target_offset(N.back()));
               cost.push_back(N.back() * N.back());
             }
-          const bool with_halved = pass == 0 && halved_increments && want.size() == 2 && want[0] == 0;
-          if (with_halved)
-            {
-              N.push_back(N[0]);
-              offset.push_back(offset[0]);
-              cost.push_back(cost[0]);
-            }
           std::vector<Level> got = ranks::spread<Level>(
             cost,
             [&](std::size_t j) {
-              return coarse_level(j < want.size() ? scene : *halved_increments, P, N[j], offset[j]);
+              return coarse_level(scene, P, N[j], offset[j]);
             },
             [](ranks::Packer &p, const Level &l) {
               for (double v : {l.right, l.left, l.run_seconds})
@@ -470,13 +456,6 @@ namespace stripcheck::app
               l.profile = ranks::unpack_profile(u);
               return l;
             });
-          if (with_halved)
-            {
-              m.stepped    = true;
-              m.halved     = got.back();
-              m.first_pass = got[0];
-              ++m.n_solves;
-            }
           for (std::size_t j = 0; j < want.size(); ++j)
             {
               m.run[want[j]]    = got[j];
@@ -531,14 +510,7 @@ namespace stripcheck::app
                                     " elements (at least 4 are needed for two coarser levels)";
           return;
         }
-      // History regimes: the load stepping's own error. Every level shares the run's
-      // increments, so the levels cannot see it; the first pass's finer level is solved
-      // once more with half the increments (twice the steps' size), see below.
-      Scene halved_increments                     = scene;
-      halved_increments.fem_load_increments       = scene.fem_load_increments / 2;
-      halved_increments.fem_tangential_increments = std::max(1u, scene.fem_tangential_increments / 2);
-      const bool          step_check = is_history_regime(scene.regime) && scene.fem_load_increments >= 2;
-      const MatchedLevels levels = matched_levels(scene, P, r0, k1, k2, step_check ? &halved_increments : nullptr);
+      const MatchedLevels levels = matched_levels(scene, P, r0, k1, k2);
       const compare::Estimate er = with_floor(levels.right), el = with_floor(levels.left);
       compare::Estimate       a;
       a.raw   = r0.contact_half_width / r0.hertz_half_width;
@@ -597,26 +569,39 @@ namespace stripcheck::app
         e.error = 1e-12; // the half model is symmetric: e = 0 to round-off
       t.e_over_a_estimate = e;
 
-      // The load stepping's error (history regimes): the change between the first pass's
-      // finer level and the same mesh with half the increments. First order in the step
+      // The load stepping's error (history regimes): every level shares the run's
+      // increments, so the levels cannot see it. The model marches its own condensed system
+      // once more with half the increments (fem::Problem::step_check: the run's mesh and
+      // factorisation, so it costs one march, and under mpirun it runs on another rank beside
+      // the run's), and the bars get the change. (Until 2026-12-17 the first pass's finer
+      // level was solved again instead: one more solve of about 0.66 N, at a mesh whose
+      // stepping error is not the run's.) First order in the step
       // would make the error at the run's step |v(2 dt) - v(dt)|, but the stepping is not yet
       // asymptotic at the default increments (adhesive, b/a = 0.343, N = 10: p_max/p_H moved
       // by 7.4e-5 and 6.7e-5 from 40 to 80 to 160 increments, while its error against the BEM
       // was 2.6e-4 at 40 and the levels' bar 9.4e-6; at N = 16, 24 with 256, 400 increments
       // the FEM reaches the BEM's 1.33341 within 4e-5; measured 2026-12-17), so each bar gets
       // 3 |v(2 dt) - v(dt)|, the margin the levels' remainder carries too.
-      const bool   stepped = levels.stepped;
-      const Level &halved  = levels.halved;
-      const double step_margin = 3.0;
-      double       step_a = 0, step_p = 0, step_e = 0;
+      const fem::Result::HalvedIncrements &hv = r0.halved_increments;
+      const bool                           stepped = hv.computed;
+      const double                         step_margin = 3.0;
+      double                               step_a = 0, step_p = 0, step_e = 0;
+      compare::TractionProfile             halved; // the final state with half the increments
       if (stepped)
         {
-          const Level &l = levels.first_pass;
-          step_a = step_margin * std::abs(0.5 * (halved.right + halved.left) - 0.5 * (l.right + l.left));
-          step_p = step_margin * std::abs(halved.profile.pmax_over_pH() - l.profile.pmax_over_pH());
-          step_e = r0.full_model
-                     ? step_margin * std::abs(0.5 * ((halved.right - halved.left) - (l.right - l.left))) / a.value
-                     : 0.0;
+          fem::Result rh = r0; // fem_profile reads the final state and the run's constants
+          rh.steps.clear();
+          rh.nodes                    = hv.nodes;
+          rh.contact_half_width       = hv.contact_half_width;
+          rh.eccentricity             = hv.eccentricity;
+          rh.contact_half_width_right = hv.contact_half_width_right;
+          rh.contact_half_width_left  = hv.contact_half_width_left;
+          halved                      = fem_profile(scene, rh);
+          const double hr = right_edge_over_aH(rh), hl = left_edge_over_aH(rh);
+          const double own_right = right_edge_over_aH(r0), own_left = left_edge_over_aH(r0);
+          step_a = step_margin * std::abs(0.5 * (hr + hl) - 0.5 * (own_right + own_left));
+          step_p = step_margin * std::abs(halved.pmax_over_pH() - t.pmax_over_pH());
+          step_e = r0.full_model ? step_margin * std::abs(0.5 * ((hr - hl) - (own_right - own_left))) / a.value : 0.0;
           t.a_over_aH_estimate.error += step_a;
           t.pmax_over_pH_estimate.error += step_p;
           t.e_over_a_estimate.error += step_e;
@@ -634,7 +619,7 @@ namespace stripcheck::app
           t.stick_zones_error =
             compare::stick_zone_errors(t.stick_zones, c.stick_zones, 1.0 / N0, 1.0 / levels.N[0], 0.5 * node);
           // Plus the load stepping's move of each boundary (as for the numbers above).
-          const auto &zh = halved.profile.stick_zones, &zf = levels.first_pass.profile.stick_zones;
+          const auto &zh = halved.stick_zones, &zf = t.stick_zones;
           if (stepped && zh.size() == zf.size() && t.stick_zones_error.size() == zh.size())
             for (std::size_t i = 0; i < zh.size(); ++i)
               {
@@ -668,9 +653,12 @@ namespace stripcheck::app
                              "whole correction"
                            : "")
         << "; stick boundaries: max(half a node spacing, first-order change from the next level)"
-        << (stepped ? "; plus the load stepping's error, 3x the change of the first pass's finer level with half "
-                      "the increments (1 solve more)"
-                    : "");
+        << (stepped ? "; plus the load stepping's error, 3x the change of the run's own mesh with half the "
+                      "increments (one march more)"
+                    : "")
+        << (hv.failure.empty() ? ""
+                               : "; the load stepping's error not estimated: half the increments did not converge (" +
+                                   hv.failure + ")");
       t.error_estimate_method = m.str();
       t.extra_numbers.emplace_back("error_estimate_solves", levels.n_solves);
       t.extra_numbers.emplace_back("error_estimate_level_mismatch", levels.mismatch);
@@ -784,9 +772,13 @@ namespace stripcheck::app
   {
     FemRun run;
     const auto t0 = std::chrono::steady_clock::now();
+    fem::Problem problem = fem_problem(scene, P);
+    // The load stepping's error for the bars (estimate_errors): the model marches its
+    // condensed system once more with half the increments.
+    problem.step_check = scene.fem_error_estimate && is_history_regime(scene.regime) && scene.fem_load_increments >= 2;
     try
       {
-        run.model = std::make_unique<fem::StripRollerModel>(fem_problem(scene, P));
+        run.model = std::make_unique<fem::StripRollerModel>(problem);
       }
     catch (const fem::InvalidArgument &e)
       {
@@ -795,8 +787,11 @@ namespace stripcheck::app
     const fem::Result &r = run.model->run();
     run.profile          = fem_profile(scene, r);
     // The model's run (start-up excluded), timed as each coarser level's: the cost growth
-    // between them predicts what a finer N would take (compare's "unresolved" notes).
-    run.profile.extra_numbers.emplace_back("own_solve_seconds", r.wall_seconds);
+    // between them predicts what a finer N would take (compare's "unresolved" notes). The
+    // step check's march is the estimate's, not the run's (serial: it ran after the run's).
+    const fem::Result::HalvedIncrements &hv = r.halved_increments;
+    run.profile.extra_numbers.emplace_back("own_solve_seconds",
+                                           r.wall_seconds - (hv.concurrent ? 0.0 : hv.seconds));
     check_contact_conditions(scene, run.profile);
     add_subsurface_files(scene, r, *run.model, run.profile);
     if (scene.fem_error_estimate)
