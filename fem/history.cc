@@ -686,6 +686,34 @@ namespace stripcheck::fem
     return u;
   }
 
+  // Under mpirun, the cells each rank assembles and factorises (SplitCholesky): the roller
+  // in horizontal slabs from the contact up, the lowest to the last rank, and the strip with
+  // the roller's top to rank 0, each rank about an equal share of the weighted cells (a
+  // slab's cut is a line of shared DoFs across the roller, so the summed Schur complement
+  // stays small: N = 32, 494 shared DoFs beside the 644 contact DoFs).
+  void StripRollerModel::Impl::partition_cells()
+  {
+    const auto   n_cells = tria->n_active_cells();
+    cell_rank.assign(n_cells, 0);
+    std::vector<std::pair<double, unsigned int>> roller; // (centre y, cell)
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->material_id() == meshes::roller_material)
+        roller.emplace_back(cell->center()[1], cell->active_cell_index());
+    std::sort(roller.begin(), roller.end());
+    // A roller cell counts twice a strip cell: the roller's part near the contact (fine and
+    // about square) factorises at about twice the cost per DoF of the thin strip and the
+    // roller's coarse top (Mindlin b/a = 1, N = 32, np = 2: at equal cells the ranks' local
+    // factorisations took 0.47-0.52 s and 0.34-0.37 s, at 2:1 0.44 and 0.41 s; measured
+    // 2026-12-17). Only the time depends on it, not the result.
+    const double roller_weight = 2.0;
+    const double share = (static_cast<double>(n_cells - roller.size()) + roller_weight * roller.size()) / n_ranks;
+    for (std::size_t k = 0; k < roller.size(); ++k)
+      {
+        const unsigned int slab = static_cast<unsigned int>(roller_weight * k / share); // 0: the lowest
+        cell_rank[roller[k].second] = slab + 1 < n_ranks ? n_ranks - 1 - slab : 0;
+      }
+  }
+
   void StripRollerModel::Impl::run_history()
   {
     const auto t0 = std::chrono::steady_clock::now();
@@ -806,7 +834,9 @@ namespace stripcheck::fem
         {
           direct_pattern.copy_from(sp);
           direct_matrix.reinit(direct_pattern);
-          assemble_system(constraints, 0.0, direct_matrix, dummy);
+          if (n_ranks > 1)
+            partition_cells();
+          assemble_system(constraints, 0.0, direct_matrix, dummy); // this rank's cells (cell_rank)
         }
       else
         {
@@ -830,7 +860,37 @@ namespace stripcheck::fem
           for (const auto d : {pairs[i].strip_x, pairs[i].strip_y, pairs[i].roller_x, pairs[i].roller_y})
             if (!constraints.is_constrained(d))
               last.push_back(d);
-        cholesky = std::make_unique<SparseCholesky>(direct_matrix, last);
+        if (!cell_rank.empty())
+          {
+            // This rank's DoFs: the unconstrained DoFs of its cells, and those their
+            // constrained DoFs' lines carry entries to (distribute_local_to_global puts the
+            // couplings there); shared: those more than one rank holds.
+            std::vector<int>                     in(n, 0), count(n, 0);
+            std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+            for (const auto &cell : dof_handler.active_cell_iterators())
+              if (cell_rank[cell->active_cell_index()] == rank)
+                {
+                  cell->get_dof_indices(dofs);
+                  for (const auto d : dofs)
+                    if (!constraints.is_constrained(d))
+                      in[d] = 1;
+                    else if (const auto *line = constraints.get_constraint_entries(d))
+                      for (const auto &[target, weight] : *line)
+                        in[target] = 1;
+                }
+            Utilities::MPI::sum(ArrayView<const int>(in), comm, ArrayView<int>(count));
+            std::vector<types::global_dof_index> own, shared;
+            for (unsigned int d = 0; d < n; ++d)
+              {
+                if (in[d])
+                  own.push_back(d);
+                if (count[d] > 1)
+                  shared.push_back(d);
+              }
+            split = std::make_unique<SplitCholesky>(direct_matrix, own, shared, last, comm);
+          }
+        else
+          cholesky = std::make_unique<SparseCholesky>(direct_matrix, last);
         direct_matrix.clear(); // its values live on in the factor
         seconds_factorization += seconds_since(tf);
       }
@@ -915,7 +975,7 @@ namespace stripcheck::fem
               if (!constraints.is_constrained(dof))
                 g[c.m + i].emplace_back(dof, value);
           }
-        const FullMatrix<double> C = cholesky->compliance(g);
+        const FullMatrix<double> C = split ? split->compliance(g) : cholesky->compliance(g);
         for (unsigned int i = 0; i < c.m; ++i)
           for (unsigned int j = 0; j < c.m; ++j)
             {

@@ -498,7 +498,7 @@ namespace stripcheck::fem
     const double P = prm.normal_load * load_scale;
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
-        if (!cell->is_locally_owned())
+        if (!cell->is_locally_owned() || (!cell_rank.empty() && cell_rank[cell->active_cell_index()] != rank))
           continue;
         const Material &m = cell->material_id() == meshes::roller_material ? prm.roller : prm.strip;
         const double    mu = m.shear_modulus, lambda = 2 * mu * m.poisson_ratio / (1 - 2 * m.poisson_ratio);
@@ -610,6 +610,7 @@ namespace stripcheck::fem
   {
     const auto t0 = std::chrono::steady_clock::now();
     cholesky.reset();
+    split.reset();
     if (prm.linear_solver == LinearSolver::direct)
       {
         direct.reset();
@@ -640,6 +641,11 @@ namespace stripcheck::fem
 
   void StripRollerModel::Impl::solve_again(const Vector<double> &rhs, Vector<double> &u)
   {
+    if (split)
+      {
+        split->solve(rhs, u); // collective
+        return;
+      }
     if (cholesky)
       {
         cholesky->solve(rhs, u);
@@ -676,7 +682,7 @@ namespace stripcheck::fem
 
   void StripRollerModel::Impl::solve_block(const std::vector<Vector<double>> &rhs, std::vector<Vector<double>> &u)
   {
-    if (prm.linear_solver != LinearSolver::direct || cholesky) // AMG-CG, CHOLMOD: one at a time
+    if (prm.linear_solver != LinearSolver::direct || cholesky || split) // AMG-CG, CHOLMOD: one at a time
       {
         u.assign(rhs.size(), Vector<double>(rhs.front().size()));
         for (std::size_t j = 0; j < rhs.size(); ++j)

@@ -31,6 +31,7 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -55,8 +56,21 @@ namespace stripcheck::fem
     class SparseCholesky
     {
     public:
-      SparseCholesky(const SparseMatrix<double> &K, const std::vector<types::global_dof_index> &last);
+      /// With `subset` (sorted), the factorisation of K restricted to those DoFs (K's entries
+      /// to DoFs outside it must vanish); `last` must lie in it. `last_shift` is added to the
+      /// diagonal of the DoFs ordered last (SplitCholesky).
+      SparseCholesky(const SparseMatrix<double> &K, const std::vector<types::global_dof_index> &last,
+                     const std::vector<types::global_dof_index> *subset = nullptr, double last_shift = 0.0);
       ~SparseCholesky();
+      /// The trailing block L_cc (column-major, nc x nc, lower) and the DoF at each of its
+      /// positions.
+      std::vector<double>                  trailing_block() const;
+      std::vector<types::global_dof_index> trailing_dofs() const;
+      /// y = L^{-1} P f (f read on the subset's DoFs), in the factor's order (its last nc
+      /// entries are the trailing positions').
+      std::vector<double> forward(const Vector<double> &f) const;
+      /// x = P^T L^{-T} z, written into u at the subset's DoFs (u's other entries untouched).
+      void backward(const std::vector<double> &z, Vector<double> &u) const;
       /// The compliance C_ab = g_a^T K^{-1} g_b of loads g on the DoFs ordered last, from the
       /// trailing block L_cc alone, (K^{-1})_cc = (L_cc L_cc^T)^{-1}: in place of one
       /// back-substitution per load.
@@ -67,6 +81,39 @@ namespace stripcheck::fem
     private:
       struct Data; // the CHOLMOD workspace and factor
       std::unique_ptr<Data> data;
+    };
+
+    /// The history path's direct solver under mpirun, split by cells between the ranks (a
+    /// two-level Schur complement, schur.cc): each rank factorises K of its own cells on its
+    /// DoFs with the boundary set B (the DoFs it shares with another rank, and the contact
+    /// pairs' DoFs) ordered last; the ranks' Schur complements onto B are summed and the sum S
+    /// factorised densely on every rank (B ordered: shared DoFs, then the contact DoFs, so
+    /// that the compliance again comes from the trailing block). Exact: the serial
+    /// SparseCholesky's results to round-off. Collective: every rank calls each member alike.
+    class SplitCholesky
+    {
+    public:
+      /// K_own: this rank's cells assembled alone (constrained DoFs excluded from `own`, the
+      /// sorted unconstrained DoFs those cells couple); shared: the sorted DoFs in more than
+      /// one rank's `own`; contact: the DoFs the compliance's loads act on.
+      SplitCholesky(const SparseMatrix<double> &K_own, const std::vector<types::global_dof_index> &own,
+                    const std::vector<types::global_dof_index> &shared,
+                    const std::vector<types::global_dof_index> &contact, MPI_Comm comm);
+      ~SplitCholesky();
+      FullMatrix<double> compliance(const std::vector<SparseLoad> &g) const;
+      /// u = K^{-1} f on every rank (f's entries at constrained DoFs ignored, u's there 0).
+      void solve(const Vector<double> &f, Vector<double> &u) const;
+
+    private:
+      std::unique_ptr<SparseCholesky>        local;
+      MPI_Comm                               comm;
+      std::vector<types::global_dof_index>   own, boundary; // boundary: shared, then contact
+      std::map<types::global_dof_index, int> boundary_index;
+      std::vector<int>                       trailing_to_boundary; // local trailing position -> B
+      std::vector<char>                      adds_load;            // per trailing position
+      std::vector<double>                    L_local;              // local trailing block
+      std::vector<double>                    L_S;                  // chol(S), nB x nB
+      std::size_t                            n_shared = 0;
     };
 
     /// Plane-strain stresses {sigma_xx, sigma_yy, sigma_xy, sigma_zz, von Mises} of a
@@ -235,11 +282,15 @@ namespace stripcheck::fem
     // History path, direct solver: the sparse Cholesky of K in place of the KLU factorisation
     // (solve_again and solve_block use it when set; factorize() clears it).
     std::unique_ptr<internal::SparseCholesky> cholesky;
+    std::unique_ptr<internal::SplitCholesky>  split; // under mpirun, in place of cholesky
+    /// Under mpirun with the split solver: which rank assembles each active cell (empty: all).
+    std::vector<unsigned int> cell_rank;
     bool                           done = false;
     double seconds_assembly = 0, seconds_factorization = 0, seconds_solve = 0;
 
     // ---------------- history path (history.cc): friction and load history
     void run_history();
+    void partition_cells(); // cell_rank, under mpirun (history.cc)
     void output_history(const std::string &dir, const std::string &stem, bool steps) const;
     using State = internal::HistoryState;
     Vector<double> field(const State &s);    // the displacement field of a state

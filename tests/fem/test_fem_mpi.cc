@@ -11,6 +11,8 @@
 #include <map>
 #include <regex>
 #include <string>
+#include <utility>
+#include <vector>
 
 using namespace stripcheck::testing;
 
@@ -59,6 +61,40 @@ TEST(FemMpi, TwoRanksGiveTheSerialSummaryHeavy)
         }
       EXPECT_TRUE(fs::exists(s2 / "fields.vtu")) << scene;
       EXPECT_TRUE(fs::exists(s2 / "tractions.csv")) << scene;
+    }
+}
+
+// The main solve under mpirun is split by cells between the ranks (fem/schur.cc,
+// SplitCholesky): the solution must be the serial one on the models whose parts behave
+// differently: the half model (its roller slab floats, held by no pin: the case that hung
+// before the split's shift), the full model, and the disc roller (its hub's constraints).
+// Without the error bars (the levels run each on one rank, and the test above covers them).
+TEST(FemMpi, SplitSolverGivesTheSerialSolutionOnEveryModel)
+{
+  const std::string disc = " --set \"geometry/roller radius=20\" --set \"fem/roller model=disc\"";
+  for (const auto &[scene, sets] : std::vector<std::pair<std::string, std::string>>{
+         {"adhesive-b0343", ""}, {"mindlin-b1-q05", ""}, {"mindlin-b1-q05", disc}, {"frictional-f02-b06", disc}})
+    {
+      const std::string args = " --solver fem --set \"fem/error estimate=false\"" + sets;
+      const fs::path    s1 = scratch("split-np1-" + scene), s2 = scratch("split-np2-" + scene);
+      fs::remove_all(s1);
+      fs::remove_all(s2);
+      const auto r1 = run("solve " + scene_path(scene) + args + " --out " + s1.string());
+      ASSERT_EQ(r1.exit_code, 0) << r1.err;
+      const auto r2 = run_parallel(2, "solve " + scene_path(scene) + args + " --out " + s2.string());
+      ASSERT_EQ(r2.exit_code, 0) << scene << sets << ": " << r2.err;
+      const auto a = numbers(slurp(s1 / "summary.json")), b = numbers(slurp(s2 / "summary.json"));
+      ASSERT_GT(a.size(), 10u);
+      for (const auto &[k, x] : a)
+        {
+          if (k.find("seconds") != std::string::npos)
+            continue;
+          ASSERT_TRUE(b.count(k)) << scene << ": " << k;
+          // Two orderings of the same direct solve: round-off (measured at most 8e-12
+          // relative, frictional with the disc, 2026-12-17); the 1e-8.
+          EXPECT_LE(std::abs(b.at(k) - x), 1e-8 * std::max(std::abs(x), std::abs(b.at(k))) + 1e-12)
+            << scene << sets << ": " << k << " serial " << x << ", np = 2 " << b.at(k);
+        }
     }
 }
 

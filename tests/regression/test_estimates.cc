@@ -126,10 +126,14 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
                 {
                   EXPECT_LE(e, 2e-3) << c.name << " " << run << " " << key;
                   if (solver == "fem")
-                    EXPECT_EQ(number(got, "target_met"), 1.0) << c.name;
+                    {
+                      EXPECT_EQ(number(got, "target_met"), 1.0) << c.name;
+                    }
                 }
               else if (defaults && solver == "fem" && number(got, "target_met") != 1.0)
-                EXPECT_NE(got.find("the target is not met at the cap N = 32"), std::string::npos) << got;
+                {
+                  EXPECT_NE(got.find("the target is not met at the cap N = 32"), std::string::npos) << got;
+                }
               // The aim at the defaults, met by the FEM's a/a_H where its coarse levels
               // resolve b (b/a_H >= 0.25 here): the strip's layers keep the mesh near the
               // contact the same in units of h on every level (meshes.h). With ceil(b/h) equal
