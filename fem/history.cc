@@ -817,14 +817,18 @@ namespace stripcheck::fem
     SparseMatrix<double> direct_matrix;
     {
       // Every cell (the parallel mesh is shared): rows owned here get the couplings of cells
-      // owned elsewhere too.
+      // owned elsewhere too; except under mpirun with the direct solver, where each rank
+      // assembles and factorises its own cells alone (partition_cells, SplitCholesky).
+      if (prm.linear_solver == LinearSolver::direct && n_ranks > 1)
+        partition_cells();
       DynamicSparsityPattern               sp(n, n);
       std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
       for (const auto &cell : dof_handler.active_cell_iterators())
-        {
-          cell->get_dof_indices(dofs);
-          constraints.add_entries_local_to_global(dofs, sp, false);
-        }
+        if (cell_rank.empty() || cell_rank[cell->active_cell_index()] == rank)
+          {
+            cell->get_dof_indices(dofs);
+            constraints.add_entries_local_to_global(dofs, sp, false);
+          }
       Vector<double> dummy(n);
       // The direct solver reads K into CHOLMOD whole on every rank: a plain deal.II matrix
       // serves, and its rows come out sorted for CHOLMOD's columns (SparseCholesky); AMG-CG
@@ -834,8 +838,6 @@ namespace stripcheck::fem
         {
           direct_pattern.copy_from(sp);
           direct_matrix.reinit(direct_pattern);
-          if (n_ranks > 1)
-            partition_cells();
           assemble_system(constraints, 0.0, direct_matrix, dummy); // this rank's cells (cell_rank)
         }
       else
