@@ -33,55 +33,142 @@ namespace stripcheck::fem
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
 
-    // A march's outcome as doubles, for one MPI broadcast (counts, flags and enums are
-    // small integers, exact in a double; the replicated model gives every rank the same
-    // candidates, so the sizes agree).
-    struct Buffer
+    // One march of the load history over the condensed system (run_history): its states and
+    // step records, and the counters the result takes from it.
+    struct March
     {
+      std::vector<HistoryState> states;
+      std::vector<Step>         steps;
+      std::vector<bool>         active; // per pair, in the last step
+      unsigned int              n_cutbacks = 0, n_cycle_breaks = 0, total_iterations = 0;
+      double                    max_coulomb_violation = 0, max_complementarity = 0, contact_moment = 0;
+      double                    seconds = 0;
+    };
+
+    // What one rank marched, for one MPI broadcast to the others: every field as a double
+    // (counts, flags and enums are small integers, exact in a double; the replicated
+    // candidates give every rank the same sizes). Each struct is described once, by io(),
+    // which writes into the buffer or reads from it.
+    struct Channel
+    {
+      explicit Channel(bool writing_)
+        : writing(writing_)
+      {}
+      bool                writing;
       std::vector<double> v;
       std::size_t         at = 0;
-      void                put(double x) { v.push_back(x); }
-      double              get() { return v.at(at++); }
-      template <typename T>
-      void put_all(const std::vector<T> &xs)
+
+      void io(double &x)
       {
-        put(static_cast<double>(xs.size()));
-        for (const auto x : xs)
-          put(static_cast<double>(x));
+        if (writing)
+          v.push_back(x);
+        else
+          x = v.at(at++);
       }
       template <typename T>
-      void get_all(std::vector<T> &xs)
+      void io_number(T &x) // unsigned, int, bool, NodeState
       {
-        xs.resize(static_cast<std::size_t>(get()));
-        for (auto &&x : xs)
-          x = static_cast<T>(get());
+        double d = static_cast<double>(static_cast<long long>(x));
+        io(d);
+        x = static_cast<T>(static_cast<long long>(d));
       }
-      void put_states(const std::vector<NodeState> &xs)
+      void io(unsigned int &x) { io_number(x); }
+      void io(int &x) { io_number(x); }
+      void io(NodeState &x) { io_number(x); }
+      template <typename T>
+      void io(std::vector<T> &xs)
       {
-        put(static_cast<double>(xs.size()));
-        for (const auto x : xs)
-          put(static_cast<int>(x));
-      }
-      void get_states(std::vector<NodeState> &xs)
-      {
-        xs.resize(static_cast<std::size_t>(get()));
+        double n = static_cast<double>(xs.size());
+        io(n);
+        xs.resize(static_cast<std::size_t>(n));
         for (auto &x : xs)
-          x = static_cast<NodeState>(static_cast<int>(get()));
+          io(x);
       }
-      void put_string(const std::string &s)
+      void io(std::vector<bool> &xs)
       {
-        std::vector<double> c(s.begin(), s.end());
-        put_all(c);
+        double n = static_cast<double>(xs.size());
+        io(n);
+        xs.resize(static_cast<std::size_t>(n));
+        for (std::size_t i = 0; i < xs.size(); ++i)
+          {
+            bool b = xs[i];
+            io_number(b);
+            xs[i] = b;
+          }
       }
-      std::string get_string()
+      void io(std::string &text)
       {
-        std::vector<double> c;
-        get_all(c);
-        std::string s;
-        for (const double x : c)
-          s.push_back(static_cast<char>(x));
-        return s;
+        std::vector<int> c(text.begin(), text.end());
+        io(c);
+        text.assign(c.begin(), c.end());
       }
+      void io(ContactNode &n)
+      {
+        for (double *x : {&n.x, &n.pressure, &n.gap, &n.shear, &n.slip, &n.normal_force, &n.tangential_force})
+          io(*x);
+        io_number(n.active);
+        io(n.state);
+      }
+      void io(HistoryState &s)
+      {
+        for (double *x : {&s.P, &s.Q, &s.delta_n, &s.delta_t, &s.a_right, &s.a_left})
+          io(*x);
+        for (std::vector<double> *x : {&s.lambda_n, &s.lambda_t, &s.gap, &s.u_rel, &s.anchor})
+          io(*x);
+        io(s.state);
+        io(s.direction);
+      }
+      void io(Step &s)
+      {
+        for (unsigned int *k : {&s.index, &s.n_iterations, &s.n_cutbacks, &s.n_cycle_breaks, &s.n_stick, &s.n_slip, &s.n_open})
+          io(*k);
+        for (double *x : {&s.normal_load, &s.tangential_load, &s.contact_half_width, &s.eccentricity, &s.tangential_shift,
+                          &s.coulomb_violation, &s.complementarity, &s.tangential_equilibrium, &s.normal_equilibrium,
+                          &s.seconds})
+          io(*x);
+        io(s.nodes);
+      }
+      void io(March &m)
+      {
+        io(m.states);
+        io(m.steps);
+        io(m.active);
+        for (unsigned int *k : {&m.n_cutbacks, &m.n_cycle_breaks, &m.total_iterations})
+          io(*k);
+        for (double *x : {&m.max_coulomb_violation, &m.max_complementarity, &m.contact_moment, &m.seconds})
+          io(*x);
+      }
+      void io(Result::HalvedIncrements &h)
+      {
+        io_number(h.computed);
+        io_number(h.concurrent);
+        for (double *x : {&h.contact_half_width, &h.eccentricity, &h.contact_half_width_left, &h.contact_half_width_right,
+                          &h.seconds})
+          io(*x);
+        io(h.n_steps);
+        io(h.failure);
+        io(h.nodes);
+      }
+      // A NoConvergence as (failed, message, its counts); `failed` false: none.
+      void io(std::optional<NoConvergence> &e)
+      {
+        bool failed = e.has_value();
+        io_number(failed);
+        if (!failed)
+          return;
+        std::string  what = writing ? std::string(e->what()) : std::string();
+        unsigned int it = writing ? e->n_iterations : 0, na = writing ? e->n_active : 0, no = writing ? e->n_open : 0;
+        double       res = writing ? e->residual : 0.0;
+        io(what);
+        io(it);
+        io(res);
+        io(na);
+        io(no);
+        if (!writing)
+          e.emplace(what, it, res, na, no);
+      }
+
+      // Root's writes reach every rank's reads (collective; every rank calls it alike).
       void broadcast(MPI_Comm comm, unsigned int root)
       {
         unsigned long long n = v.size();
@@ -91,133 +178,6 @@ namespace stripcheck::fem
         at = 0;
       }
     };
-
-    void pack_nodes(Buffer &b, const std::vector<ContactNode> &nodes)
-    {
-      b.put(static_cast<double>(nodes.size()));
-      for (const auto &n : nodes)
-        for (const double x : {n.x, n.pressure, n.gap, double(n.active), n.shear, double(static_cast<int>(n.state)),
-                               n.slip, n.normal_force, n.tangential_force})
-          b.put(x);
-    }
-    std::vector<ContactNode> unpack_nodes(Buffer &b)
-    {
-      std::vector<ContactNode> nodes(static_cast<std::size_t>(b.get()));
-      for (auto &n : nodes)
-        {
-          n.x                = b.get();
-          n.pressure         = b.get();
-          n.gap              = b.get();
-          n.active           = b.get() != 0.0;
-          n.shear            = b.get();
-          n.state            = static_cast<NodeState>(static_cast<int>(b.get()));
-          n.slip             = b.get();
-          n.normal_force     = b.get();
-          n.tangential_force = b.get();
-        }
-      return nodes;
-    }
-
-    void pack_march(Buffer &b, const std::vector<HistoryState> &states, const std::vector<Step> &steps,
-                    const std::vector<bool> &active, const std::vector<double> &counters)
-    {
-      b.put(static_cast<double>(states.size()));
-      for (const auto &s : states)
-        {
-          for (const double x : {s.P, s.Q, s.delta_n, s.delta_t, s.a_right, s.a_left})
-            b.put(x);
-          b.put_all(s.lambda_n);
-          b.put_all(s.lambda_t);
-          b.put_states(s.state);
-          b.put_all(s.direction);
-          b.put_all(s.gap);
-          b.put_all(s.u_rel);
-          b.put_all(s.anchor);
-        }
-      b.put(static_cast<double>(steps.size()));
-      for (const auto &s : steps)
-        {
-          for (const double x : {double(s.index), s.normal_load, s.tangential_load, s.contact_half_width, s.eccentricity,
-                                 s.tangential_shift, double(s.n_iterations), double(s.n_cutbacks),
-                                 double(s.n_cycle_breaks), double(s.n_stick), double(s.n_slip), double(s.n_open),
-                                 s.coulomb_violation, s.complementarity, s.tangential_equilibrium,
-                                 s.normal_equilibrium, s.seconds})
-            b.put(x);
-          pack_nodes(b, s.nodes);
-        }
-      b.put_all(active);
-      b.put_all(counters);
-    }
-    void unpack_march(Buffer &b, std::vector<HistoryState> &states, std::vector<Step> &steps, std::vector<bool> &active,
-                      std::vector<double> &counters)
-    {
-      states.resize(static_cast<std::size_t>(b.get()));
-      for (auto &s : states)
-        {
-          for (double *x : {&s.P, &s.Q, &s.delta_n, &s.delta_t, &s.a_right, &s.a_left})
-            *x = b.get();
-          b.get_all(s.lambda_n);
-          b.get_all(s.lambda_t);
-          b.get_states(s.state);
-          b.get_all(s.direction);
-          b.get_all(s.gap);
-          b.get_all(s.u_rel);
-          b.get_all(s.anchor);
-        }
-      steps.resize(static_cast<std::size_t>(b.get()));
-      for (auto &s : steps)
-        {
-          s.index           = static_cast<unsigned int>(b.get());
-          s.normal_load     = b.get();
-          s.tangential_load = b.get();
-          s.contact_half_width = b.get();
-          s.eccentricity       = b.get();
-          s.tangential_shift   = b.get();
-          for (unsigned int *k : {&s.n_iterations, &s.n_cutbacks, &s.n_cycle_breaks, &s.n_stick, &s.n_slip, &s.n_open})
-            *k = static_cast<unsigned int>(b.get());
-          for (double *x : {&s.coulomb_violation, &s.complementarity, &s.tangential_equilibrium, &s.normal_equilibrium,
-                            &s.seconds})
-            *x = b.get();
-          s.nodes = unpack_nodes(b);
-        }
-      b.get_all(active);
-      b.get_all(counters);
-    }
-
-    void pack_failure(Buffer &b, const NoConvergence &e)
-    {
-      b.put_string(e.what());
-      for (const double x : {double(e.n_iterations), e.residual, double(e.n_active), double(e.n_open)})
-        b.put(x);
-    }
-    NoConvergence unpack_failure(Buffer &b)
-    {
-      const std::string  what = b.get_string();
-      const unsigned int it   = static_cast<unsigned int>(b.get());
-      const double       res  = b.get();
-      const unsigned int na = static_cast<unsigned int>(b.get()), no = static_cast<unsigned int>(b.get());
-      return NoConvergence(what, it, res, na, no);
-    }
-
-    void pack_halved(Buffer &b, const Result::HalvedIncrements &h)
-    {
-      for (const double x : {double(h.computed), h.contact_half_width, h.eccentricity, h.contact_half_width_left,
-                             h.contact_half_width_right, double(h.n_steps), h.seconds, double(h.concurrent)})
-        b.put(x);
-      b.put_string(h.failure);
-      pack_nodes(b, h.nodes);
-    }
-    void unpack_halved(Buffer &b, Result::HalvedIncrements &h)
-    {
-      h.computed = b.get() != 0.0;
-      for (double *x : {&h.contact_half_width, &h.eccentricity, &h.contact_half_width_left, &h.contact_half_width_right})
-        *x = b.get();
-      h.n_steps    = static_cast<unsigned int>(b.get());
-      h.seconds    = b.get();
-      h.concurrent = b.get() != 0.0;
-      h.failure    = b.get_string();
-      h.nodes      = unpack_nodes(b);
-    }
   } // namespace
 
   // The condensed contact problem of a history run. Unknowns z = [lambda_n (m), lambda_t (mt,
@@ -1058,17 +1018,6 @@ namespace stripcheck::fem
     // ---- the load history
     const double w = full ? 1.0 : 0.5, P = prm.normal_load, fr = prm.friction_coefficient;
     result.condensation_seconds = seconds_since(ts);
-    // One march of the load history over the condensed system: the targets' (P, Q) in order,
-    // each step cut back as needed (the sub-steps are recorded as steps).
-    struct March
-    {
-      std::vector<State> states;
-      std::vector<Step>  steps;
-      std::vector<bool>  active; // per pair, in the last step
-      unsigned int       n_cutbacks = 0, n_cycle_breaks = 0, total_iterations = 0;
-      double             max_coulomb_violation = 0, max_complementarity = 0, contact_moment = 0;
-      double             seconds = 0;
-    };
     const bool one_step = prm.regime == Regime::sliding || prm.regime == Regime::frictionless;
     State      start;
     start.lambda_n.assign(c.m, 0.0);
@@ -1276,41 +1225,25 @@ namespace stripcheck::fem
             {
               hv.failure = e.what();
             }
-        Buffer b;
+        // Rank 0's march (or its failure) to every rank, then rank 1's halved one.
+        // (The same io calls write on the root, before the broadcast, and read elsewhere.)
+        Channel main_channel(rank == 0);
+        auto    main_io = [&] {
+          main_channel.io(failed);
+          if (!failed)
+            main_channel.io(M);
+        };
         if (rank == 0)
-          {
-            b.put(failed ? 1.0 : 0.0);
-            if (failed)
-              pack_failure(b, *failed);
-            else
-              pack_march(b, M.states, M.steps, M.active,
-                         {double(M.n_cutbacks), double(M.n_cycle_breaks), double(M.total_iterations),
-                          M.max_coulomb_violation, M.max_complementarity, M.contact_moment, M.seconds});
-          }
-        b.broadcast(comm, 0);
+          main_io();
+        main_channel.broadcast(comm, 0);
         if (rank != 0)
-          {
-            if (b.get() != 0.0)
-              failed = unpack_failure(b);
-            else
-              {
-                std::vector<double> counters;
-                unpack_march(b, M.states, M.steps, M.active, counters);
-                M.n_cutbacks            = static_cast<unsigned int>(counters[0]);
-                M.n_cycle_breaks        = static_cast<unsigned int>(counters[1]);
-                M.total_iterations      = static_cast<unsigned int>(counters[2]);
-                M.max_coulomb_violation = counters[3];
-                M.max_complementarity   = counters[4];
-                M.contact_moment        = counters[5];
-                M.seconds               = counters[6];
-              }
-          }
-        Buffer h;
+          main_io();
+        Channel halved_channel(rank == 1);
         if (rank == 1)
-          pack_halved(h, hv);
-        h.broadcast(comm, 1);
+          halved_channel.io(hv);
+        halved_channel.broadcast(comm, 1);
         if (rank != 1)
-          unpack_halved(h, hv);
+          halved_channel.io(hv);
         if (failed)
           throw *failed;
       }

@@ -62,7 +62,7 @@ namespace stripcheck::testing
     ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
     const fs::path    o = scratch("mpi-stdout.txt"), e = scratch("mpi-stderr.txt");
     // Bounded: a collective that one rank never reaches must fail the test, not hang it.
-    const std::string cmd = "timeout 600 mpirun -np " + std::to_string(n) + " --oversubscribe " + std::string(STRIPCHECK_EXE) + " " +
+    const std::string cmd = "timeout 180 mpirun -np " + std::to_string(n) + " --oversubscribe " + std::string(STRIPCHECK_EXE) + " " +
                             args + " >" + o.string() + " 2>" + e.string();
     const int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
