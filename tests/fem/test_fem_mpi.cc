@@ -98,6 +98,36 @@ TEST(FemMpi, SplitSolverGivesTheSerialSolutionOnEveryModel)
     }
 }
 
+// The error bars' step check (the history marched again with half the increments) can fail
+// where the run does not: adhesive b/a = 0.343 with 2 load increments and no cut-backs
+// converges, its 1-increment march does not. The run then says the load stepping's error
+// was not estimated and carries no step_error_* key; under mpirun that march is rank 1's,
+// and its failure reaches rank 0 (the same summary and text).
+TEST(FemMpi, AStepCheckThatFailsIsSaidOnEveryRank)
+{
+  const std::string args = " --solver fem --set \"fem/max cutbacks=0\" --set \"fem/load increments=2\"";
+  const std::string scene = scene_path("adhesive-b0343");
+  const fs::path    s1 = scratch("step-np1"), s2 = scratch("step-np2");
+  fs::remove_all(s1);
+  fs::remove_all(s2);
+  const auto r1 = run("solve " + scene + args + " --out " + s1.string());
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  const auto r2 = run_parallel(2, "solve " + scene + args + " --out " + s2.string());
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  const std::string j1 = slurp(s1 / "summary.json"), j2 = slurp(s2 / "summary.json");
+  const std::string said = "the load stepping's error not estimated: half the increments did not converge";
+  EXPECT_NE(j1.find(said), std::string::npos) << j1;
+  EXPECT_NE(j2.find(said), std::string::npos) << j2;
+  const auto a = numbers(j1), b = numbers(j2);
+  EXPECT_EQ(a.count("step_error_a_over_aH"), 0u);
+  EXPECT_EQ(b.count("step_error_a_over_aH"), 0u);
+  for (const std::string k : {"a_over_aH", "a_over_aH_error", "pmax_over_pH", "pmax_over_pH_error"})
+    {
+      ASSERT_TRUE(a.count(k) && b.count(k)) << k;
+      EXPECT_LE(std::abs(b.at(k) - a.at(k)), 1e-5 * std::abs(a.at(k)) + 1e-12) << k; // bars: round-off x 1e5
+    }
+}
+
 TEST(FemMpi, OtherCommandsRefuseToRunInParallel)
 {
   const fs::path out = scratch("np2-bem");
