@@ -166,9 +166,10 @@ namespace stripcheck::fem
       flamant,
       uniform_pressure
     } loading = Loading::flamant;
-    /// Under mpirun -np N > 1: true (default), the model is replicated on all N ranks (with
-    /// amg cg the condensation's column solves are split between them; every rank must construct
-    /// and run it; output_results writes on rank 0); false, this rank alone solves it (the
+    /// Under mpirun -np N > 1: true (default), the model runs on all N ranks (every rank
+    /// holds the whole mesh; the direct solver splits the stiffness by cells between them,
+    /// amg cg the condensation's column solves; every rank must construct and run it;
+    /// output_results writes on rank 0); false, this rank alone solves it (the
     /// model lives on MPI_COMM_SELF and computes exactly what a serial run computes; its
     /// output_results writes from this rank): for independent solves spread over the ranks,
     /// as `converge` does. In a serial run the two are the same.

@@ -790,8 +790,8 @@ namespace stripcheck::fem
             constraints.add_entries_local_to_global(dofs, sp, false);
           }
       Vector<double> dummy(n);
-      // The direct solver reads K into CHOLMOD whole on every rank: a plain deal.II matrix
-      // serves, and its rows come out sorted for CHOLMOD's columns (SparseCholesky); AMG-CG
+      // The direct solver reads K (this rank's cells under mpirun) into CHOLMOD: a plain
+      // deal.II matrix serves, and its rows come out sorted for CHOLMOD's columns (SparseCholesky); AMG-CG
       // needs the Trilinos one. (N = 32 Mindlin: pattern, matrix and assembly 0.17 s, with
       // Epetra 0.21 s; measured 2026-12-16.)
       if (prm.linear_solver == LinearSolver::direct)
@@ -922,8 +922,9 @@ namespace stripcheck::fem
     // constrained DoF's row and column of K are its diagonal alone, so it reads 0).
     // With the direct solver, from the trailing block of the Cholesky factor (the pair DoFs
     // ordered last: the Schur complement's inverse (K^{-1})_cc, SparseCholesky::compliance)
-    // instead of 2m back-substitutions; every rank computes it whole (np ranks give the
-    // serial matrices).
+    // instead of 2m back-substitutions; under mpirun from the split solver's summed Schur
+    // complement (SplitCholesky::compliance), on every rank (np ranks give the serial
+    // matrices to round-off).
     if (prm.linear_solver == LinearSolver::direct)
       {
         std::vector<SparseLoad> g(2 * c.m); // normal of pair i at i, tangential at m + i

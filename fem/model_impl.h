@@ -244,11 +244,12 @@ namespace stripcheck::fem
     Problem            prm;
     Result             result;
     double             aH = 0, pH = 0, h = 0, eps = 0;
-    // Under mpirun -np N > 1 the model is replicated: every rank builds the same serial
-    // Triangulation, assembles and factorises the whole system (matrices on MPI_COMM_SELF)
-    // and solves the condensed contact problem (with AMG-CG only the condensation's column
-    // solves are split between the ranks and summed, run_history), so every rank holds the
-    // serial run's numbers. Every run under mpirun takes the history path for that reason.
+    // Under mpirun -np N > 1 every rank builds the same serial Triangulation and DoFs; with
+    // the direct solver each rank assembles and factorises its own cells (cell_rank,
+    // SplitCholesky), with AMG-CG every rank the whole system (matrices on MPI_COMM_SELF) and
+    // the condensation's column solves are split between the ranks and summed (run_history);
+    // every rank solves the condensed contact problem, so every rank holds the serial run's
+    // numbers to round-off. Every run under mpirun takes the history path for that reason.
     // Problem::use_all_ranks = false puts the model on MPI_COMM_SELF instead: one rank, the
     // serial run exactly (the frictionless path included).
     std::unique_ptr<Triangulation<2>> tria;

@@ -22,7 +22,8 @@ namespace stripcheck::fem
 
   // One VTU of a displacement field: displacement, stresses, von Mises, the contact-surface
   // fields (state and pressure; shear and slip when given) and the material. Every rank holds
-  // the whole mesh and field (the model is replicated); the caller lets rank 0 write.
+  // the whole mesh and field (a split solve gathers it on every rank); the caller lets rank 0
+  // write.
   void StripRollerModel::Impl::write_fields(const Vector<double> &u, const Vector<double> &contact,
                                             const Vector<double> *shear, const std::filesystem::path &file) const
   {
