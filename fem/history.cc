@@ -646,6 +646,142 @@ namespace stripcheck::fem
     return u;
   }
 
+  namespace
+  {
+    // One march of the load history over the condensed system c from `start`: the targets'
+    // (P, Q) in order, each step cut back as needed (the sub-steps are recorded as steps).
+    // Reads the model's pairs and writes its `active` (consistent_pressure and
+    // edge_aware_pressure read it). (A template so that the model's private type is deduced,
+    // not named: Model is StripRollerModel::Impl.)
+    template <typename Model>
+    March march_history(Model &model, const Condensed &c, const HistoryState &start,
+                        std::size_t centre, const std::vector<std::pair<double, double>> &targets)
+    {
+      const Problem &prm        = model.prm;
+      const auto    &pairs      = model.pairs;
+      const auto    &candidates = model.candidates;
+      auto          &active     = model.active;
+      const bool     full       = c.full;
+      const double   aH = model.aH, w = full ? 1.0 : 0.5, fr = prm.friction_coefficient;
+      const auto    tm = std::chrono::steady_clock::now();
+      HistorySolver solver(c, prm, w, centre);
+      HistoryState  prev = start;
+      March         M;
+      for (const auto &[Pb, Qb] : targets)
+        {
+          const double Pa = prev.P, Qa = prev.Q;
+          double       th_done = 0, th_try = 1;
+          unsigned int cuts = 0, cuts_in_a_row = 0;
+          while (th_done < 1)
+            {
+              const auto   tstep = std::chrono::steady_clock::now();
+              const double Pk = Pa + th_try * (Pb - Pa), Qk = Qa + th_try * (Qb - Qa);
+              HistoryState        next;
+              Attempt      info;
+              if (!solver.step(Pk, Qk, prev, M.states.empty() ? nullptr : (M.states.size() > 1 ? &M.states[M.states.size() - 2] : nullptr), next, info))
+                {
+                  ++M.n_cutbacks;
+                  ++cuts;
+                  if (++cuts_in_a_row > prm.max_cutbacks)
+                    {
+                      unsigned int n_closed = 0;
+                      for (auto s : prev.state)
+                        n_closed += s != NodeState::open;
+                      throw NoConvergence("load step to P = " + fmt(Pk) + ", Q = " + fmt(Qk) + " failed (" + info.why +
+                                            ") after " + std::to_string(prm.max_cutbacks) +
+                                            " cutbacks from the last converged state",
+                                          info.n_iterations, th_try - th_done, n_closed, c.m - n_closed);
+                    }
+                  th_try = th_done + 0.5 * (th_try - th_done);
+                  continue;
+                }
+              M.total_iterations += info.n_iterations;
+              M.n_cycle_breaks += info.n_cycle_breaks;
+              // After a success, grow the sub-step again (doubling, up to the rest of the
+              // step); `max cutbacks` counts consecutive halvings, so a long run of small
+              // sub-steps is not mistaken for a failure.
+              const double done_now = th_try - th_done;
+              th_done               = th_try;
+              th_try                = std::min(1.0, th_done + 2 * done_now);
+              cuts_in_a_row         = 0;
+              prev    = next;
+              M.states.push_back(next);
+
+              // The step's record: nodes, edges, checks (`active`, the member, is what
+              // consistent_pressure and edge_aware_pressure read).
+              Step s;
+              s.index           = static_cast<unsigned int>(M.states.size());
+              s.normal_load     = next.P;
+              s.tangential_load = next.Q;
+              s.n_iterations    = info.n_iterations;
+              s.n_cutbacks      = cuts;
+              s.n_cycle_breaks  = info.n_cycle_breaks;
+              s.n_stick = s.n_slip = s.n_open = 0;
+              active.assign(pairs.size(), false);
+              std::vector<double> ln(pairs.size(), 0.0);
+              double sum_n = 0, sum_t = 0, coulomb = 0, compl_ = 0, moment = 0;
+              for (unsigned int i = 0; i < c.m; ++i)
+                {
+                  const std::size_t pi = candidates[i];
+                  active[pi]        = next.state[i] != NodeState::open;
+                  ln[pi]              = next.lambda_n[i];
+                  sum_n += next.lambda_n[i];
+                  sum_t += next.lambda_t[i];
+                  moment += c.x[i] * next.lambda_n[i];
+                  (next.state[i] == NodeState::stick ? s.n_stick : next.state[i] == NodeState::slip ? s.n_slip : s.n_open)++;
+                  if (active[pi] && fr > 0 && prm.regime != Regime::adhesive && prm.regime != Regime::frictionless)
+                    coulomb = std::max(coulomb, (std::abs(next.lambda_t[i]) - fr * next.lambda_n[i]) / (fr * w * next.P));
+                  compl_ = std::max({compl_, std::min(std::abs(next.lambda_n[i]) / (w * next.P), std::abs(next.gap[i]) / aH),
+                                     -next.lambda_n[i] / (w * next.P), -next.gap[i] / aH});
+                }
+              s.coulomb_violation      = std::max(0.0, coulomb);
+              s.complementarity        = compl_;
+              s.normal_equilibrium     = std::abs(sum_n - w * next.P) / (w * next.P);
+              s.tangential_equilibrium = full ? std::abs(sum_t + next.Q) / next.P : 0.0;
+              std::vector<double> pc = model.consistent_pressure(ln);
+              for (std::size_t i = 0; i < pairs.size(); ++i)
+                if (active[i])
+                  {
+                    const bool edge = (i + 1 == pairs.size() || !active[i + 1]) || (full && (i == 0 || !active[i - 1]));
+                    if (edge)
+                      pc[i] = ln[i] / pairs[i].weight;
+                  }
+              const double ar = next.a_right, al = next.a_left; // the FE's own edges
+              pc = model.edge_aware_pressure(ln, ar, full ? al : ar);
+              s.contact_half_width = 0.5 * (ar + al);
+              s.eccentricity       = full ? -0.5 * (ar - al) : 0.0;
+              s.tangential_shift   = next.delta_t;
+              for (unsigned int i = 0; i < c.m; ++i)
+                {
+                  const std::size_t pi = candidates[i];
+                  ContactNode       nd;
+                  nd.x                = c.x[i];
+                  nd.pressure         = active[pi] ? pc[pi] : 0.0;
+                  nd.gap              = next.gap[i];
+                  nd.active           = active[pi];
+                  // q from the recovered pressure and the nodal force ratio: |q| <= f p holds
+                  // exactly (the consistent projection of lambda_t overshoots at the stick/slip
+                  // kink), and q = -+f p in the slip zones.
+                  nd.shear = active[pi] && next.lambda_n[i] > 0 ? -next.lambda_t[i] / next.lambda_n[i] * nd.pressure : 0.0;
+                  nd.state            = next.state[i];
+                  nd.slip             = next.u_rel[i];
+                  nd.normal_force     = next.lambda_n[i];
+                  nd.tangential_force = next.lambda_t[i];
+                  s.nodes.push_back(nd);
+                }
+              s.seconds = seconds_since(tstep);
+              M.max_coulomb_violation = std::max(M.max_coulomb_violation, s.coulomb_violation);
+              M.max_complementarity   = std::max(M.max_complementarity, s.complementarity);
+              M.steps.push_back(s);
+              M.contact_moment = full ? moment / (next.P * aH) : 0.0;
+            }
+        }
+    M.active  = active;
+    M.seconds = seconds_since(tm);
+    return M;
+    }
+  } // namespace
+
   // Under mpirun, the cells each rank assembles and factorises (SplitCholesky): the roller
   // in horizontal slabs from the contact up, the lowest to the last rank, and the strip with
   // the roller's top to rank 0, each rank about an equal share of the weighted cells (a
@@ -1064,122 +1200,7 @@ namespace stripcheck::fem
       return targets;
     };
     auto march = [&](const std::vector<std::pair<double, double>> &targets) {
-      const auto    tm = std::chrono::steady_clock::now();
-      HistorySolver solver(c, prm, w, centre);
-      State         prev = start;
-      March         M;
-        for (const auto &[Pb, Qb] : targets)
-          {
-            const double Pa = prev.P, Qa = prev.Q;
-            double       th_done = 0, th_try = 1;
-            unsigned int cuts = 0, cuts_in_a_row = 0;
-            while (th_done < 1)
-              {
-                const auto   tstep = std::chrono::steady_clock::now();
-                const double Pk = Pa + th_try * (Pb - Pa), Qk = Qa + th_try * (Qb - Qa);
-                State        next;
-                Attempt      info;
-                if (!solver.step(Pk, Qk, prev, M.states.empty() ? nullptr : (M.states.size() > 1 ? &M.states[M.states.size() - 2] : nullptr), next, info))
-                  {
-                    ++M.n_cutbacks;
-                    ++cuts;
-                    if (++cuts_in_a_row > prm.max_cutbacks)
-                      {
-                        unsigned int n_closed = 0;
-                        for (auto s : prev.state)
-                          n_closed += s != NodeState::open;
-                        throw NoConvergence("load step to P = " + fmt(Pk) + ", Q = " + fmt(Qk) + " failed (" + info.why +
-                                              ") after " + std::to_string(prm.max_cutbacks) +
-                                              " cutbacks from the last converged state",
-                                            info.n_iterations, th_try - th_done, n_closed, c.m - n_closed);
-                      }
-                    th_try = th_done + 0.5 * (th_try - th_done);
-                    continue;
-                  }
-                M.total_iterations += info.n_iterations;
-                M.n_cycle_breaks += info.n_cycle_breaks;
-                // After a success, grow the sub-step again (doubling, up to the rest of the
-                // step); `max cutbacks` counts consecutive halvings, so a long run of small
-                // sub-steps is not mistaken for a failure.
-                const double done_now = th_try - th_done;
-                th_done               = th_try;
-                th_try                = std::min(1.0, th_done + 2 * done_now);
-                cuts_in_a_row         = 0;
-                prev    = next;
-                M.states.push_back(next);
-
-                // The step's record: nodes, edges, checks (`active`, the member, is what
-                // consistent_pressure and edge_aware_pressure read).
-                Step s;
-                s.index           = static_cast<unsigned int>(M.states.size());
-                s.normal_load     = next.P;
-                s.tangential_load = next.Q;
-                s.n_iterations    = info.n_iterations;
-                s.n_cutbacks      = cuts;
-                s.n_cycle_breaks  = info.n_cycle_breaks;
-                s.n_stick = s.n_slip = s.n_open = 0;
-                active.assign(pairs.size(), false);
-                std::vector<double> ln(pairs.size(), 0.0);
-                double sum_n = 0, sum_t = 0, coulomb = 0, compl_ = 0, moment = 0;
-                for (unsigned int i = 0; i < c.m; ++i)
-                  {
-                    const std::size_t pi = candidates[i];
-                    active[pi]        = next.state[i] != NodeState::open;
-                    ln[pi]              = next.lambda_n[i];
-                    sum_n += next.lambda_n[i];
-                    sum_t += next.lambda_t[i];
-                    moment += c.x[i] * next.lambda_n[i];
-                    (next.state[i] == NodeState::stick ? s.n_stick : next.state[i] == NodeState::slip ? s.n_slip : s.n_open)++;
-                    if (active[pi] && fr > 0 && prm.regime != Regime::adhesive && prm.regime != Regime::frictionless)
-                      coulomb = std::max(coulomb, (std::abs(next.lambda_t[i]) - fr * next.lambda_n[i]) / (fr * w * next.P));
-                    compl_ = std::max({compl_, std::min(std::abs(next.lambda_n[i]) / (w * next.P), std::abs(next.gap[i]) / aH),
-                                       -next.lambda_n[i] / (w * next.P), -next.gap[i] / aH});
-                  }
-                s.coulomb_violation      = std::max(0.0, coulomb);
-                s.complementarity        = compl_;
-                s.normal_equilibrium     = std::abs(sum_n - w * next.P) / (w * next.P);
-                s.tangential_equilibrium = full ? std::abs(sum_t + next.Q) / next.P : 0.0;
-                std::vector<double> pc = consistent_pressure(ln);
-                for (std::size_t i = 0; i < pairs.size(); ++i)
-                  if (active[i])
-                    {
-                      const bool edge = (i + 1 == pairs.size() || !active[i + 1]) || (full && (i == 0 || !active[i - 1]));
-                      if (edge)
-                        pc[i] = ln[i] / pairs[i].weight;
-                    }
-                const double ar = next.a_right, al = next.a_left; // the FE's own edges
-                pc = edge_aware_pressure(ln, ar, full ? al : ar);
-                s.contact_half_width = 0.5 * (ar + al);
-                s.eccentricity       = full ? -0.5 * (ar - al) : 0.0;
-                s.tangential_shift   = next.delta_t;
-                for (unsigned int i = 0; i < c.m; ++i)
-                  {
-                    const std::size_t pi = candidates[i];
-                    ContactNode       nd;
-                    nd.x                = c.x[i];
-                    nd.pressure         = active[pi] ? pc[pi] : 0.0;
-                    nd.gap              = next.gap[i];
-                    nd.active           = active[pi];
-                    // q from the recovered pressure and the nodal force ratio: |q| <= f p holds
-                    // exactly (the consistent projection of lambda_t overshoots at the stick/slip
-                    // kink), and q = -+f p in the slip zones.
-                    nd.shear = active[pi] && next.lambda_n[i] > 0 ? -next.lambda_t[i] / next.lambda_n[i] * nd.pressure : 0.0;
-                    nd.state            = next.state[i];
-                    nd.slip             = next.u_rel[i];
-                    nd.normal_force     = next.lambda_n[i];
-                    nd.tangential_force = next.lambda_t[i];
-                    s.nodes.push_back(nd);
-                  }
-                s.seconds = seconds_since(tstep);
-                M.max_coulomb_violation = std::max(M.max_coulomb_violation, s.coulomb_violation);
-                M.max_complementarity   = std::max(M.max_complementarity, s.complementarity);
-                M.steps.push_back(s);
-                M.contact_moment = full ? moment / (next.P * aH) : 0.0;
-              }
-          }
-      M.active  = active;
-      M.seconds = seconds_since(tm);
-      return M;
+      return march_history(*this, c, start, centre, targets);
     };
 
     // The run's march, and with Problem::step_check the same with half the increments (the
