@@ -168,14 +168,21 @@ namespace stripcheck::fem
           e.emplace(what, it, res, na, no);
       }
 
-      // Root's writes reach every rank's reads (collective; every rank calls it alike).
-      void broadcast(MPI_Comm comm, unsigned int root)
+      // Collective: `transfer(channel)` (a sequence of io calls) writes on the root, the
+      // buffer is broadcast, and the same calls read it on every other rank.
+      template <typename Transfer>
+      static void share(MPI_Comm comm, unsigned int root, Transfer &&transfer)
       {
-        unsigned long long n = v.size();
+        const bool on_root = Utilities::MPI::this_mpi_process(comm) == root;
+        Channel    c(on_root);
+        if (on_root)
+          transfer(c);
+        unsigned long long n = c.v.size();
         MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, static_cast<int>(root), comm);
-        v.resize(n);
-        MPI_Bcast(v.data(), static_cast<int>(n), MPI_DOUBLE, static_cast<int>(root), comm);
-        at = 0;
+        c.v.resize(n);
+        MPI_Bcast(c.v.data(), static_cast<int>(n), MPI_DOUBLE, static_cast<int>(root), comm);
+        if (!on_root)
+          transfer(c);
       }
     };
   } // namespace
@@ -1212,8 +1219,9 @@ namespace stripcheck::fem
     const auto halved_targets =
       check ? targets_of(std::max(1u, prm.load_increments / 2), std::max(1u, prm.tangential_increments / 2)) :
               std::vector<std::pair<double, double>>{};
-    March      M;
-    Result::HalvedIncrements &hv = result.halved_increments;
+    March                        M;
+    std::optional<NoConvergence> failed; // side by side: rank 0's march, thrown on every rank
+    Result::HalvedIncrements    &hv = result.halved_increments;
     hv = Result::HalvedIncrements{};
     auto summarise_halved = [&](const March &H) {
       hv.computed                 = true;
@@ -1225,11 +1233,13 @@ namespace stripcheck::fem
       hv.n_steps                  = static_cast<unsigned int>(H.steps.size());
       hv.seconds                  = H.seconds;
     };
-    if (n_ranks > 1 && check)
+    const bool side_by_side = n_ranks > 1 && check;
+    hv.concurrent           = side_by_side;
+    if (!side_by_side || rank == 0)
       {
-        hv.concurrent = true;
-        std::optional<NoConvergence> failed;
-        if (rank == 0)
+        if (!side_by_side)
+          M = march(targets); // serial: a failure is thrown here, before the halved march
+        else
           try
             {
               M = march(targets);
@@ -1238,49 +1248,27 @@ namespace stripcheck::fem
             {
               failed = e;
             }
-        if (rank == 1)
-          try
-            {
-              summarise_halved(march(halved_targets));
-            }
-          catch (const NoConvergence &e)
-            {
-              hv.failure = e.what();
-            }
+      }
+    if (check && (!side_by_side || rank == 1))
+      try
+        {
+          summarise_halved(march(halved_targets));
+        }
+      catch (const NoConvergence &e)
+        {
+          hv.failure = e.what();
+        }
+    if (side_by_side)
+      {
         // Rank 0's march (or its failure) to every rank, then rank 1's halved one.
-        // (The same io calls write on the root, before the broadcast, and read elsewhere.)
-        Channel main_channel(rank == 0);
-        auto    main_io = [&] {
-          main_channel.io(failed);
+        Channel::share(comm, 0, [&](Channel &c) {
+          c.io(failed);
           if (!failed)
-            main_channel.io(M);
-        };
-        if (rank == 0)
-          main_io();
-        main_channel.broadcast(comm, 0);
-        if (rank != 0)
-          main_io();
-        Channel halved_channel(rank == 1);
-        if (rank == 1)
-          halved_channel.io(hv);
-        halved_channel.broadcast(comm, 1);
-        if (rank != 1)
-          halved_channel.io(hv);
+            c.io(M);
+        });
+        Channel::share(comm, 1, [&](Channel &c) { c.io(hv); });
         if (failed)
           throw *failed;
-      }
-    else
-      {
-        M = march(targets);
-        if (check)
-          try
-            {
-              summarise_halved(march(halved_targets));
-            }
-          catch (const NoConvergence &e)
-            {
-              hv.failure = e.what();
-            }
       }
     states                          = std::move(M.states);
     result.steps                    = std::move(M.steps);

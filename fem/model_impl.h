@@ -107,7 +107,7 @@ namespace stripcheck::fem
     private:
       std::unique_ptr<SparseCholesky>        local;
       MPI_Comm                               comm;
-      std::vector<types::global_dof_index>   own, boundary; // boundary: shared, then contact
+      std::vector<types::global_dof_index>   boundary; // shared, then contact
       std::map<types::global_dof_index, int> boundary_index;
       std::vector<int>                       trailing_to_boundary; // local trailing position -> B
       std::vector<char>                      adds_load;            // per trailing position

@@ -328,8 +328,8 @@ namespace stripcheck::fem::internal
                                const std::vector<types::global_dof_index> &shared,
                                const std::vector<types::global_dof_index> &contact, MPI_Comm comm_)
     : comm(comm_)
-    , own(own_)
   {
+    const std::vector<types::global_dof_index> &own = own_;
     const int rank = Utilities::MPI::this_mpi_process(comm);
     // B: the shared DoFs, then the contact DoFs not among them (each once).
     boundary = shared;
