@@ -22,6 +22,13 @@ target_include_directories(stripcheck_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stripcheck_app PUBLIC stripcheck_bem stripcheck_fem stripcheck_compare stripcheck_scene stripcheck_ranks)
 target_compile_options(stripcheck_app PRIVATE -Wall -Wextra)
 
-add_executable(stripcheck app/main.cc)
-target_link_libraries(stripcheck PRIVATE stripcheck_app)
+# The front end proper, build/libexec/stripcheck, is run by the launcher build/stripcheck,
+# which sets glibc's malloc tunable for huge pages first (launch.cc says why). The
+# launcher links nothing but the C++ runtime, so it starts in about a millisecond.
+add_executable(stripcheck_main app/main.cc)
+target_link_libraries(stripcheck_main PRIVATE stripcheck_app)
+set_target_properties(stripcheck_main PROPERTIES OUTPUT_NAME stripcheck RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/libexec)
+add_executable(stripcheck app/launch.cc)
+target_compile_options(stripcheck PRIVATE -Wall -Wextra)
 set_target_properties(stripcheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_dependencies(stripcheck stripcheck_main)

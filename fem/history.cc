@@ -803,12 +803,14 @@ namespace stripcheck::fem
       if (cell->material_id() == meshes::roller_material)
         roller.emplace_back(cell->center()[1], cell->active_cell_index());
     std::sort(roller.begin(), roller.end());
-    // A roller cell counts twice a strip cell: the roller's part near the contact (fine and
-    // about square) factorises at about twice the cost per DoF of the thin strip and the
-    // roller's coarse top (Mindlin b/a = 1, N = 32, np = 2: at equal cells the ranks' local
-    // factorisations took 0.47-0.52 s and 0.34-0.37 s, at 2:1 0.44 and 0.41 s; measured
-    // 2026-12-17). Only the time depends on it, not the result.
-    const double roller_weight = 2.0;
+    // A roller cell counts 1.5 strip cells: the roller's part near the contact (fine and
+    // about square) factorises at a higher cost per DoF than the thin strip and the roller's
+    // coarse top (Mindlin b/a = 1, N = 32, np = 2, on huge pages (launch.cc): at 2:1 the
+    // ranks' local factorisations took 0.18 s (strip and top, 0.61 GFlop) and 0.15 s (lower
+    // roller, 0.99 GFlop), at 1.5:1 0.17 and 0.16 s, at 1.2:1 0.16 and 0.17 s; on 4 KiB pages
+    // 2:1 had balanced them, 0.44 and 0.41 s; measured 2026-12-17). Only the time depends on
+    // it, not the result.
+    const double roller_weight = 1.5;
     const double share = (static_cast<double>(n_cells - roller.size()) + roller_weight * roller.size()) / n_ranks;
     for (std::size_t k = 0; k < roller.size(); ++k)
       {

@@ -21,18 +21,21 @@ function(stripcheck_test_program label)
   if(NOT label STREQUAL "unit")
     add_dependencies(test_${label} stripcheck)
   endif()
+  # The FEM runs in the test programs' own processes too: they get the launcher's huge
+  # pages (compare/app/launch.cc) through the same glibc tunable.
+  set(environment "GLIBC_TUNABLES=glibc.malloc.hugetlb=1")
   # Tests named *Heavy* (over about 10 s) carry the extra label `heavy`.
   # PRE_TEST: the tests are listed when ctest runs, so a new regression folder (one test
   # each) is picked up without a rebuild.
   gtest_discover_tests(test_${label}
     TEST_FILTER "-*Heavy*"
-    PROPERTIES LABELS ${label}
+    PROPERTIES LABELS ${label} ENVIRONMENT "${environment}"
     DISCOVERY_TIMEOUT 60
     DISCOVERY_MODE PRE_TEST)
   gtest_discover_tests(test_${label}
     TEST_FILTER "*Heavy*"
     TEST_SUFFIX ".heavy"
-    PROPERTIES LABELS "${label};heavy"
+    PROPERTIES LABELS "${label};heavy" ENVIRONMENT "${environment}"
     DISCOVERY_TIMEOUT 60
     DISCOVERY_MODE PRE_TEST)
 endfunction()
