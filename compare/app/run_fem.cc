@@ -557,11 +557,33 @@ namespace stripcheck::app
       t.extra_numbers.emplace_back("pmax_over_pH_node_sampling", sampling);
       compare::Estimate e;
       e.raw = r0.eccentricity / r0.contact_half_width;
+      const bool e_own_sequence = r0.full_model && scene.regime == "sliding"; // see below
       if (r0.full_model)
         {
           // e = -(a_right - a_left)/2 (fem.h), over a.
           e.value = -0.5 * (er.value - el.value) / a.value;
-          e.error = 0.5 * (er.error + el.error) / a.value + std::abs(e.value) * t.a_over_aH_estimate.error / a.value;
+          // Where every contact node slips (sliding), e's own sequence is first order like the
+          // edges': d = (A_R - A_L)/2 on each level, whose Richardson is the edges'
+          // difference (linear), with the remainder and floor of d itself. The two edges'
+          // errors are alike and cancel in d, so the edges' bars summed overstated e's 5-17x
+          // on the sliding battery (b/a 0.2-10, N = 8), d's own bar 2.9-3.6x (measured
+          // 2026-12-17, against the BEM at S = 640). With a stick zone (mindlin) the
+          // stick/slip partition moves node by node with N and e follows it in a sawtooth
+          // (b/a = 1: 1.07, 1.35, 0.22 % off at N = 8, 10, 12) that d's three levels need not
+          // see: d's bar was 0.6x the true error at b/a = 1, N = 8, and 0.2x at b/a = 0.2,
+          // N = 27; there the edges' bars summed are kept (1.8-49x).
+          if (e_own_sequence)
+            {
+              auto half_difference = [](const Level &l) { return 0.5 * (l.right - l.left); };
+              const compare::Estimate d = with_floor(compare::richardson_first_order(
+                {{1.0 / levels.N[1], half_difference(levels.run[1])},
+                 {1.0 / levels.N[0], half_difference(levels.run[0])},
+                 {1.0 / N0, 0.5 * (right_edge_over_aH(r0) - left_edge_over_aH(r0))}}));
+              e.error = d.error / a.value;
+            }
+          else
+            e.error = 0.5 * (er.error + el.error) / a.value;
+          e.error += std::abs(e.value) * t.a_over_aH_estimate.error / a.value;
           if (pre_asymptotic)
             e.error = std::max(e.error, std::abs(e.value - e.raw));
         }
@@ -652,6 +674,7 @@ namespace stripcheck::app
         << (pre_asymptotic ? " and, the coarsest level's element size exceeding b (not yet asymptotic), at least the "
                              "whole correction"
                            : "")
+        << (e_own_sequence ? "; e's bar from e's own sequence, (a_right - a_left)/2 on each level" : "")
         << "; stick boundaries: max(half a node spacing, first-order change from the next level)"
         << (stepped ? "; plus the load stepping's error, 3x the change of the run's own mesh with half the "
                       "increments (one march more)"
@@ -821,6 +844,18 @@ namespace stripcheck::app
       return -1.0;
     return std::max(a.error, p.error);
   }
+
+  // Sliding's e/a bar over the eccentricity target's share of |e/a| (0 where not refined on):
+  // with every node slipping the bar is e's own first-order remainder, 2.9-3.6x the true
+  // error (estimate_errors), so refining on it buys e/a within the target; in Mindlin the
+  // bar is the edges' summed, 1.8-49x, and refining on it would take every run to the cap.
+  double eccentricity_excess(const Scene &scene, const compare::TractionProfile &t)
+  {
+    const compare::Estimate &e = t.e_over_a_estimate;
+    if (scene.regime != "sliding" || scene.fem_eccentricity_target <= 0 || !e.estimated() || e.value == 0.0)
+      return 0.0;
+    return e.error / (scene.fem_eccentricity_target * std::abs(e.value));
+  }
   } // namespace
 
   double automatic_start_elements(const Scene &scene, double P)
@@ -847,9 +882,12 @@ namespace stripcheck::app
     const double target = scene.fem_target_error;
     double       N      = automatic_start_elements(scene, P);
     std::ostringstream log;
-    log << std::setprecision(2) << "automatic N (target error " << target << "): ";
+    log << std::setprecision(2) << "automatic N (target error " << target;
+    if (scene.regime == "sliding" && scene.fem_eccentricity_target > 0)
+      log << ", e/a " << scene.fem_eccentricity_target << " of |e/a|";
+    log << "): ";
     FemRun       run;
-    double       last_N = 0, last_bar = 0;
+    double       last_N = 0, last_excess = 0;
     unsigned int n_runs = 0;
     bool         met    = false;
     bool  failed = false, unestimated = false;
@@ -882,18 +920,27 @@ namespace stripcheck::app
             unestimated = true;
             break;
           }
-        log << " (bar " << bar << ")";
-        met = bar <= target;
+        // The bar in units of its target: a/a_H and p_max/p_H against the target error,
+        // sliding's e/a against its share of |e/a|.
+        const double e_excess = eccentricity_excess(scene, run.profile);
+        const double excess   = std::max(bar / target, e_excess);
+        log << " (bar " << bar;
+        if (e_excess > 0)
+          log << ", e/a bar " << e_excess * scene.fem_eccentricity_target << " of |e/a|";
+        log << ")";
+        met = excess <= 1.0;
         if (met || N >= cap || n_runs >= 4)
           break;
-        double q = 2.0;
-        if (last_N > 0 && bar > 0 && last_bar > bar)
-          q = std::min(3.0, std::max(1.0, std::log(last_bar / bar) / std::log(N / last_N)));
+        // e/a's bar is first order (its floor, 5 % of the correction, is): q = 1 when it
+        // leads, until the runs show its order.
+        double q = e_excess > bar / target ? 1.0 : 2.0;
+        if (last_N > 0 && excess > 0 && last_excess > excess)
+          q = std::min(3.0, std::max(1.0, std::log(last_excess / excess) / std::log(N / last_N)));
         else if (last_N > 0)
           q = 1.0; // the bar did not shrink: not yet asymptotic
-        last_N   = N;
-        last_bar = bar;
-        N        = std::min(cap, std::ceil(std::max(1.25 * N, 1.1 * N * std::pow(bar / target, 1.0 / q))));
+        last_N      = N;
+        last_excess = excess;
+        N           = std::min(cap, std::ceil(std::max(1.25 * N, 1.1 * N * std::pow(excess, 1.0 / q))));
       }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     log << (met ? ": within the target" : ": the target is not met");

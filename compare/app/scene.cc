@@ -103,6 +103,10 @@ namespace stripcheck::app
       prm.declare_entry("target error", "0.002", Double(),
                         "Automatic N only: the largest a/a_H and p_max/p_H error bar it refines to, "
                         "1e-6 <= target <= 0.1.");
+      prm.declare_entry("eccentricity target", "0.01", Double(),
+                        "Automatic N only, sliding: it also refines until the e/a error bar is at most "
+                        "this fraction of |e/a| (the Mindlin regime's e/a bar is too pessimistic to "
+                        "refine on: README, Error bars), 0 <= target <= 1; 0: e/a is not refined on.");
       prm.declare_entry("strip length factor", "8", Double(),
                         "The meshed strip is 0 <= x <= L (half model) with L = 1.25 a_H + factor b; "
                         "its end x = L is free (the full model: -L <= x <= L, ends free). > 0.");
@@ -345,6 +349,7 @@ namespace stripcheck::app
     const long fem_order                  = read_integer(prm, "element order");
     s.fem_elements_per_hertz_half_width   = read_double(prm, "elements per hertz half-width");
     s.fem_target_error                    = read_double(prm, "target error");
+    s.fem_eccentricity_target             = read_double(prm, "eccentricity target");
     s.fem_strip_length_factor             = read_double(prm, "strip length factor");
     s.fem_roller_size_factor              = read_double(prm, "roller size factor");
     s.fem_grading_ratio                   = read_double(prm, "grading ratio");
@@ -456,6 +461,8 @@ namespace stripcheck::app
             "must satisfy 1 <= N <= 1000 (or 0: automatic)");
     require(finite(s.fem_target_error) && s.fem_target_error >= 1e-6 && s.fem_target_error <= 0.1,
             "fem/target error", fmt(s.fem_target_error), "must satisfy 1e-6 <= target <= 0.1");
+    require(finite(s.fem_eccentricity_target) && s.fem_eccentricity_target >= 0 && s.fem_eccentricity_target <= 1,
+            "fem/eccentricity target", fmt(s.fem_eccentricity_target), "must satisfy 0 <= target <= 1");
     s.fem_automatic_resolution = s.fem_elements_per_hertz_half_width == 0;
     if (s.fem_automatic_resolution)
       s.fem_elements_per_hertz_half_width = 8; // until run_fem_at picks N (scene.h)

@@ -49,6 +49,7 @@ namespace stripcheck::app
     // the a/a_H and p_max/p_H error bars are at most fem_target_error); until then N = 8.
     bool   fem_automatic_resolution = false;
     double fem_target_error = 2e-3;                    // automatic N: the bars' target
+    double fem_eccentricity_target = 0.01;             // automatic N, sliding: e/a bar / |e/a|
     bool   fem_automatic_load_increments = false;      // the entry's 0: max(40, 4N) at the N used
     double fem_strip_length_factor = 8;                // L_strip = 1.25 a_H + factor b
     double fem_roller_size_factor = 16;                // meshed roller square side = factor a_H

@@ -85,6 +85,9 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
     {"fl-b3", "frictionless", 3 * 0.987, 0.3, ""},
     {"fl-b20", "frictionless", 20.0, 0.3, ""},
     {"sl-b05", "sliding", 0.5 * 0.855, 0.3, "--set \"load/friction coefficient=0.3\""},
+    // A thick strip's small e/a (-0.0038): at N = 8 the FEM's e/a was 1.6 % off, and the
+    // automatic N refines it to 1 % of |e/a| (N = 32, bar 1.1x the true error; 2026-12-17).
+    {"sl-b10", "sliding", 10.0, 0.3, "--set \"load/friction coefficient=0.2\""},
     {"fr-b06", "frictional", 0.6 * 0.86, 0.3, ""},
     {"ad-b0343", "adhesive", 0.343 * 0.8, 0.3, ""},
     {"mi-b1", "mindlin", 0.92, 0.3, "--set \"load/tangential load ratio=0.5\""},
@@ -133,6 +136,16 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
               else if (defaults && solver == "fem" && number(got, "target_met") != 1.0)
                 {
                   EXPECT_NE(got.find("the target is not met at the cap N = 32"), std::string::npos) << got;
+                }
+              // The aim at the defaults: the FEM's e/a within 1 % in sliding, where the
+              // automatic N refines to an e/a bar of 1 % of |e/a| (fem/eccentricity target).
+              if (defaults && solver == "fem" && c.regime == "sliding" && key == "e_over_a")
+                {
+                  EXPECT_LE(truth, 0.01 * std::abs(t)) << c.name << ": the FEM's e/a at its defaults";
+                  if (number(got, "target_met") == 1.0)
+                    {
+                      EXPECT_LE(e, 0.01 * std::abs(v)) << c.name;
+                    }
                 }
               // The aim at the defaults, met by the FEM's a/a_H where its coarse levels
               // resolve b (b/a_H >= 0.25 here): the strip's layers keep the mesh near the
