@@ -187,6 +187,12 @@ namespace stripcheck::compare
   bool run_gnuplot(const OutputFolder &folder, const std::string &script_name,
                    const std::string &script);
 
+  /// Several scripts (name, text) at once: each is written, then gnuplot runs on them side
+  /// by side, as many at a time as the machine has hardware threads (each plot is its own
+  /// process and independent of the others). Returns per script whether gnuplot succeeded.
+  std::vector<bool> run_gnuplot(const OutputFolder &folder,
+                                const std::vector<std::pair<std::string, std::string>> &scripts);
+
   /// The gnuplot script for p/p_H and q/p_H against x/a of one profile (tractions.csv).
   std::string traction_plot_script(const TractionProfile &profile, const std::string &png);
 

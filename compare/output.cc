@@ -1,6 +1,12 @@
 #include "compare/compare.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <deque>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -222,9 +228,42 @@ namespace stripcheck::compare
 
   bool run_gnuplot(const OutputFolder &folder, const std::string &script_name, const std::string &script)
   {
-    folder.write(script_name, script);
-    const std::string cmd = "cd '" + folder.path().string() + "' && gnuplot '" + script_name + "' >/dev/null 2>&1";
-    return std::system(cmd.c_str()) == 0;
+    return run_gnuplot(folder, {{script_name, script}})[0];
+  }
+
+  std::vector<bool> run_gnuplot(const OutputFolder &folder,
+                                const std::vector<std::pair<std::string, std::string>> &scripts)
+  {
+    for (const auto &[name, script] : scripts)
+      folder.write(name, script);
+    // Each plot a shell of its own (as std::system runs it), started without waiting; the
+    // oldest is waited for before another starts, and only these pids are waited for (an
+    // MPI singleton's own helper process is a child too).
+    const std::size_t  jobs = std::max(1u, std::thread::hardware_concurrency());
+    std::vector<bool>  ok(scripts.size(), false);
+    std::deque<std::pair<pid_t, std::size_t>> running;
+    auto wait_oldest = [&] {
+      const auto [pid, i] = running.front();
+      running.pop_front();
+      int status = 0;
+      while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+        ;
+      ok[i] = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    };
+    for (std::size_t i = 0; i < scripts.size(); ++i)
+      {
+        if (running.size() >= jobs)
+          wait_oldest();
+        const std::string cmd =
+          "cd '" + folder.path().string() + "' && gnuplot '" + scripts[i].first + "' >/dev/null 2>&1";
+        const char *argv[] = {"sh", "-c", cmd.c_str(), nullptr};
+        pid_t       pid    = 0;
+        if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char *const *>(argv), environ) == 0)
+          running.emplace_back(pid, i);
+      }
+    while (!running.empty())
+      wait_oldest();
+    return ok;
   }
 
   std::string traction_plot_script(const TractionProfile &p, const std::string &png)

@@ -72,11 +72,15 @@ namespace stripcheck::app::cli
       folder.write(name, content);
     for (const auto &f : extra.figures)
       figures.push_back({f, false});
-    bool plotted = true;
-    for (auto &[f, made] : figures)
+    std::vector<std::pair<std::string, std::string>> scripts;
+    for (const auto &[f, made] : figures)
+      scripts.emplace_back(f.png.substr(0, f.png.size() - 4) + ".gp", f.script);
+    const std::vector<bool> made_all = compare::run_gnuplot(folder, scripts);
+    bool                    plotted  = true;
+    for (std::size_t i = 0; i < figures.size(); ++i)
       {
-        made = compare::run_gnuplot(folder, f.png.substr(0, f.png.size() - 4) + ".gp", f.script);
-        plotted = plotted && made;
+        figures[i].second = made_all[i];
+        plotted           = plotted && made_all[i];
       }
     const double t_out = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // comparison.json last, with the output time of everything above in its timing.

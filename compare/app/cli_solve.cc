@@ -88,12 +88,17 @@ namespace stripcheck::app::cli
     folder.write("parameters.prm", scene.resolved_prm);
     for (const auto &[name, content] : profile.extra_files)
       folder.write(name, content);
-    bool plotted = compare::run_gnuplot(folder, "tractions.gp", compare::traction_plot_script(profile, "tractions.png"));
+    std::vector<std::pair<std::string, std::string>> scripts = {
+      {"tractions.gp", compare::traction_plot_script(profile, "tractions.png")}};
     if (scene.regime == "fretting")
-      plotted = compare::run_gnuplot(folder, "fretting_loop.gp", fretting_plot_script(profile, scene.name)) && plotted;
+      scripts.emplace_back("fretting_loop.gp", fretting_plot_script(profile, scene.name));
     for (const auto &[name, content] : profile.extra_files)
       if (name == "subsurface_axis.csv")
-        plotted = compare::run_gnuplot(folder, "subsurface.gp", subsurface_plot_script("", scene.name, scene.strip_semi_thickness / profile.extra("hertz_half_width", 1.0))) && plotted;
+        scripts.emplace_back("subsurface.gp",
+                             subsurface_plot_script("", scene.name,
+                                                    scene.strip_semi_thickness / profile.extra("hertz_half_width", 1.0)));
+    const std::vector<bool> made = compare::run_gnuplot(folder, scripts);
+    const bool plotted = std::all_of(made.begin(), made.end(), [](bool m) { return m; });
     folder.commit();
     print_warnings(profile.warnings);
 
