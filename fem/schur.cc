@@ -62,6 +62,19 @@ namespace stripcheck::fem::internal
     std::map<types::global_dof_index, Long>     position;         // DoF ordered last -> k - first
     std::vector<types::global_dof_index>        dofs; // local index -> DoF (empty: the identity)
     types::global_dof_index dof(Long i) const { return dofs.empty() ? static_cast<types::global_dof_index>(i) : dofs[i]; }
+    /// f on the factor's DoFs, in local order; and x in local order written back into u.
+    std::vector<double> gather(const Vector<double> &f) const
+    {
+      std::vector<double> b(n);
+      for (Long i = 0; i < n; ++i)
+        b[i] = f(dof(i));
+      return b;
+    }
+    void scatter(const std::vector<double> &x, Vector<double> &u) const
+    {
+      for (Long i = 0; i < n; ++i)
+        u(dof(i)) = x[i];
+    }
   };
 
   SparseCholesky::SparseCholesky(const SparseMatrix<double> &K, const std::vector<types::global_dof_index> &last,
@@ -284,20 +297,14 @@ namespace stripcheck::fem::internal
 
   std::vector<double> SparseCholesky::forward(const Vector<double> &f) const
   {
-    cholmod_common     *c = &data->common.c;
-    std::vector<double> b(data->n);
-    for (Long i = 0; i < data->n; ++i)
-      b[i] = f(data->dof(i));
-    return cholmod_system(CHOLMOD_L, data->L.get(), cholmod_system(CHOLMOD_P, data->L.get(), b, c), c);
+    cholmod_common *c = &data->common.c;
+    return cholmod_system(CHOLMOD_L, data->L.get(), cholmod_system(CHOLMOD_P, data->L.get(), data->gather(f), c), c);
   }
 
   void SparseCholesky::backward(const std::vector<double> &z, Vector<double> &u) const
   {
     cholmod_common           *c = &data->common.c;
-    const std::vector<double> x =
-      cholmod_system(CHOLMOD_Pt, data->L.get(), cholmod_system(CHOLMOD_Lt, data->L.get(), z, c), c);
-    for (Long i = 0; i < data->n; ++i)
-      u(data->dof(i)) = x[i];
+    data->scatter(cholmod_system(CHOLMOD_Pt, data->L.get(), cholmod_system(CHOLMOD_Lt, data->L.get(), z, c), c), u);
   }
 
   void SparseCholesky::solve(const Vector<double> &f, Vector<double> &u) const
@@ -305,13 +312,9 @@ namespace stripcheck::fem::internal
     cholmod_common *c = &data->common.c;
     AssertThrow(data->dofs.empty() ? static_cast<Long>(f.size()) == data->n : f.size() > data->dofs.back(),
                 ExcMessage("SparseCholesky::solve: wrong vector size"));
-    std::vector<double> b(data->n);
-    for (Long i = 0; i < data->n; ++i)
-      b[i] = f(data->dof(i));
-    const std::vector<double> x = cholmod_system(CHOLMOD_A, data->L.get(), b, c);
+    const std::vector<double> x = cholmod_system(CHOLMOD_A, data->L.get(), data->gather(f), c);
     u.reinit(f.size());
-    for (Long i = 0; i < data->n; ++i)
-      u(data->dof(i)) = x[i];
+    data->scatter(x, u);
   }
 
   // ---------------------------------------------------------------- SplitCholesky
