@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <random>
@@ -245,10 +245,11 @@ namespace stripcheck::compare
     auto wait_oldest = [&] {
       const auto [pid, i] = running.front();
       running.pop_front();
-      int status = 0;
-      while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+      int   status = 0;
+      pid_t got    = 0;
+      while ((got = waitpid(pid, &status, 0)) < 0 && errno == EINTR)
         ;
-      ok[i] = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+      ok[i] = got == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
     };
     for (std::size_t i = 0; i < scripts.size(); ++i)
       {
