@@ -657,8 +657,7 @@ namespace stripcheck::fem
   {
     // One march of the load history over the condensed system c from `start`: the targets'
     // (P, Q) in order, each step cut back as needed (the sub-steps are recorded as steps).
-    // Reads the model's pairs and writes its `active` (consistent_pressure and
-    // edge_aware_pressure read it). (A template so that the model's private type is deduced,
+    // Reads the model's pairs and writes its `active` (edge_aware_pressure reads it). (A template so that the model's private type is deduced,
     // not named: Model is StripRollerModel::Impl.)
     template <typename Model>
     March march_history(Model &model, const Condensed &c, const HistoryState &start,
@@ -685,7 +684,8 @@ namespace stripcheck::fem
               const double Pk = Pa + th_try * (Pb - Pa), Qk = Qa + th_try * (Qb - Qa);
               HistoryState        next;
               Attempt      info;
-              if (!solver.step(Pk, Qk, prev, M.states.empty() ? nullptr : (M.states.size() > 1 ? &M.states[M.states.size() - 2] : nullptr), next, info))
+              const HistoryState *before_prev = M.states.size() > 1 ? &M.states[M.states.size() - 2] : nullptr;
+              if (!solver.step(Pk, Qk, prev, before_prev, next, info))
                 {
                   ++M.n_cutbacks;
                   ++cuts;
@@ -715,7 +715,7 @@ namespace stripcheck::fem
               M.states.push_back(next);
 
               // The step's record: nodes, edges, checks (`active`, the member, is what
-              // consistent_pressure and edge_aware_pressure read).
+              // edge_aware_pressure reads).
               Step s;
               s.index           = static_cast<unsigned int>(M.states.size());
               s.normal_load     = next.P;
@@ -745,16 +745,8 @@ namespace stripcheck::fem
               s.complementarity        = compl_;
               s.normal_equilibrium     = std::abs(sum_n - w * next.P) / (w * next.P);
               s.tangential_equilibrium = full ? std::abs(sum_t + next.Q) / next.P : 0.0;
-              std::vector<double> pc = model.consistent_pressure(ln);
-              for (std::size_t i = 0; i < pairs.size(); ++i)
-                if (active[i])
-                  {
-                    const bool edge = (i + 1 == pairs.size() || !active[i + 1]) || (full && (i == 0 || !active[i - 1]));
-                    if (edge)
-                      pc[i] = ln[i] / pairs[i].weight;
-                  }
               const double ar = next.a_right, al = next.a_left; // the FE's own edges
-              pc = model.edge_aware_pressure(ln, ar, full ? al : ar);
+              const std::vector<double> pc = model.edge_aware_pressure(ln, ar, full ? al : ar);
               s.contact_half_width = 0.5 * (ar + al);
               s.eccentricity       = full ? -0.5 * (ar - al) : 0.0;
               s.tangential_shift   = next.delta_t;

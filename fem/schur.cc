@@ -218,9 +218,10 @@ namespace stripcheck::fem::internal
   namespace
   {
     // C = G^T (L_cc L_cc^T)^{-1} G = W^T W with W = L_cc^{-1} G, G's rows at the trailing
-    // positions `position` gives (Lcc column-major nc x nc, lower).
+    // positions `position` gives (L_cc column-major nc x nc, lower, its column j at
+    // Lcc + j ld: a block of a larger factor is read in place).
     template <typename Position>
-    FullMatrix<double> compliance_from_trailing(const std::vector<double> &Lcc, Long nc, const Position &position,
+    FullMatrix<double> compliance_from_trailing(const double *Lcc, Long ld, Long nc, const Position &position,
                                                 const std::vector<SparseLoad> &loads)
     {
       const std::size_t  nl = loads.size();
@@ -240,7 +241,7 @@ namespace stripcheck::fem::internal
             }
           for (Long j = start; j < nc; ++j) // forward substitution, column-oriented
             {
-              const double *l = &Lcc[j * nc];
+              const double *l = Lcc + j * ld;
               w[j] /= l[j];
               const double wj = w[j];
               if (wj != 0.0)
@@ -265,8 +266,9 @@ namespace stripcheck::fem::internal
     // (K^{-1})_cc = (L_cc L_cc^T)^{-1}: with L = [L_ii 0; L_ci L_cc], the trailing block of
     // L^{-T} L^{-1} is L_cc^{-T} L_cc^{-1} (L_cc L_cc^T is the Schur complement
     // K_cc - K_ci K_ii^{-1} K_ic).
-    const Long nc = data->n - data->first;
-    return compliance_from_trailing(trailing_block(), nc,
+    const Long                nc  = data->n - data->first;
+    const std::vector<double> Lcc = trailing_block();
+    return compliance_from_trailing(Lcc.data(), nc, nc,
                                     [&](types::global_dof_index dof) {
                                       const auto it = data->position.find(dof);
                                       AssertThrow(it != data->position.end(),
@@ -327,12 +329,11 @@ namespace stripcheck::fem::internal
                  const int *ldb, int *info);
   }
 
-  SplitCholesky::SplitCholesky(const SparseMatrix<double> &K_own, const std::vector<types::global_dof_index> &own_,
+  SplitCholesky::SplitCholesky(const SparseMatrix<double> &K_own, const std::vector<types::global_dof_index> &own,
                                const std::vector<types::global_dof_index> &shared,
                                const std::vector<types::global_dof_index> &contact, MPI_Comm comm_)
     : comm(comm_)
   {
-    const std::vector<types::global_dof_index> &own = own_;
     const int rank = Utilities::MPI::this_mpi_process(comm);
     // B: the shared DoFs, then the contact DoFs not among them (each once).
     boundary = shared;
@@ -420,11 +421,7 @@ namespace stripcheck::fem::internal
     // (K^{-1})_BB = S^{-1}, and with the contact DoFs last in B its contact block is
     // (L_cc L_cc^T)^{-1} with L_cc the trailing block of chol(S), as in SparseCholesky.
     const Long nB = static_cast<Long>(boundary.size()), nc = nB - static_cast<Long>(n_shared);
-    std::vector<double> Lcc(static_cast<std::size_t>(nc) * nc);
-    for (Long j = 0; j < nc; ++j)
-      for (Long i = 0; i < nc; ++i)
-        Lcc[j * nc + i] = i >= j ? L_S[(n_shared + j) * nB + n_shared + i] : 0.0;
-    return compliance_from_trailing(Lcc, nc,
+    return compliance_from_trailing(L_S.data() + n_shared * nB + n_shared, nB, nc,
                                     [&](types::global_dof_index dof) {
                                       const auto it = boundary_index.find(dof);
                                       AssertThrow(it != boundary_index.end() &&

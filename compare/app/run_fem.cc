@@ -502,7 +502,8 @@ namespace stripcheck::app
     void estimate_errors(const Scene &scene, double P, const fem::Result &r0, compare::TractionProfile &t)
     {
       const double N0 = scene.fem_elements_per_hertz_half_width;
-      const double x0 = std::min(right_edge_over_aH(r0), left_edge_over_aH(r0)) * N0; // elements
+      const double own_right = right_edge_over_aH(r0), own_left = left_edge_over_aH(r0); // the run's edges
+      const double x0        = std::min(own_right, own_left) * N0;                        // elements
       const double k1 = std::round(x0 / 3.0), k2 = std::round(x0 / 2.0);
       if (!(k1 >= 1 && k2 > k1 && x0 - k2 >= 2.0))
         {
@@ -578,7 +579,7 @@ namespace stripcheck::app
               const compare::Estimate d = with_floor(compare::richardson_first_order(
                 {{1.0 / levels.N[1], half_difference(levels.run[1])},
                  {1.0 / levels.N[0], half_difference(levels.run[0])},
-                 {1.0 / N0, 0.5 * (right_edge_over_aH(r0) - left_edge_over_aH(r0))}}));
+                 {1.0 / N0, 0.5 * (own_right - own_left)}}));
               e.error = d.error / a.value;
             }
           else
@@ -620,7 +621,6 @@ namespace stripcheck::app
           rh.contact_half_width_left  = hv.contact_half_width_left;
           halved                      = fem_profile(scene, rh);
           const double hr = right_edge_over_aH(rh), hl = left_edge_over_aH(rh);
-          const double own_right = right_edge_over_aH(r0), own_left = left_edge_over_aH(r0);
           step_a = step_margin * std::abs(0.5 * (hr + hl) - 0.5 * (own_right + own_left));
           step_p = step_margin * std::abs(halved.pmax_over_pH() - t.pmax_over_pH());
           step_e = r0.full_model ? step_margin * std::abs(0.5 * ((hr - hl) - (own_right - own_left))) / a.value : 0.0;
