@@ -4,6 +4,7 @@
 #include "compare/app/run_bem.h"
 #include "meshes/meshes.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -349,6 +350,7 @@ namespace stripcheck::app
     {
       double right = 0, left = 0; // edges over a_H
       double run_seconds = 0; // fem::Result::wall_seconds: the model's run, start-up excluded
+      double pmax        = 0; // the profile's largest nodal p/p_H
       compare::TractionProfile profile; // wall_seconds: construction and run; no files
     };
 
@@ -378,6 +380,7 @@ namespace stripcheck::app
       l.run_seconds  = r.wall_seconds;
       l.profile      = fem_profile(sl, r);
       l.profile.extra_files.clear();
+      l.pmax         = l.profile.pmax_over_pH();
       l.profile.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count();
       return l;
     }
@@ -388,10 +391,11 @@ namespace stripcheck::app
     {
       double            N[2]      = {0, 0};
       double            offset[2] = {0, 0}; // the contact zone's offset over a_H (full model)
-      Level             run[2];
+      Level             run[2];   // as used: solved, or interpolated between its last two solves
       unsigned int      n_solves = 0;
       compare::Estimate right, left; // the edges over a_H, extrapolated (half model: left = right)
-      double            mismatch = 0; // the largest |edge - target| on a level, in elements
+      double            mismatch = 0; // the largest |edge - target| on a level's last solve, in elements
+      bool              interpolated = false; // the last pass interpolated, not solved
     };
 
     // The matched levels, placed pass by pass (estimate_errors). Level i has N_i = N0 - k_i/A
@@ -402,6 +406,17 @@ namespace stripcheck::app
     // serves both edges (4 solves a pass with a pair per edge, 2 with the offset). Each
     // pass's new solves are independent of one another, so under mpirun they are spread over
     // the ranks (ranks.h): the same levels, N for N, as serial, where they run in order.
+    //
+    // The passes are a fixed point that contracts by 0.15-0.2 a pass (Mindlin N = 32: 0.043,
+    // 0.0086, 0.0017 elements left after passes 1-3; default scene 0.050, 0.0071, 0.0010;
+    // measured 2026-12-16). From the third pass on, a level that has been solved twice is
+    // not solved again: its edges are interpolated linearly between its last two solves, each
+    // edge in its own mismatch u (elements, signed), to u = 0, and p_max with the mean of the
+    // two edges' interpolation parameters; the extrapolation and the placement are iterated
+    // to their common fixed point. (The raw edge is smooth in the fraction of an element at
+    // which the true edge falls, away from a node entering the contact; the interpolation's
+    // own error is second order in the two solves' mismatches.) A pass is solved when the
+    // interpolation would reach further than one solve spacing beyond its solves.
     MatchedLevels matched_levels(const Scene &scene, double P, const fem::Result &r0, double k1, double k2)
     {
       const double  N0   = scene.fem_elements_per_hertz_half_width;
@@ -412,11 +427,76 @@ namespace stripcheck::app
       auto          k   = [&](int i) { return i == 0 ? k1 : k2; };
       auto target_N = [&](int i) { return N0 - k(i) / (0.5 * (A_R + A_L)); };
       auto target_offset = [&](double N) { return full ? 0.5 * (A_R - A_L) * (1.0 - N0 / N) : 0.0; };
-      // How far level i's edges lie from where the current A_R, A_L want them, in elements.
+      struct Solve
+      {
+        double N = 0, offset = 0;
+        Level  level;
+      };
+      std::vector<Solve> solves[2]; // each level's solves, in order
+      // How far a solve of level i has its edges from where the current A_R, A_L want them,
+      // in elements (signed: right, left).
+      auto signed_mismatch = [&](int i, const Solve &s) {
+        return std::pair{(A_R - s.offset) * s.N - (A_R * N0 - k(i)),
+                         full ? (A_L + s.offset) * s.N - (A_L * N0 - k(i)) : 0.0};
+      };
       auto mismatch = [&](int i) {
-        const double right = std::abs((A_R - m.offset[i]) * m.N[i] - (A_R * N0 - k(i)));
-        const double left  = full ? std::abs((A_L + m.offset[i]) * m.N[i] - (A_L * N0 - k(i))) : 0.0;
-        return std::max(right, left);
+        const auto [right, left] = signed_mismatch(i, solves[i].back());
+        return std::max(std::abs(right), std::abs(left));
+      };
+      auto extrapolate = [&]() {
+        auto one = [&](double Level::*edge, double own) {
+          return compare::richardson_first_order(
+            {{1.0 / m.N[1], m.run[1].*edge}, {1.0 / m.N[0], m.run[0].*edge}, {1.0 / N0, own}});
+        };
+        m.right = one(&Level::right, own_right);
+        m.left  = full ? one(&Level::left, own_left) : m.right;
+        A_R     = m.right.value;
+        A_L     = m.left.value;
+      };
+      // The interpolation's fixed point for the levels in want (the others keep their last
+      // solve); false (and nothing changed) where it would reach too far.
+      auto interpolate = [&](const std::vector<int> &want) {
+        const MatchedLevels m_before = m;
+        const double        A_R_before = A_R, A_L_before = A_L;
+        bool                ok = true;
+        for (int it = 0; it < 100 && ok; ++it)
+          {
+            const double last_R = A_R, last_L = A_L;
+            for (const int i : want)
+              {
+                const Solve &a = solves[i][solves[i].size() - 2], &b = solves[i].back();
+                const auto [ua_R, ua_L] = signed_mismatch(i, a);
+                const auto [ub_R, ub_L] = signed_mismatch(i, b);
+                // The parameter t (0 at a, 1 at b) at which u = 0: within [-1, 2], at most
+                // one spacing beyond either solve.
+                auto parameter = [&](double ua, double ub) {
+                  const double t = ua / (ua - ub);
+                  if (!(std::isfinite(t) && t >= -1.0 && t <= 2.0))
+                    ok = false;
+                  return t;
+                };
+                const double t_R = parameter(ua_R, ub_R), t_L = full ? parameter(ua_L, ub_L) : t_R;
+                if (!ok)
+                  break;
+                auto   lerp = [](double x, double y, double t) { return x + t * (y - x); };
+                Level &l    = m.run[i];
+                l           = b.level; // its profile and time: the last solve's
+                l.right     = lerp(a.level.right, b.level.right, t_R);
+                l.left      = full ? lerp(a.level.left, b.level.left, t_L) : l.right;
+                l.pmax      = lerp(a.level.pmax, b.level.pmax, 0.5 * (t_R + t_L));
+                m.N[i]      = target_N(i);
+                m.offset[i] = target_offset(m.N[i]);
+              }
+            if (!ok)
+              break;
+            extrapolate();
+            if (std::abs(A_R - last_R) + std::abs(A_L - last_L) < 1e-14)
+              return true;
+          }
+        m   = m_before;
+        A_R = A_R_before;
+        A_L = A_L_before;
+        return false;
       };
       for (int pass = 0; pass < 6; ++pass)
         {
@@ -428,10 +508,16 @@ namespace stripcheck::app
             // two coarsest's extrapolations and the bar was 5.2e-4 at N = 32 against
             // 2.5e-4 at N = 16; at 0.002 it is 1.8e-4 (0.001 gives the same, with one
             // solve more), at one or two solves more (measured 2026-12-16).
-            if (m.N[i] == 0 || mismatch(i) >= 0.002)
+            if (solves[i].empty() || mismatch(i) >= 0.002)
               want.push_back(i);
           if (want.empty())
             break;
+          const bool twice = std::all_of(want.begin(), want.end(), [&](int i) { return solves[i].size() >= 2; });
+          if (pass >= 2 && twice && interpolate(want))
+            {
+              m.interpolated = true;
+              break;
+            }
           std::vector<double> cost, N, offset;
           for (const int i : want)
             {
@@ -445,34 +531,29 @@ namespace stripcheck::app
               return coarse_level(scene, P, N[j], offset[j]);
             },
             [](ranks::Packer &p, const Level &l) {
-              for (double v : {l.right, l.left, l.run_seconds})
+              for (double v : {l.right, l.left, l.run_seconds, l.pmax})
                 p.put(v);
               ranks::pack(p, l.profile);
             },
             [](ranks::Unpacker &u) {
               Level l;
-              for (double *v : {&l.right, &l.left, &l.run_seconds})
+              for (double *v : {&l.right, &l.left, &l.run_seconds, &l.pmax})
                 *v = u.real();
               l.profile = ranks::unpack_profile(u);
               return l;
             });
           for (std::size_t j = 0; j < want.size(); ++j)
             {
-              m.run[want[j]]    = got[j];
-              m.N[want[j]]      = N[j];
-              m.offset[want[j]] = offset[j];
+              const int i = want[j];
+              solves[i].push_back({N[j], offset[j], got[j]});
+              m.run[i]    = got[j];
+              m.N[i]      = N[j];
+              m.offset[i] = offset[j];
               ++m.n_solves;
             }
-          auto extrapolate = [&](double Level::*edge, double own) {
-            return compare::richardson_first_order(
-              {{1.0 / m.N[1], m.run[1].*edge}, {1.0 / m.N[0], m.run[0].*edge}, {1.0 / N0, own}});
-          };
-          m.right = extrapolate(&Level::right, own_right);
-          m.left  = full ? extrapolate(&Level::left, own_left) : m.right;
-          A_R     = m.right.value;
-          A_L     = m.left.value;
+          extrapolate();
         }
-      // What the passes left (at most 6; they usually stop after 2-4): reported, since a
+      // What the passes left (at most 6; they usually stop after 2-3): reported, since a
       // level placed at another fraction of an element carries another beta.
       m.mismatch = std::max(mismatch(0), mismatch(1));
       return m;
@@ -521,8 +602,8 @@ namespace stripcheck::app
       // p_max at a fixed load converges at second order (as in the BEM): with first order the
       // extrapolation overshot by about the raw error (b/a 3 and 20, measured 2026-12).
       // (The profiles' largest nodal p/p_H: r.pmax / r.hertz_peak_pressure.)
-      t.pmax_over_pH_estimate = with_floor(compare::richardson({{1.0 / levels.N[1], levels.run[1].profile.pmax_over_pH()},
-                                                                 {1.0 / levels.N[0], levels.run[0].profile.pmax_over_pH()},
+      t.pmax_over_pH_estimate = with_floor(compare::richardson({{1.0 / levels.N[1], levels.run[1].pmax},
+                                                                 {1.0 / levels.N[0], levels.run[0].pmax},
                                                                  {1.0 / N0, t.pmax_over_pH()}},
                                                                 2.0));
       // As in the BEM: levels whose element size at the contact, a_H/N, exceeds the strip's
@@ -667,8 +748,9 @@ namespace stripcheck::app
           << " a_H: both edges at the fractions of an element they have on the run's mesh; ";
       else
         m << "the edge at the same fraction of an element on every level; ";
-      m << levels.n_solves
-        << " coarse solves); Richardson in h of the two finest (first order for the edges, a and e, second for "
+      m << levels.n_solves << " coarse solves"
+        << (levels.interpolated ? ", the last placement interpolated linearly between each level's last two solves" : "")
+        << "); Richardson in h of the two finest (first order for the edges, a and e, second for "
            "p_max), error 3x the asymptotic remainder implied by the coarsest and at least 5 % of the correction"
         << (sampling > 0 ? " (p_max's plus the nodal peaks' sampling errors, the run's and its next level's through the extrapolation's weights)" : "")
         << (pre_asymptotic ? " and, the coarsest level's element size exceeding b (not yet asymptotic), at least the "
