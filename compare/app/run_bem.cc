@@ -203,9 +203,41 @@ namespace stripcheck::app
 
   compare::TractionProfile run_bem(const Scene &scene)
   {
-    const bem::Problem p  = bem_problem(scene);
-    const auto         t0 = std::chrono::steady_clock::now();
-    const bem::Solution s = bem::solve(p);
+    bem::Problem  p  = bem_problem(scene);
+    const auto    t0 = std::chrono::steady_clock::now();
+    bem::Solution s  = bem::solve(p);
+    // A prescribed load is the load of the final state, the one the FEM holds throughout. In
+    // mindlin and fretting the BEM's nodes stay fixed while Q is applied, so its load drifts
+    // from the normal loading's (load_change_during_Q: -0.45 % at b/a = 1, Q/fP = 0.5) and
+    // its final state, by which a/a_H is normalised, would be at another load than the
+    // scene's. The normal loading is aimed again until the final load is the scene's: in
+    // y = ln(final b/a_H over the scene's), x = ln(the normal loading's b/a_H), first with
+    // slope 1, then by secant (y 2.2e-3 -> 1.1e-5 -> 1e-10 at b/a = 1, S = 320), to |y| <=
+    // 1e-9. p_max/p_H moves by up to 0.15 y (its slope in ln b/a_H near b/a_H = 0.7) and its
+    // S-discretisation error is second order (7e-7 at S = 160), so a looser aim would leave
+    // the aim's miss above p_max's error at high S; the second aim costs one more solve.
+    // Until 2026-12-17 the final state was left at the drifted load: on the Estimates
+    // battery's Mindlin b/a = 1, whose FEM runs at the scene's load, the BEM's reference
+    // differed from the FEM by about 2e-4 in a/a_H and 2.5e-4 in p_max/p_H at every N from
+    // 16 to 32, and e/a by 0.21 % at N = 8 (0.08 % at one load). (b/a scenes hold b/a before
+    // and after Q; their load is the final one.)
+    if (p.size.kind == bem::ContactSize::Kind::b_over_hertz_half_width &&
+        (p.regime == bem::Regime::mindlin || p.regime == bem::Regime::fretting))
+      {
+        const double target = p.size.value; // b/a_H of the scene's load
+        double       x_prev = 0, y_prev = 0;
+        for (int aim = 0; aim < 4; ++aim)
+          {
+            const double x = std::log(p.size.value), y = std::log(s.b_over_a * s.a_over_aH / target);
+            if (std::abs(y) <= 1e-9)
+              break;
+            const double slope = aim == 0 ? 1.0 : (y - y_prev) / (x - x_prev);
+            x_prev = x;
+            y_prev = y;
+            p.size.value = std::exp(x - y / slope);
+            s            = bem::solve(p);
+          }
+      }
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!(s.b_over_a >= 0.01 && s.b_over_a <= 1e6))
       {
