@@ -1428,15 +1428,42 @@ namespace stripcheck::bem
         auto [st, against] = take_step(B);
         if (by_load && st.state.load() > load_target && prev)
           {
-            // Bracket [B_prev, B]: the load is increasing as B falls. Bisection on ln B.
+            // Bracket [B_prev, B]: the load is increasing as B falls. False position on
+            // y = ln(load/target) against ln B, Illinois-modified (an end kept twice has its y
+            // halved, so neither end stagnates), bisection where the step would leave the
+            // bracket. The load is smooth in B between partition changes: 4-6 trials to
+            // 1e-12 where bisection took about 37 (each trial a step's solve; measured
+            // 2026-12-17 on Mindlin b/a = 1, S = 20-320).
             double lo = prev->B, hi = B; // load(lo) < target < load(hi)
+            double y_lo = std::log(prev->load() / load_target), y_hi = std::log(st.state.load() / load_target);
+            int    kept = 0; // +1: hi was replaced last, -1: lo was
             for (int it = 0; it < 60 && std::abs(st.state.load() / load_target - 1) > 1e-12; ++it)
               {
-                const double mid = std::sqrt(lo * hi);
+                const double x_lo = std::log(lo), x_hi = std::log(hi);
+                double       x    = x_hi - y_hi * (x_hi - x_lo) / (y_hi - y_lo);
+                if (!(x > std::min(x_lo, x_hi) && x < std::max(x_lo, x_hi))) // lo > hi: B falls as the load grows
+                  x = 0.5 * (x_lo + x_hi);
+                const double mid = std::exp(x);
                 auto trial = take_step(mid);
                 st = trial.first;
                 against = trial.second;
-                (st.state.load() > load_target ? hi : lo) = mid;
+                const double y = std::log(st.state.load() / load_target);
+                if (y > 0)
+                  {
+                    hi   = mid;
+                    y_hi = y;
+                    if (kept == +1)
+                      y_lo *= 0.5;
+                    kept = +1;
+                  }
+                else
+                  {
+                    lo   = mid;
+                    y_lo = y;
+                    if (kept == -1)
+                      y_hi *= 0.5;
+                    kept = -1;
+                  }
               }
             sol.size_residual = std::abs(st.state.load() / load_target - 1);
             accept(st, against);
