@@ -90,17 +90,20 @@ namespace stripcheck::app
 
     /// A rough cost of a solve in seconds, for the deal over ranks only (it changes no number
     /// in a table, only which rank runs what). From this study's own timings on the 2-core
-    /// machine of the README (2026-12-16): the BEM about 1 s at S = 640 frictionless and 45 s
-    /// at S = 320 in a history regime, the FEM about 6 s (frictionless) and 9 s (history) at
-    /// N = 32, each growing about as S^3 (dense LU) and N^2.7 (sparse direct); the finest
-    /// level's error estimate adds its coarser solves: about +15 % for the BEM (S/2, S/4),
-    /// about x 2.2 for the FEM (matched levels just below N).
+    /// machine of the README (2026-12-17, Mindlin b/a = 1): the BEM about 1 s at S = 640
+    /// frictionless and 4.5 s at S = 320 in a history regime (its prescribed load aimed,
+    /// run_bem.cc), the FEM about 1.1 s (frictionless) and 1.7 s (history) at N = 32, each
+    /// growing about as S^3 (dense LU) and N^2.4 (sparse direct; 0.32 s at N = 16); the
+    /// finest level's error estimate adds its coarser solves: about +20 % for the BEM (S/2,
+    /// S/4, the march check), about x 2 for the FEM (two passes of matched levels just below
+    /// N). (Until 2026-12-17: 45 s and 9 s, from before the BEM's and FEM's speed-ups, which
+    /// dealt the BEM's finest to one rank and everything else to the other.)
     double cost(const std::string &solver, double level, bool history_regime, bool estimate)
     {
       if (solver == "bem")
-        return (history_regime ? 45.0 * std::pow(level / 320.0, 3) : std::pow(level / 640.0, 3)) *
-               (estimate ? 1.15 : 1.0);
-      return (history_regime ? 9.0 : 6.0) * std::pow(level / 32.0, 2.7) * (estimate ? 2.2 : 1.0);
+        return (history_regime ? 4.5 * std::pow(level / 320.0, 3) : std::pow(level / 640.0, 3)) *
+               (estimate ? 1.2 : 1.0);
+      return (history_regime ? 1.7 : 1.1) * std::pow(level / 32.0, 2.4) * (estimate ? 2.0 : 1.0);
     }
 
     void pack_run(ranks::Packer &p, const Run &r)
