@@ -1431,9 +1431,9 @@ namespace stripcheck::bem
             // Bracket [B_prev, B]: the load is increasing as B falls. False position on
             // y = ln(load/target) against ln B, Illinois-modified (an end kept twice has its y
             // halved, so neither end stagnates), bisection where the step would leave the
-            // bracket. The load is smooth in B between partition changes: 4-6 trials to
-            // 1e-12 where bisection took about 37 (each trial a step's solve; measured
-            // 2026-12-17 on Mindlin b/a = 1, S = 20-320).
+            // bracket. The load is smooth in B between partition changes: 4 trials to 1e-12
+            // where bisection took 34-35 (each trial a step's solve; measured 2026-12-17 on
+            // Mindlin b/a = 1, S = 5-320).
             double lo = prev->B, hi = B; // load(lo) < target < load(hi)
             double y_lo = std::log(prev->load() / load_target), y_hi = std::log(st.state.load() / load_target);
             int    kept = 0; // +1: hi was replaced last, -1: lo was

@@ -201,43 +201,85 @@ namespace stripcheck::app
     return s.b_over_a * s.a_over_aH * std::sqrt(1.0 + change);
   }
 
+  namespace
+  {
+    // A prescribed load is the load of the final state, the one the FEM holds throughout. In
+    // mindlin and fretting the BEM's nodes stay fixed while Q is applied, so its load drifts
+    // from the normal loading's (load_change_during_Q: -0.45 % at b/a = 1, Q/fP = 0.5; -3.2 %
+    // at b/a_H = 0.03, Q/fP = 0.9) and its final state, by which a/a_H is normalised, would
+    // be at another load than the scene's. So the normal loading is aimed: in y = ln(final
+    // b/a_H over the scene's) against x = ln(the normal loading's b/a_H), first on a coarse
+    // copy at S/4 (at least 5; S itself below 20), from the scene's load with slope 1, then
+    // by secant, to |y| <= 1e-9; then at S from the coarse aim, corrected with the coarse
+    // slope until |y| <= 1e-3/S^2. The drift depends little on S (-0.004408 at S = 20,
+    // -0.004415 at 320, b/a = 1), so the first solve at S misses by about 1e-6 and one
+    // correction usually ends it: two solves at S, where aiming at S alone took three. The
+    // tolerance: p_max/p_H moves by up to 0.15 y (its slope in ln b/a_H near b/a_H = 0.7) and
+    // its error is second order in 1/S (about 0.016/S^2: 4e-5 at S = 20, 1.6e-7 at 320), so
+    // the aim's share stays below 1 % of it. Until 2026-12-17 the final state was left at the
+    // drifted load: on the Estimates battery's Mindlin b/a = 1, whose FEM runs at the scene's
+    // load, the BEM's reference then differed from the FEM by about 2e-4 in a/a_H and 2.5e-4
+    // in p_max/p_H at every N from 16 to 32, and e/a by 0.21 % at N = 8 (0.08 % at one load).
+    // (b/a scenes hold b/a before and after Q; their load is the final one.)
+    // load_miss: y where the aim fell short (4 corrections at S), else 0.
+    bem::Solution solve_at_final_load(bem::Problem &p, double &load_miss)
+    {
+      load_miss = 0;
+      if (!(p.size.kind == bem::ContactSize::Kind::b_over_hertz_half_width &&
+            (p.regime == bem::Regime::mindlin || p.regime == bem::Regime::fretting)))
+        return bem::solve(p);
+      const double   target = p.size.value; // b/a_H of the scene's load
+      auto           miss   = [&](const bem::Solution &x) { return std::log(x.b_over_a * x.a_over_aH / target); };
+      const unsigned S      = p.elements_per_half_width;
+      bem::Problem   pc     = p;
+      pc.elements_per_half_width = S >= 20 ? std::max(5u, S / 4) : S;
+      bem::Solution sc      = bem::solve(pc);
+      double        slope   = 1.0, x_prev = 0, y_prev = 0;
+      for (int aim = 0; aim < 6; ++aim)
+        {
+          const double x = std::log(pc.size.value), y = miss(sc);
+          if (std::abs(y) <= 1e-9)
+            break;
+          if (aim > 0)
+            slope = (y - y_prev) / (x - x_prev);
+          x_prev          = x;
+          y_prev          = y;
+          pc.size.value   = std::exp(x - y / slope);
+          sc              = bem::solve(pc);
+        }
+      if (pc.elements_per_half_width == S)
+        {
+          p.size.value = pc.size.value;
+          if (!(std::abs(miss(sc)) <= 1e-9))
+            load_miss = miss(sc);
+          return sc;
+        }
+      p.size.value            = pc.size.value;
+      bem::Solution  s        = bem::solve(p);
+      const double   tolerance = 1e-3 / (double(S) * S);
+      for (int aim = 0;; ++aim)
+        {
+          const double y = miss(s);
+          if (std::abs(y) <= tolerance)
+            break;
+          if (aim == 4)
+            {
+              load_miss = y;
+              break;
+            }
+          p.size.value = std::exp(std::log(p.size.value) - y / slope);
+          s            = bem::solve(p);
+        }
+      return s;
+    }
+  } // namespace
+
   compare::TractionProfile run_bem(const Scene &scene)
   {
     bem::Problem  p  = bem_problem(scene);
     const auto    t0 = std::chrono::steady_clock::now();
-    bem::Solution s  = bem::solve(p);
-    // A prescribed load is the load of the final state, the one the FEM holds throughout. In
-    // mindlin and fretting the BEM's nodes stay fixed while Q is applied, so its load drifts
-    // from the normal loading's (load_change_during_Q: -0.45 % at b/a = 1, Q/fP = 0.5) and
-    // its final state, by which a/a_H is normalised, would be at another load than the
-    // scene's. The normal loading is aimed again until the final load is the scene's: in
-    // y = ln(final b/a_H over the scene's), x = ln(the normal loading's b/a_H), first with
-    // slope 1, then by secant (y 2.2e-3 -> 1.1e-5 -> 1e-10 at b/a = 1, S = 320), to |y| <=
-    // 1e-9. p_max/p_H moves by up to 0.15 y (its slope in ln b/a_H near b/a_H = 0.7) and its
-    // S-discretisation error is second order (7e-7 at S = 160), so a looser aim would leave
-    // the aim's miss above p_max's error at high S; the second aim costs one more solve.
-    // Until 2026-12-17 the final state was left at the drifted load: on the Estimates
-    // battery's Mindlin b/a = 1, whose FEM runs at the scene's load, the BEM's reference
-    // differed from the FEM by about 2e-4 in a/a_H and 2.5e-4 in p_max/p_H at every N from
-    // 16 to 32, and e/a by 0.21 % at N = 8 (0.08 % at one load). (b/a scenes hold b/a before
-    // and after Q; their load is the final one.)
-    if (p.size.kind == bem::ContactSize::Kind::b_over_hertz_half_width &&
-        (p.regime == bem::Regime::mindlin || p.regime == bem::Regime::fretting))
-      {
-        const double target = p.size.value; // b/a_H of the scene's load
-        double       x_prev = 0, y_prev = 0;
-        for (int aim = 0; aim < 4; ++aim)
-          {
-            const double x = std::log(p.size.value), y = std::log(s.b_over_a * s.a_over_aH / target);
-            if (std::abs(y) <= 1e-9)
-              break;
-            const double slope = aim == 0 ? 1.0 : (y - y_prev) / (x - x_prev);
-            x_prev = x;
-            y_prev = y;
-            p.size.value = std::exp(x - y / slope);
-            s            = bem::solve(p);
-          }
-      }
+    double        load_miss = 0;
+    bem::Solution s  = solve_at_final_load(p, load_miss);
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!(s.b_over_a >= 0.01 && s.b_over_a <= 1e6))
       {
@@ -247,6 +289,10 @@ namespace stripcheck::app
         throw InputError(m.str());
       }
     compare::TractionProfile t = bem_profile(scene, s, dt);
+    if (load_miss != 0)
+      t.warnings.push_back("BEM: the final load misses the scene's by " + compare::json_number(-2.0 * load_miss) +
+                           " (relative) after aiming the normal loading (mindlin/fretting: the load drifts "
+                           "while Q is applied at fixed nodes)");
     if (!(std::isnormal(t.normal_load) && t.normal_load < 1e300))
       throw InputError("the scene's normal load P = " + compare::json_number(t.normal_load) +
                        " is not a normal double: rescale the units (material/shear modulus, geometry/roller "
