@@ -213,6 +213,36 @@ TEST(Cli, NuIndependenceThroughTheFem)
   EXPECT_LE(std::abs(Pm[0] - Pm[1]), Pe[0] + Pe[1]) << Pm[0] << " ± " << Pe[0] << " vs " << Pm[1] << " ± " << Pe[1];
 }
 
+// A prescribed load is the final state's in mindlin and fretting (run_bem.cc,
+// solve_at_final_load): the BEM's nodes stay fixed while Q is applied and its load drifts
+// (load_change_during_Q), so the normal loading is aimed until the load after Q is the
+// scene's, the one the FEM holds. Before the aim the final a_H missed the scene's by half the
+// drift (about 2.2e-3 here); the aim's tolerance is 1e-3/S^2 in ln b/a_H (2.5e-6 at S = 20).
+TEST(Cli, PrescribedLoadIsTheFinalStatesInMindlinAndFretting)
+{
+  for (const char *regime : {"mindlin", "fretting"})
+    {
+      const fs::path out = scratch(std::string("final-load-") + regime);
+      fs::remove_all(out);
+      // b/a_H = 0.92 with b = 1, R = 1000, mu = 1, nu = 0.3: P = pi a_H^2 / (4 (1 - nu) R).
+      const double aH = 1.0 / 0.92, P = M_PI * aH * aH / (4 * 0.7 * 1000.0);
+      std::ostringstream cmd;
+      cmd.precision(17);
+      cmd << "solve " << default_scene << " --solver bem --out " << out.string() << " --set regime=" << regime
+          << " --set \"load/b over a=0\" --set \"load/normal load=" << P
+          << "\" --set \"load/tangential load ratio=0.5\" --set \"bem/elements per half-width=20\""
+          << " --set \"bem/error estimate=false\"";
+      const RunResult r = run(cmd.str());
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      const std::string s = slurp(out / "summary.json");
+      auto num = [&](const std::string &k) { return std::stod(s.substr(s.find("\"" + k + "\": ") + k.size() + 4)); };
+      // The drift the aim corrects is there (-0.45 % in mindlin at this b/a).
+      EXPECT_GT(std::abs(num("load_change_during_Q")), 1e-3) << regime;
+      EXPECT_NEAR(num("normal_load"), P, 1e-11 * P) << regime; // summary.json's 12 digits
+      EXPECT_LE(std::abs(num("hertz_half_width") / aH - 1.0), 1e-3 / 400.0 + 1e-12) << regime;
+    }
+}
+
 TEST(Cli, PaperFigures)
 {
   const fs::path one = scratch("paper-fig-5");
