@@ -1,5 +1,5 @@
 # fem: the deal.II plane-strain contact model (needs meshes/, never bem/).
-add_library(stripcheck_fem STATIC model.cc output.cc history.cc schur.cc)
+add_library(stripcheck_fem STATIC model.cc setup.cc assembly.cc output.cc history.cc schur.cc)
 target_include_directories(stripcheck_fem PUBLIC ${PROJECT_SOURCE_DIR})
 stripcheck_setup_deal_ii_target(stripcheck_fem)
 target_link_libraries(stripcheck_fem stripcheck_meshes)

@@ -1,5 +1,7 @@
-// Internal to stripcheck_fem: the model's implementation object, shared by model.cc (mesh,
-// system, frictionless active set, output) and history.cc (friction and load history).
+// Internal to stripcheck_fem: the model's implementation object, shared by setup.cc (mesh and
+// DoFs), assembly.cc (stiffness, loads, contact terms), model.cc (validation, linear solves,
+// frictionless active set), output.cc (fields and stresses) and history.cc (friction and load
+// history).
 #pragma once
 
 #include "fem/fem.h"
