@@ -143,17 +143,23 @@ namespace stripcheck::fem
     const QGauss<1>   fq(fe.degree + 1);
     FEFaceValues<2>   fv(fe, fq, update_values | update_JxW_values);
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
-    for (const auto &cell : dof_handler.active_cell_iterators())
-      for (const unsigned int f : cell->face_indices())
-        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == meshes::strip_top)
-          {
-            fv.reinit(cell, f);
-            cell->get_dof_indices(dofs);
-            for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-              if (fe.system_to_component_index(i).first == 1)
-                for (unsigned int q = 0; q < fq.size(); ++q)
-                  w[dofs[i]] += fv.shape_value(i, q) * fv.JxW(q);
-          }
+    // Each strip-top face with fv and dofs set to it (the weights and the surface mass).
+    auto on_strip_top = [&](const auto &on_face) {
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == meshes::strip_top)
+            {
+              fv.reinit(cell, f);
+              cell->get_dof_indices(dofs);
+              on_face();
+            }
+    };
+    on_strip_top([&] {
+      for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+        if (fe.system_to_component_index(i).first == 1)
+          for (unsigned int q = 0; q < fq.size(); ++q)
+            w[dofs[i]] += fv.shape_value(i, q) * fv.JxW(q);
+    });
     for (auto &p : pairs)
       {
         p.weight = w[p.strip_y];
@@ -165,31 +171,26 @@ namespace stripcheck::fem
       index[pairs[i].strip_y] = i;
     band = fe.degree;
     surface_mass.assign(pairs.size(), std::vector<double>(2 * band + 1, 0.0));
-    for (const auto &cell : dof_handler.active_cell_iterators())
-      for (const unsigned int f : cell->face_indices())
-        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == meshes::strip_top)
-          {
-            fv.reinit(cell, f);
-            cell->get_dof_indices(dofs);
-            for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-              {
-                const auto ii = index.find(dofs[i]);
-                if (fe.system_to_component_index(i).first != 1 || ii == index.end())
-                  continue;
-                for (unsigned int j = 0; j < fe.n_dofs_per_cell(); ++j)
-                  {
-                    const auto jj = index.find(dofs[j]);
-                    if (fe.system_to_component_index(j).first != 1 || jj == index.end())
-                      continue;
-                    double m = 0;
-                    for (unsigned int q = 0; q < fq.size(); ++q)
-                      m += fv.shape_value(i, q) * fv.shape_value(j, q) * fv.JxW(q);
-                    const int d = static_cast<int>(jj->second) - static_cast<int>(ii->second);
-                    if (std::abs(d) <= static_cast<int>(band))
-                      surface_mass[ii->second][band + d] += m;
-                  }
-              }
-          }
+    on_strip_top([&] {
+      for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+        {
+          const auto ii = index.find(dofs[i]);
+          if (fe.system_to_component_index(i).first != 1 || ii == index.end())
+            continue;
+          for (unsigned int j = 0; j < fe.n_dofs_per_cell(); ++j)
+            {
+              const auto jj = index.find(dofs[j]);
+              if (fe.system_to_component_index(j).first != 1 || jj == index.end())
+                continue;
+              double m = 0;
+              for (unsigned int q = 0; q < fq.size(); ++q)
+                m += fv.shape_value(i, q) * fv.shape_value(j, q) * fv.JxW(q);
+              const int d = static_cast<int>(jj->second) - static_cast<int>(ii->second);
+              if (std::abs(d) <= static_cast<int>(band))
+                surface_mass[ii->second][band + d] += m;
+            }
+        }
+    });
 
     load.reinit(n);
     system_rhs.reinit(n);
