@@ -22,6 +22,13 @@ namespace
 
   const std::string default_scene = std::string(STRIPCHECK_SOURCE_DIR) + "/compare/scenes/default.prm";
 
+  // A number of summary.json by key (NaN where the key is missing).
+  double summary_number(const std::string &json, const std::string &key)
+  {
+    const auto at = json.find("\"" + key + "\": ");
+    return at == std::string::npos ? std::nan("") : std::stod(json.substr(at + key.size() + 4));
+  }
+
   // A bad value must give exit 2, a message with the entry, the value and the rule, and
   // leave no output folder behind.
   void expect_rejected(const std::string &set, const std::string &entry, const std::string &value,
@@ -200,7 +207,7 @@ TEST(Cli, NuIndependenceThroughTheFem)
       const RunResult r = run(cmd.str());
       ASSERT_EQ(r.exit_code, 0) << r.err;
       const std::string s = slurp(out / "summary.json");
-      auto num = [&](const std::string &k) { return std::stod(s.substr(s.find("\"" + k + "\": ") + k.size() + 4)); };
+      auto num = [&](const std::string &k) { return summary_number(s, k); };
       A[i]    = num("a_over_aH");
       Ae[i]   = num("a_over_aH_error");
       Araw[i] = num("a_over_aH_raw");
@@ -235,7 +242,7 @@ TEST(Cli, PrescribedLoadIsTheFinalStatesInMindlinAndFretting)
       const RunResult r = run(cmd.str());
       ASSERT_EQ(r.exit_code, 0) << r.err;
       const std::string s = slurp(out / "summary.json");
-      auto num = [&](const std::string &k) { return std::stod(s.substr(s.find("\"" + k + "\": ") + k.size() + 4)); };
+      auto num = [&](const std::string &k) { return summary_number(s, k); };
       // The drift the aim corrects is there (-0.45 % in mindlin at this b/a).
       EXPECT_GT(std::abs(num("load_change_during_Q")), 1e-3) << regime;
       EXPECT_NEAR(num("normal_load"), P, 1e-11 * P) << regime; // summary.json's 12 digits
@@ -324,10 +331,7 @@ TEST(Cli, AutomaticFemResolutionRefinesToTheTargetAndEchoesItsN)
   const RunResult r = run(cmd.str());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string s = slurp(out / "summary.json");
-  auto num = [&](const std::string &json, const std::string &k) {
-    const auto at = json.find("\"" + k + "\": ");
-    return at == std::string::npos ? std::nan("") : std::stod(json.substr(at + k.size() + 4));
-  };
+  const auto num = summary_number;
   EXPECT_EQ(num(s, "target_met"), 1.0) << s;
   EXPECT_EQ(num(s, "target_error"), 2e-3);
   EXPECT_GE(num(s, "resolution_attempts"), 2.0); // N = 8 did not meet it
