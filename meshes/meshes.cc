@@ -312,6 +312,12 @@ namespace stripcheck::meshes
             }
         n_disc_cells = n_seg * nd;
       }
+    // The boundary ids below are read from the vertices before the move: the move changes
+    // positions, never which face is which. (A strip end within the taper, L_strip < 2.5 a_H
+    // for b < 0.16 a_H at the default length factor, moved off |x| = L_strip and was labelled
+    // strip_top: its end tractions were lost and the contact's tangential force went into
+    // the base pin, which at b/a_H = 0.04 in sliding took p_max/p_H from 1.388 to 2.14.)
+    const std::vector<dealii::Point<2>> unmoved = vertices;
     if (s.contact_zone_offset != 0)
       {
         // Spec::contact_zone_offset: the weight is 1 within 1.25 a_H of the contact centre
@@ -356,27 +362,27 @@ namespace stripcheck::meshes
       for (const unsigned int f : cell->face_indices())
         if (cell->face(f)->at_boundary())
           {
-            const auto c = cell->face(f)->center();
+            const auto   face = cell->face(f);
+            const auto  &v0 = unmoved[face->vertex_index(0)], &v1 = unmoved[face->vertex_index(1)];
+            const auto   c  = 0.5 * (v0 + v1); // the unmoved face's centre (faces are straight)
             if (cell->material_id() == strip_material)
               {
                 if (!s.full_width && std::abs(c[0]) < eps)
-                  cell->face(f)->set_boundary_id(strip_symmetry);
+                  face->set_boundary_id(strip_symmetry);
                 else if (c[1] < eps)
-                  cell->face(f)->set_boundary_id(strip_base);
+                  face->set_boundary_id(strip_base);
                 else if (std::abs(std::abs(c[0]) - info.strip_length) < eps)
-                  cell->face(f)->set_boundary_id(strip_end);
+                  face->set_boundary_id(strip_end);
                 else
-                  cell->face(f)->set_boundary_id(strip_top);
+                  face->set_boundary_id(strip_top);
               }
             else if (disc)
               {
                 // Faces of the disc: the symmetry line, the rim (paired near the contact:
                 // roller_bottom; the rest free: roller_side), the hub.
-                const auto   face = cell->face(f);
                 const double yc   = b + R;
                 const double rho  = std::hypot(c[0], c[1] - yc);
-                const bool   low  = std::max(std::abs(face->vertex(0)[0]), std::abs(face->vertex(1)[0])) <=
-                                     x_paired * (1 + 1e-12) &&
+                const bool   low  = std::max(std::abs(v0[0]), std::abs(v1[0])) <= x_paired * (1 + 1e-12) &&
                                    c[1] < yc;
                 if (!s.full_width && std::abs(c[0]) < 1e-9 * R)
                   face->set_boundary_id(roller_symmetry);
@@ -388,13 +394,13 @@ namespace stripcheck::meshes
             else
               {
                 if (!s.full_width && std::abs(c[0]) < eps)
-                  cell->face(f)->set_boundary_id(roller_symmetry);
+                  face->set_boundary_id(roller_symmetry);
                 else if (std::abs(c[1] - b) < eps)
-                  cell->face(f)->set_boundary_id(roller_bottom);
+                  face->set_boundary_id(roller_bottom);
                 else if (std::abs(std::abs(c[0]) - info.roller_size) < eps)
-                  cell->face(f)->set_boundary_id(roller_side);
+                  face->set_boundary_id(roller_side);
                 else
-                  cell->face(f)->set_boundary_id(roller_top);
+                  face->set_boundary_id(roller_top);
               }
           }
     return info;

@@ -94,8 +94,7 @@ namespace stripcheck::app
                         "Degree of the Lagrange elements (Q_k quadrilaterals), 1 <= k <= 4.");
       prm.declare_entry("elements per hertz half-width", "0", Double(),
                         "N: element size h = a_H/N in the uniformly meshed contact zone "
-                        "(1.25 a_H square at the contact), 1 <= N <= 1000 (N k <= 128 frictionless, "
-                        "64 otherwise). 0 (default): automatic: N = max(8, 2 a_H/b), so that the error "
+                        "(1.25 a_H square at the contact), 1 <= N <= 1000 (N k <= 128). 0 (default): automatic: N = max(8, 2 a_H/b), so that the error "
                         "estimate's coarsest level (about N/2) has h <= b, then refined until the a/a_H "
                         "and p_max/p_H error bars are at most the target error, up to that cap (each "
                         "refinement a new run; summary.json: resolution_attempts, target_met; the echo "
@@ -467,15 +466,15 @@ namespace stripcheck::app
     if (s.fem_automatic_resolution)
       s.fem_elements_per_hertz_half_width = 8; // until run_fem_at picks N (scene.h)
     {
-      // The cost grows like (N k)^3 (direct factorisation of a 2D mesh): frictionless at
-      // N k = 128 (N = 64, k = 2) takes about 50 s and 1 GB here; the friction regimes (a
-      // condensed contact problem per load step) reach that at N k = 64.
+      // The cost grows like (N k)^3 (direct factorisation of a 2D mesh): at N k = 128
+      // (N = 64, k = 2) Mindlin takes 15 s and 0.93 GB, frictionless 3.6 s and 0.49 GB
+      // (fem_max_elements_per_hertz_half_width).
       const double nk  = s.fem_elements_per_hertz_half_width * s.fem_element_order;
       const double cap = fem_max_elements_per_hertz_half_width(s) * s.fem_element_order;
       require(nk <= cap, "fem/elements per hertz half-width", fmt(s.fem_elements_per_hertz_half_width),
               "with element order " + std::to_string(s.fem_element_order) + " must satisfy N k <= " + fmt(cap) +
                 " in regime " + s.regime + " (N k = " + fmt(nk) +
-                " would take minutes and gigabytes on one machine: frictionless N k = 128 takes about 50 s and 1 GB)");
+                " would take minutes and gigabytes on one machine: Mindlin N k = 128 takes about 15 s and 1 GB)");
     }
     require(finite(s.fem_strip_length_factor) && s.fem_strip_length_factor > 0.0 && s.fem_strip_length_factor <= 1000,
             "fem/strip length factor", fmt(s.fem_strip_length_factor),
@@ -624,7 +623,12 @@ namespace stripcheck::app
 
   double fem_max_elements_per_hertz_half_width(const Scene &s)
   {
-    return (s.regime == "frictionless" ? 128.0 : 64.0) / s.fem_element_order;
+    // N k <= 128 in every regime: the friction regimes were held to 64 while each load step
+    // solved the whole mesh; condensed onto the contact pairs they take 15 s and 0.93 GB at
+    // N = 64, k = 2 (Mindlin b/a_H = 0.92 with its error bars; frictionless 3.6 s, 0.49 GB;
+    // measured 2026-12-21). Thin strips need it: the automatic N = 2 a_H/b is 50 at
+    // b/a_H = 0.04, where the cap at 32 left the coarse levels' h above b.
+    return 128.0 / s.fem_element_order;
   }
 
   Scene with_fem_resolution(const Scene &scene, double N)

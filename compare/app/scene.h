@@ -126,8 +126,8 @@ namespace stripcheck::app
   /// The warning of FEM load increments too few for the scene's N (fewer than 4N in a
   /// history regime), or "".
   std::string coarse_increments_warning(const Scene &scene);
-  /// The largest N the FEM accepts for the scene's element order and regime (N k <= 128
-  /// frictionless, 64 otherwise: beyond, minutes and gigabytes on one machine).
+  /// The largest N the FEM accepts for the scene's element order (N k <= 128 in every
+  /// regime: beyond, minutes and gigabytes on one machine).
   double fem_max_elements_per_hertz_half_width(const Scene &scene);
   /// The scene as run with N elements per a_H (an automatic N resolved): N set, the automatic
   /// load increments at that N, and the echo (resolved_prm) saying so.

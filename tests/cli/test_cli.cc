@@ -337,7 +337,7 @@ TEST(Cli, AutomaticFemResolutionRefinesToTheTargetAndEchoesItsN)
   EXPECT_GE(num(s, "resolution_attempts"), 2.0); // N = 8 did not meet it
   const double N = num(s, "elements_per_hertz_half_width");
   EXPECT_GT(N, 8.0);
-  EXPECT_LE(N, 64.0); // the cap, N k <= 128 frictionless
+  EXPECT_LE(N, 64.0); // the cap, N k <= 128
   EXPECT_LE(num(s, "pmax_over_pH_error"), 2e-3);
   EXPECT_LE(num(s, "a_over_aH_error"), 2e-3);
   EXPECT_NE(s.find("automatic N (target error 0.002): N = 8 (bar "), std::string::npos) << s;

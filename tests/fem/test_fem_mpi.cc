@@ -105,7 +105,12 @@ TEST(FemMpi, SplitSolverGivesTheSerialSolutionOnEveryModel)
 // and its failure reaches rank 0 (the same summary and text).
 TEST(FemMpi, AStepCheckThatFailsIsSaidOnEveryRank)
 {
-  const std::string args = " --solver fem --set \"fem/max cutbacks=0\" --set \"fem/load increments=2\"";
+  // N = 32 explicit: there the run and its levels converge in 2 increments and only the
+  // step check (4 increments, no cut-backs) fails. (The automatic N went 8 -> 32 under the
+  // old cap N k <= 64; under N k <= 128 it goes 8 -> 33, where a coarser level fails too
+  // and the run has no bars at all: not the case this test is about.)
+  const std::string args = " --solver fem --set \"fem/max cutbacks=0\" --set \"fem/load increments=2\""
+                           " --set \"fem/elements per hertz half-width=32\"";
   const std::string scene = scene_path("adhesive-b0343");
   const fs::path    s1 = scratch("step-np1"), s2 = scratch("step-np2");
   fs::remove_all(s1);

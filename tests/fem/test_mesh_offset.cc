@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <vector>
@@ -107,4 +108,38 @@ TEST(MeshOffset, EntryIsChecked)
   meshes::Spec half = full_spec(0.1 * h, meshes::Roller::half_plane);
   half.full_width   = false;
   EXPECT_THROW(meshes::check(half), std::invalid_argument);
+}
+
+// The move changes positions, never which face is which: a thin strip's end lies within the
+// taper (L_strip = 1.25 a_H + 8 b = 1.57 a_H < 2.5 a_H at b = 0.04 a_H) and moves with it,
+// yet every boundary keeps its faces. (Labelled from the moved centres, the ends became
+// strip_top: the end tractions were lost and a sliding b/a_H = 0.04 run gave p_max/p_H 2.14
+// instead of 1.39.)
+TEST(MeshOffset, BoundaryIdsDoNotMoveWithTheNodes)
+{
+  for (const auto roller : {meshes::Roller::half_plane, meshes::Roller::disc})
+    {
+      std::map<unsigned int, unsigned int> count[2];
+      double                               end_length[2] = {0, 0};
+      for (int k = 0; k < 2; ++k)
+        {
+          meshes::Spec s                = full_spec(k == 0 ? 0.0 : 0.4 / 16, roller);
+          s.strip_semi_thickness        = 0.04;
+          s.elements_per_hertz_half_width = 16;
+          dealii::Triangulation<2> tria;
+          meshes::build(s, tria);
+          for (const auto &cell : tria.active_cell_iterators())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary())
+                {
+                  ++count[k][cell->face(f)->boundary_id()];
+                  if (cell->face(f)->boundary_id() == meshes::strip_end)
+                    end_length[k] += cell->face(f)->measure();
+                }
+        }
+      EXPECT_EQ(count[0], count[1]);
+      // Both ends, each the strip's whole thickness b (to round-off of b).
+      EXPECT_NEAR(end_length[1], 2 * 0.04, 1e-14);
+      EXPECT_NEAR(end_length[0], 2 * 0.04, 1e-14);
+    }
 }

@@ -121,7 +121,7 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
               EXPECT_LE(truth, e + te + 1e-9) << c.name << " " << run << " " << key;
               ++n_checked;
               // The aim at the defaults: a/a_H and p_max/p_H bars at most 2e-3 (the
-              // FEM's automatic N says when its cap, N k <= 128 frictionless, stops it short).
+              // FEM's automatic N says when its cap, N k <= 128, stops it short).
               // At element order 4 the cap is N = 32, and at b/a = 0.05 its coarsest level's
               // elements still exceed b (bar 2.05e-3, measured 2026-12-17): the run must say so.
               const bool default_order = c.extra.find("element order") == std::string::npos;
