@@ -165,6 +165,19 @@ namespace stripcheck::bem
     std::vector<NodeState> state;
   };
 
+  /// Mindlin: how the contact relates to the material while Q is raised and e changes.
+  /// moving: the contact (and its nodes) moves over both bodies' material by -(e - e_prev)
+  /// and a stuck point is a material point, as in the fretting legs and in the FEM, whose
+  /// node pairs are fixed in the mesh (README, "The contact moves over the material"). fixed:
+  /// the paper's reading, the contact held on its material points and the roller's apex
+  /// translated by e instead (b/a = 0.05, Q/fP = 0.5, S = 160: p_max/p_H 1.45640 against
+  /// 1.45985 moving and the FEM's 1.45978 +- 3.6e-4).
+  enum class MindlinContact
+  {
+    moving,
+    fixed
+  };
+
   struct Problem
   {
     Regime       regime                  = Regime::frictionless;
@@ -176,6 +189,7 @@ namespace stripcheck::bem
     double       b_over_a_step           = 0.01; // history regimes: relative growth of a per step
     double       load_ratio_step         = 0.02; // mindlin, fretting: increment of Q/(fP)
     unsigned int n_cycles                = 2;    // fretting: full cycles Q* -> -Q* -> Q*, 1..1000
+    MindlinContact mindlin_contact       = MindlinContact::fixed; // mindlin (see MindlinContact)
     std::function<void(const StepView &)> step_observer; // called on every converged step
     std::vector<double> waypoints; // history regimes: b/a values the march steps onto exactly
     QuadratureOptions quadrature;

@@ -1512,11 +1512,29 @@ namespace stripcheck::bem
     const double r_target = p.tangential_load_ratio;
     const int n_inc = std::max(1, static_cast<int>(std::ceil(r_target / p.load_ratio_step - 1e-9)));
     State s = pre;
+    // MindlinContact::moving: the contact moves over the material as e changes (the fretting
+    // legs' u_at_material, and the FEM's node pairs, fixed in the mesh): the general Coulomb
+    // increment from the pre-Q state, stick [-M, S-1] as above, slip nodes that would slip
+    // back re-stuck. fixed (the paper's reading): stick rows u~ = U_m0 + delta on the same
+    // material points, the stick zone receding from its ends.
+    const bool moving = p.mindlin_contact == MindlinContact::moving;
+    std::vector<char> stick(2 * S + 1, 0);
+    for (int m = -M; m <= Si - 1; ++m)
+      stick[m + S] = 1;
+    // (coulomb_increment builds its own; this one is the final state's at Q = 0.)
     Config cfg = tangential_config(Si, m1, m2, pre.u, slip_sign, 0.0);
     double sumP0 = 0;
     for (double v : pre.P)
       sumP0 += v;
     auto report_zone = [&](double &x1, double &x2) {
+      if (moving)
+        {
+          // The main stick run, its ends located between nodes (as the fretting legs').
+          const auto [k1, k2] = main_stick_run(stick, Si);
+          x1 = sub_node_boundary(s, k1, k2, false, f);
+          x2 = sub_node_boundary(s, k1, k2, true, f);
+          return;
+        }
       x1 = std::max(-1.0, (m1 - 0.5) / S);
       x2 = std::min(1.0, (m2 + 0.5) / S);
     };
@@ -1525,10 +1543,11 @@ namespace stripcheck::bem
       {
         const double ratio = r_target * k / n_inc;
         unsigned n_solves = 0;
-        s = recede_to_coulomb(t, f, ratio, pre.u, m1, m2, slip_sign, cfg, n_solves, solver);
+        s = moving ? coulomb_increment(t, f, ratio, s_prev, stick, slip_sign, cfg, n_solves, solver)
+                   : recede_to_coulomb(t, f, ratio, pre.u, m1, m2, slip_sign, cfg, n_solves, solver);
         double x1, x2;
         report_zone(x1, x2);
-        sol.steps.push_back(record(s, x1, x2, ratio, n_solves, slip_against(s, s_prev, cfg)));
+        sol.steps.push_back(record(s, x1, x2, ratio, n_solves, slip_against(s, s_prev, cfg, moving)));
         s_prev = s;
         observe(p, s, cfg, ratio);
       }

@@ -73,6 +73,13 @@ namespace stripcheck::app
                         "history regimes the march's step error from S/2 at twice the b/a step "
                         "(adds about 15-40 % to their cost). false: no error bars (compare "
                         "then reports every quantity as unresolved).");
+      prm.declare_entry("mindlin contact", "moving", Selection("moving|fixed"),
+                        "mindlin: moving: as Q is raised and the contact's centre e shifts, the contact "
+                        "moves over both bodies' material and a stuck point is a material point (as "
+                        "in the fretting legs and in the FEM). fixed: the paper's reading, the contact "
+                        "held on its material points and the roller's apex moved by e instead; it "
+                        "differs from moving by about 0.24 % in p_max/p_H at b/a = 0.05 and by the "
+                        "FEM's resolution at b/a >= 0.5 (README, BEM). `stripcheck paper` uses fixed.");
       prm.declare_entry("initial b over a", "20", Double(),
                         "History regimes: the b/a at which the incremental march starts "
                         "(there the contact is Hertzian and u_rel is linear in x). A target b/a at or above it "
@@ -339,6 +346,7 @@ namespace stripcheck::app
     const long S          = read_integer(prm, "elements per half-width");
     s.initial_b_over_a    = read_double(prm, "initial b over a");
     s.bem_error_estimate  = prm.get_bool("error estimate");
+    s.bem_mindlin_fixed_contact = prm.get("mindlin contact") == "fixed";
     s.b_over_a_step       = read_double(prm, "b over a step");
     s.load_ratio_step     = read_double(prm, "load ratio step");
     prm.leave_subsection();

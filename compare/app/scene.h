@@ -37,6 +37,7 @@ namespace stripcheck::app
 
     unsigned int elements_per_half_width = 20;
     bool         bem_error_estimate      = true; // levels S/2, S/4 for the error bars
+    bool         bem_mindlin_fixed_contact = false; // mindlin: the paper's fixed contact (bem::MindlinContact)
     bool         fem_error_estimate      = true; // two coarser meshes for the error bars
     double initial_b_over_a = 20.0;   // history regimes: where the march starts
     double b_over_a_step = 0.01;      // history regimes: relative growth of a per step

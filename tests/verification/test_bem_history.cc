@@ -352,3 +352,66 @@ TEST(Mindlin, RatioNearOneShrinksTheStickZoneWithoutBreakdown)
   EXPECT_LT(prev_width, 0.2);
   EXPECT_THROW(solve(problem(Regime::mindlin, 20, 1.0, 0.2, 1.0)), InvalidArgument);
 }
+
+// MindlinContact::moving (the default of the front end's scenes): the contact moves over the
+// material as e shifts, a stuck point is a material point.
+TEST(MindlinMoving, CattaneoStickZoneAtLargeStripThickness)
+{
+  // As for the fixed contact above: at b/a = 100 e is 2e-4 a, so the two readings coincide
+  // and the stick zone is Cattaneo's, c/a = sqrt(1 - Q/(fP)). The boundaries are located
+  // between nodes (sub_node_boundary, from the nodal f p - |q|): within half a node spacing
+  // as the nodal rule above (S = 40: largest miss 0.47/S, at Q/fP = 0.9), plus the strip's
+  // 0.2 %.
+  const unsigned S = 40;
+  for (double r : {0.3, 0.5, 0.75, 0.9})
+    {
+      Problem p         = problem(Regime::mindlin, S, 100.0, 0.2, r);
+      p.mindlin_contact = MindlinContact::moving;
+      const Solution s  = solve(p);
+      const auto [x1, x2] = s.stick_zones.at(0);
+      EXPECT_NEAR(x1, -std::sqrt(1 - r), 0.5 / S + 0.002) << "Q/fP = " << r;
+      EXPECT_NEAR(x2, std::sqrt(1 - r), 0.5 / S + 0.002) << "Q/fP = " << r;
+    }
+}
+
+TEST(MindlinMoving, InvariantsOnEveryIncrementAndTheFrettingFirstLeg)
+{
+  const double f = 0.2;
+  Problem p         = problem(Regime::mindlin, 20, 1.0, f, 0.8);
+  p.mindlin_contact = MindlinContact::moving;
+  std::vector<StepView> views;
+  p.step_observer = [&](const StepView &v) { views.push_back(v); };
+  const Solution s = solve(p);
+  std::size_t k0 = 0;
+  while (k0 < views.size() && views[k0].load_ratio == 0.0)
+    ++k0;
+  ASSERT_EQ(views.size() - k0, 40u); // 0.8 / 0.02
+  for (std::size_t k = k0; k < views.size(); ++k)
+    expect_step_invariants(views[k], f);
+  // Every slip node slips along its traction on every step (the increment re-sticks any that
+  // would slip back).
+  for (const StepRecord &r : s.steps)
+    if (r.load_ratio > 0)
+      {
+        EXPECT_EQ(r.n_slip_against_traction, 0u) << "Q/fP = " << r.load_ratio;
+      }
+  EXPECT_GT(s.stick_zones.at(0).second, s.stick_zones.at(0).first);
+  // The fretting regime's first leg is the same loading (issue 13: its legs move the contact
+  // over the material; W* checked against Mindlin-Deresiewicz and the FEM): at Q*/(fP) = 0.8
+  // its step is this run's last, to round-off (the same increments and solves).
+  Problem pr  = problem(Regime::fretting, 20, 1.0, f, 0.8);
+  pr.n_cycles = 1;
+  const Solution fr = solve(pr);
+  const StepRecord *leg = nullptr;
+  for (const StepRecord &r : fr.steps)
+    if (r.cycle == 0 && std::abs(r.load_ratio - 0.8) < 1e-12)
+      leg = &r;
+  ASSERT_NE(leg, nullptr);
+  const StepRecord &m = s.steps.back();
+  EXPECT_NEAR(m.a_over_aH, leg->a_over_aH, 1e-12);
+  EXPECT_NEAR(m.pmax_over_pH, leg->pmax_over_pH, 1e-10);
+  EXPECT_NEAR(m.qmax_over_pH, leg->qmax_over_pH, 1e-10);
+  EXPECT_NEAR(m.stick_start, leg->stick_start, 1e-10);
+  EXPECT_NEAR(m.stick_end, leg->stick_end, 1e-10);
+  EXPECT_NEAR(m.tangential_shift, leg->tangential_shift, 1e-10 * std::abs(leg->tangential_shift));
+}
