@@ -483,6 +483,22 @@ namespace stripcheck::app::paper
                 "x = -a); this run has it at x " + (restuck > 0 ? "> 0, so its x is the paper's -x: mirror the plot "
                                                                   "to compare with the paper's Fig. 9."
                                                                 : "< 0, as the paper.");
+    // The paper's reading holds the contact on its material points while e changes (used
+    // above); the FEM moves the contact over its node pairs, and the scenes' default does
+    // likewise (bem::MindlinContact, README "BEM"): say what that changes here.
+    bem::Problem mp;
+    mp.regime                  = bem::Regime::mindlin;
+    mp.elements_per_half_width = 20;
+    mp.size                    = {bem::ContactSize::Kind::b_over_a, 1.0};
+    mp.friction_coefficient    = 0.2;
+    mp.tangential_load_ratio   = 0.5;
+    mp.mindlin_contact         = bem::MindlinContact::moving;
+    const bem::Solution moving = bem::solve(mp);
+    r.we_find += " This figure keeps the paper's reading, the contact held on its material points while e changes; "
+                 "with the contact moving over the material instead (as in the FEM, whose results side with it, "
+                 "and the scenes' default bem/mindlin contact = moving) the stick zone at Q/fP = 0.5 is [" +
+                 num(moving.steps.back().stick_start, 3) + ", " + num(moving.steps.back().stick_end, 3) +
+                 "] (boundaries between nodes).";
     return r;
   }
 
