@@ -1,9 +1,11 @@
 // Shared by the tests that drive the stripcheck executable: run it, read its files.
 #pragma once
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -29,6 +31,15 @@ namespace stripcheck::testing
   }
 
   /// The comma-separated fields of one CSV line (no quoting: stripcheck writes none).
+  /// The number a summary.json (or comparison.json) holds under "key": NaN when the key is
+  /// missing or holds no number (null, a string, an array).
+  inline double summary_number(const std::string &json, const std::string &key)
+  {
+    const std::regex re("\"" + key + "\": (-?[0-9.eE+-]+)");
+    std::smatch      m;
+    return std::regex_search(json, m, re) ? std::stod(m[1]) : std::nan("");
+  }
+
   inline std::vector<std::string> csv_fields(const std::string &line)
   {
     std::vector<std::string> v;

@@ -608,6 +608,11 @@ namespace stripcheck::app
                                " node spacings: W* is not resolved; raise fem/elements per hertz half-width to "
                                "at least " + fmt(std::ceil(fretting_min_slip_zone_nodes / (width * s.fem_element_order))));
       }
+    if (s.regime == "mindlin" && s.bem_mindlin_fixed_contact)
+      s.warnings.push_back("BEM: bem/mindlin contact = fixed is the paper's reading (the contact held on its "
+                           "material points while e shifts); the FEM moves the contact over the material, so "
+                           "an FEM - BEM difference includes the two models' (p_max/p_H 0.24 % at b/a = 0.05, "
+                           "Q/fP = 0.5; README, BEM); moving is the like-for-like choice");
     std::ostringstream out;
     prm.print_parameters(out, ParameterHandler::PRM);
     s.resolved_prm = out.str();

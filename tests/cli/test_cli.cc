@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -23,12 +25,6 @@ namespace
   const std::string default_scene = std::string(STRIPCHECK_SOURCE_DIR) + "/compare/scenes/default.prm";
 
   // A number of summary.json by key (NaN where the key is missing).
-  double summary_number(const std::string &json, const std::string &key)
-  {
-    const auto at = json.find("\"" + key + "\": ");
-    return at == std::string::npos ? std::nan("") : std::stod(json.substr(at + key.size() + 4));
-  }
-
   // A bad value must give exit 2, a message with the entry, the value and the rule, and
   // leave no output folder behind.
   void expect_rejected(const std::string &set, const std::string &entry, const std::string &value,
@@ -354,4 +350,33 @@ TEST(Cli, AutomaticFemResolutionRefinesToTheTargetAndEchoesItsN)
   EXPECT_TRUE(std::isnan(num(s2, "resolution_attempts"))) << s2;
   for (const std::string k : {"a_over_aH", "pmax_over_pH", "a_over_aH_error", "pmax_over_pH_error"})
     EXPECT_NEAR(num(s2, k), num(s, k), 1e-9 * std::abs(num(s, k)) + 1e-12) << k; // the same solve: round-off
+}
+
+// bem/mindlin contact: the scenes' default (moving) is the FEM's model; fixed (the paper's
+// reading) is accepted, echoed and said to differ from the FEM's model.
+TEST(Cli, MindlinContactReadingIsEchoedAndFixedIsSaid)
+{
+  for (const std::string reading : {"moving", "fixed"})
+    {
+      const fs::path out = scratch("mindlin-contact-" + reading);
+      fs::remove_all(out);
+      std::string cmd = "solve " + scene_path("mindlin-b1-q05") + " --solver bem --set \"bem/elements per half-width=20\"" +
+                        " --out " + out.string();
+      if (reading == "fixed")
+        cmd += " --set \"bem/mindlin contact=fixed\"";
+      const RunResult r = run(cmd);
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      const std::string summary = slurp(out / "summary.json");
+      const bool        said    = summary.find("bem/mindlin contact = fixed is the paper's reading") != std::string::npos;
+      EXPECT_EQ(said, reading == "fixed") << summary;
+      const std::string echo = slurp(out / "parameters.prm");
+      EXPECT_TRUE(std::regex_search(echo, std::regex("set mindlin contact *= *" + reading))) << echo;
+    }
+  const fs::path out = scratch("mindlin-contact-bad");
+  fs::remove_all(out);
+  const RunResult bad = run("solve " + scene_path("mindlin-b1-q05") + " --solver bem --set \"bem/mindlin contact=sliding\" --out " +
+                            out.string());
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("mindlin contact"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(out));
 }

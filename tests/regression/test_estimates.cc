@@ -20,15 +20,6 @@ namespace
 {
   using namespace stripcheck::testing;
 
-  double number(const std::string &json, const std::string &key)
-  {
-    const std::regex re("\"" + key + "\": (-?[0-9.eE+-]+)");
-    std::smatch      m;
-    if (!std::regex_search(json, m, re))
-      return std::nan("");
-    return std::stod(m[1]);
-  }
-
   std::vector<double> stick_numbers(const std::string &json, const std::string &key)
   {
     std::vector<double> v;
@@ -110,8 +101,8 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
                      : solve(c, solver, "");
           for (const std::string key : {"a_over_aH", "pmax_over_pH", "e_over_a"})
             {
-              const double v = number(got, key), e = number(got, key + "_error");
-              const double t = number(ref, key), te = number(ref, key + "_error");
+              const double v = summary_number(got, key), e = summary_number(got, key + "_error");
+              const double t = summary_number(ref, key), te = summary_number(ref, key + "_error");
               ASSERT_TRUE(std::isfinite(v) && std::isfinite(e) && std::isfinite(t) && std::isfinite(te))
                 << c.name << " " << solver << " " << key;
               const double truth = std::abs(v - t);
@@ -130,10 +121,10 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
                   EXPECT_LE(e, 2e-3) << c.name << " " << run << " " << key;
                   if (solver == "fem")
                     {
-                      EXPECT_EQ(number(got, "target_met"), 1.0) << c.name;
+                      EXPECT_EQ(summary_number(got, "target_met"), 1.0) << c.name;
                     }
                 }
-              else if (defaults && solver == "fem" && number(got, "target_met") != 1.0)
+              else if (defaults && solver == "fem" && summary_number(got, "target_met") != 1.0)
                 {
                   EXPECT_NE(got.find("the target is not met at the cap N = 32"), std::string::npos) << got;
                 }
@@ -142,7 +133,7 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
               if (defaults && solver == "fem" && c.regime == "sliding" && key == "e_over_a")
                 {
                   EXPECT_LE(truth, 0.01 * std::abs(t)) << c.name << ": the FEM's e/a at its defaults";
-                  if (number(got, "target_met") == 1.0)
+                  if (summary_number(got, "target_met") == 1.0)
                     {
                       EXPECT_LE(e, 0.01 * std::abs(v)) << c.name;
                     }
@@ -197,8 +188,8 @@ TEST(Estimates, BemMindlinBarsShrinkWithS)
       const std::string got = at(S);
       for (const std::string key : {"a_over_aH", "pmax_over_pH", "e_over_a"})
         {
-          const double v = number(got, key), e = number(got, key + "_error");
-          const double t = number(ref, key), te = number(ref, key + "_error");
+          const double v = summary_number(got, key), e = summary_number(got, key + "_error");
+          const double t = summary_number(ref, key), te = summary_number(ref, key + "_error");
           ASSERT_TRUE(std::isfinite(v) && std::isfinite(e) && std::isfinite(t) && std::isfinite(te)) << S << " " << key;
           std::cout << "S = " << S << " " << key << ": " << v << " ± " << e << ", reference " << t << " ± " << te
                     << ", true error " << std::abs(v - t) << "\n";

@@ -19,15 +19,6 @@ namespace
 {
   using namespace stripcheck::testing;
 
-  double number(const std::string &json, const std::string &key)
-  {
-    const std::regex re("\"" + key + "\": (-?[0-9.eE+-]+)");
-    std::smatch      m;
-    if (!std::regex_search(json, m, re))
-      return std::nan("");
-    return std::stod(m[1]);
-  }
-
   std::string solve(const std::string &tag, const std::string &args)
   {
     const fs::path out = scratch("mindlin-contact-" + tag);
@@ -50,15 +41,15 @@ TEST(MindlinContact, MovingBemAndFemAgreeInAThinStripWhereTheFixedReadingPartsHe
   const std::string fem    = solve("fem", "--solver fem --set \"fem/elements per hertz half-width=0\"");
   for (const std::string key : {"a_over_aH", "pmax_over_pH", "e_over_a"})
     {
-      const double b = number(moving, key), f = number(fem, key);
-      const double bar = number(moving, key + "_error") + number(fem, key + "_error");
+      const double b = summary_number(moving, key), f = summary_number(fem, key);
+      const double bar = summary_number(moving, key + "_error") + summary_number(fem, key + "_error");
       ASSERT_TRUE(std::isfinite(b) && std::isfinite(f) && std::isfinite(bar)) << key;
       EXPECT_LE(std::abs(f - b), bar) << key << ": FEM " << f << ", BEM (moving) " << b;
     }
-  const double bar_p = number(fixed, "pmax_over_pH_error") + number(fem, "pmax_over_pH_error");
-  EXPECT_GT(std::abs(number(fixed, "pmax_over_pH") - number(fem, "pmax_over_pH")), 5 * bar_p)
-    << "the fixed contact's p_max/p_H " << number(fixed, "pmax_over_pH") << " against the FEM's "
-    << number(fem, "pmax_over_pH") << " +- " << number(fem, "pmax_over_pH_error");
+  const double bar_p = summary_number(fixed, "pmax_over_pH_error") + summary_number(fem, "pmax_over_pH_error");
+  EXPECT_GT(std::abs(summary_number(fixed, "pmax_over_pH") - summary_number(fem, "pmax_over_pH")), 5 * bar_p)
+    << "the fixed contact's p_max/p_H " << summary_number(fixed, "pmax_over_pH") << " against the FEM's "
+    << summary_number(fem, "pmax_over_pH") << " +- " << summary_number(fem, "pmax_over_pH_error");
   // The two BEM readings at the same S and load: their difference is the model's.
-  EXPECT_GT(std::abs(number(fixed, "pmax_over_pH") - number(moving, "pmax_over_pH")), 2e-3);
+  EXPECT_GT(std::abs(summary_number(fixed, "pmax_over_pH") - summary_number(moving, "pmax_over_pH")), 2e-3);
 }

@@ -27,13 +27,6 @@ namespace
     int         allowed = -1; // -1: 0, 2 or 3 are all acceptable; else exactly this code
   };
 
-  double number(const std::string &json, const std::string &key)
-  {
-    const std::regex re("\"" + key + "\": (-?[0-9.eE+-]+)");
-    std::smatch      m;
-    return std::regex_search(json, m, re) ? std::stod(m[1]) : std::nan("");
-  }
-
   // The physical sanity of a solve's outputs.
   void expect_sane(const fs::path &out, const std::string &what)
   {
@@ -41,13 +34,13 @@ namespace
     ASSERT_FALSE(summary.empty()) << what;
     for (const char *bad : {": nan", ": -nan", ": inf", ": -inf"})
       EXPECT_EQ(summary.find(bad), std::string::npos) << what << ": " << bad;
-    const double A = number(summary, "a_over_aH"), B = number(summary, "b_over_a");
+    const double A = summary_number(summary, "a_over_aH"), B = summary_number(summary, "b_over_a");
     EXPECT_TRUE(A > 0.5 && A < 1.5) << what << ": a/a_H = " << A;
     if (B >= 50)
       {
         EXPECT_NEAR(A, 1.0, 0.01) << what << ": a thick strip is Hertzian";
       }
-    const double f = std::isnan(number(summary, "friction_coefficient")) ? -1 : number(summary, "friction_coefficient");
+    const double f = std::isnan(summary_number(summary, "friction_coefficient")) ? -1 : summary_number(summary, "friction_coefficient");
     std::istringstream csv(slurp(out / "tractions.csv"));
     std::string        line;
     std::getline(csv, line);
