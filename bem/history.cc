@@ -354,20 +354,6 @@ namespace stripcheck::bem
       return s;
     }
 
-    // `solver`: the march's reused factorisation (bem/reused_factorisation.h); without one, a
-    // direct LU.
-    State solve_config(const InfluenceTable &t, const Config &c, double f,
-                       internal::ReusedFactorisation *solver = nullptr)
-    {
-      const ConfigSystem sys = assemble_config(t, c, f);
-      double r_norm = 0.0;
-      const Eigen::VectorXd x = solver ? solver->solve(sys.K, sys.rhs, &r_norm)
-                                       : Eigen::PartialPivLU<Eigen::MatrixXd>(sys.K).solve(sys.rhs);
-      if (!solver)
-        r_norm = (sys.K * x - sys.rhs).norm();
-      return state_of(t, sys, x, r_norm, true);
-    }
-
     // The normal loading's configurations are symmetric (note 8): node m and -m have the same
     // row type, stick values U(-x) = -U(x) (the branches are mirror images) and slip signs
     // -sgn(m), and the load ratio is 0. The kernels have kp, ku even and kq odd in m - k, so
@@ -628,6 +614,16 @@ namespace stripcheck::bem
       const double du_tol = 1e-10 * std::max(uscale, 1e-300); // round-off of u~, as slip_against
       n_solves = 0;
       const unsigned max_solves = 8 * static_cast<unsigned>(S) + 16;
+      // As in recede_to_coulomb, a stick node that slips turns its row into the slip row in
+      // place and the solver extends its last row update by it (solve_row_replaced); a
+      // re-stick assembles the system again. The first solve of an increment stays a full one:
+      // the stick rows' slope terms (alpha e, from prev) change K's e column from increment to
+      // increment, which the reused factorisation's row updates cannot follow (moving Mindlin
+      // b/a = 1, S = 160: 0.44 s with every solve a full one, 0.38 s with this, both 33
+      // factorisations against the fixed reading's 10; lagging e in the stick rows instead
+      // kept 10 factorisations but tripled the solves, 0.47 s; measured 2026-12-21).
+      ConfigSystem sys;
+      int          slipped_row = -1;
       for (;;)
         {
           cfg = Config{};
@@ -649,7 +645,17 @@ namespace stripcheck::bem
                   nc.slip_sign = slip_sign[m + S];
                 }
             }
-          const State s = solve_config(t, cfg, f, &solver);
+          double          r_norm = 0.0;
+          Eigen::VectorXd x;
+          if (slipped_row < 0)
+            {
+              sys = assemble_config(t, cfg, f);
+              x   = solver.solve(sys.K, sys.rhs, &r_norm);
+            }
+          else
+            x = solver.solve_row_replaced(sys.K, sys.rhs, slipped_row, &r_norm);
+          slipped_row   = -1;
+          const State s = state_of(t, sys, x, r_norm, true);
           ++n_solves;
           int worst = 0, n_stick = 0;
           double excess = 0;
@@ -671,6 +677,10 @@ namespace stripcheck::bem
                                     n_solves, excess, 1, 2 * S - 2);
               stick[worst + S] = 0;
               slip_sign[worst + S] = s.Q[worst + S] >= 0 ? 1.0 : -1.0;
+              slipped_row = sys.tangential_row(worst);
+              sys.K.row(slipped_row).setZero();
+              sys.set_slip_row(slipped_row, worst, slip_sign[worst + S], f);
+              sys.rhs(slipped_row) = 0.0;
             }
           else
             {
