@@ -226,6 +226,16 @@ namespace stripcheck::bem
         K(row, iQ + m + S - 1) = 1.0;
         K(row, iP + m + S - 1) = -slip_sign * f;
       }
+      // Node m's stick row (tangential_row's layout) turned into its slip row in place, the
+      // entries assemble_config gives that configuration bit for bit; returns the row.
+      int replace_with_slip_row(int m, double slip_sign, double f)
+      {
+        const int row = tangential_row(m);
+        K.row(row).setZero();
+        set_slip_row(row, m, slip_sign, f);
+        rhs(row) = 0.0;
+        return row;
+      }
     };
 
     ConfigSystem assemble_config(const InfluenceTable &t, const Config &c, double f)
@@ -313,6 +323,20 @@ namespace stripcheck::bem
           cP[equilibrium_row] = -c.load_ratio * f;
         }
       return sys;
+    }
+
+    // A configuration's solution: assembled and solved in full when changed_row < 0, else the
+    // last system `sys` with that one row replaced (replace_with_slip_row), the solver
+    // extending its last row update by it (solve_row_replaced).
+    Eigen::VectorXd solve_or_extend(const InfluenceTable &t, const Config &cfg, double f, ConfigSystem &sys,
+                                    int changed_row, internal::ReusedFactorisation &solver, double &r_norm)
+    {
+      if (changed_row < 0)
+        {
+          sys = assemble_config(t, cfg, f);
+          return solver.solve(sys.K, sys.rhs, &r_norm);
+        }
+      return solver.solve_row_replaced(sys.K, sys.rhs, changed_row, &r_norm);
     }
 
     // u~ at every node from the state's tractions (the tangential rows' sums).
@@ -532,16 +556,9 @@ namespace stripcheck::bem
       for (;;)
         {
           cfg = tangential_config(S, m1, m2, U, slip_sign, ratio);
-          double          r_norm = 0.0;
-          Eigen::VectorXd x;
-          if (receded_row < 0)
-            {
-              sys = assemble_config(t, cfg, f);
-              x   = solver.solve(sys.K, sys.rhs, &r_norm);
-            }
-          else
-            x = solver.solve_row_replaced(sys.K, sys.rhs, receded_row, &r_norm);
-          State s = state_of(t, sys, x, r_norm, false);
+          double                r_norm = 0.0;
+          const Eigen::VectorXd x      = solve_or_extend(t, cfg, f, sys, receded_row, solver, r_norm);
+          State                 s      = state_of(t, sys, x, r_norm, false);
           ++n_solves;
           const auto [worst, excess] = largest_violation(s, m1, m2, f);
           if (excess == 0.0)
@@ -563,10 +580,7 @@ namespace stripcheck::bem
               receded_row = -1;
               continue;
             }
-          receded_row = sys.tangential_row(end);
-          sys.K.row(receded_row).setZero();
-          sys.set_slip_row(receded_row, end, slip_sign[end + S], f);
-          sys.rhs(receded_row) = 0.0;
+          receded_row = sys.replace_with_slip_row(end, slip_sign[end + S], f);
         }
     }
 
@@ -645,17 +659,10 @@ namespace stripcheck::bem
                   nc.slip_sign = slip_sign[m + S];
                 }
             }
-          double          r_norm = 0.0;
-          Eigen::VectorXd x;
-          if (slipped_row < 0)
-            {
-              sys = assemble_config(t, cfg, f);
-              x   = solver.solve(sys.K, sys.rhs, &r_norm);
-            }
-          else
-            x = solver.solve_row_replaced(sys.K, sys.rhs, slipped_row, &r_norm);
-          slipped_row   = -1;
-          const State s = state_of(t, sys, x, r_norm, true);
+          double                r_norm = 0.0;
+          const Eigen::VectorXd x      = solve_or_extend(t, cfg, f, sys, slipped_row, solver, r_norm);
+          const State           s      = state_of(t, sys, x, r_norm, true);
+          slipped_row                  = -1;
           ++n_solves;
           int worst = 0, n_stick = 0;
           double excess = 0;
@@ -677,10 +684,7 @@ namespace stripcheck::bem
                                     n_solves, excess, 1, 2 * S - 2);
               stick[worst + S] = 0;
               slip_sign[worst + S] = s.Q[worst + S] >= 0 ? 1.0 : -1.0;
-              slipped_row = sys.tangential_row(worst);
-              sys.K.row(slipped_row).setZero();
-              sys.set_slip_row(slipped_row, worst, slip_sign[worst + S], f);
-              sys.rhs(slipped_row) = 0.0;
+              slipped_row = sys.replace_with_slip_row(worst, slip_sign[worst + S], f);
             }
           else
             {

@@ -34,6 +34,16 @@ namespace
   // Invariants every converged step must satisfy (note 8, issue 3): the Coulomb bound at
   // every node (to round-off: 1e-9 relative, the solver's own acceptance allowance), and
   // tangential equilibrium sum q = Q = r f P.
+  // The index of the first Q increment of a Mindlin run's observed steps (after the normal
+  // loading, whose last step is the pre-Q state).
+  std::size_t first_q_increment(const std::vector<StepView> &views)
+  {
+    std::size_t k0 = 0;
+    while (k0 < views.size() && views[k0].load_ratio == 0.0)
+      ++k0;
+    return k0;
+  }
+
   void expect_step_invariants(const StepView &v, double f)
   {
     const double pscale = max_abs(v.p);
@@ -311,10 +321,7 @@ TEST(Mindlin, InvariantsOnEveryIncrement)
   std::vector<StepView> views;
   p.step_observer = [&](const StepView &v) { views.push_back(v); };
   const Solution s = solve(p);
-  // The last normal-loading step is the pre-Q state; after it come the Q increments.
-  std::size_t k0 = 0;
-  while (k0 < views.size() && views[k0].load_ratio == 0.0)
-    ++k0;
+  const std::size_t k0 = first_q_increment(views);
   ASSERT_GT(k0, 0u);
   ASSERT_EQ(views.size() - k0, 40u); // 0.8 / 0.02
   const StepView &pre = views[k0 - 1];
@@ -381,10 +388,8 @@ TEST(MindlinMoving, InvariantsOnEveryIncrementAndTheFrettingFirstLeg)
   p.mindlin_contact = MindlinContact::moving;
   std::vector<StepView> views;
   p.step_observer = [&](const StepView &v) { views.push_back(v); };
-  const Solution s = solve(p);
-  std::size_t k0 = 0;
-  while (k0 < views.size() && views[k0].load_ratio == 0.0)
-    ++k0;
+  const Solution    s  = solve(p);
+  const std::size_t k0 = first_q_increment(views);
   ASSERT_EQ(views.size() - k0, 40u); // 0.8 / 0.02
   for (std::size_t k = k0; k < views.size(); ++k)
     expect_step_invariants(views[k], f);
