@@ -125,6 +125,22 @@ namespace
     p.b_over_a_step           = 0.04;
     run_history(state, p);
   }
+  // The same with the contact moving over the material (bem::MindlinContact::moving, the
+  // front end's default since 2026-12-21): its stick rows' slope term in e changes K's e
+  // column every increment, so the reused factorisation is refreshed 33 times at S = 160
+  // against 10 (README, BEM).
+  void BM_mindlin_moving_automatic_step(benchmark::State &state)
+  {
+    Problem p;
+    p.regime                  = Regime::mindlin;
+    p.elements_per_half_width = state.range(0);
+    p.size                    = {ContactSize::Kind::b_over_a, 1.0};
+    p.friction_coefficient    = 0.2;
+    p.tangential_load_ratio   = 0.5;
+    p.b_over_a_step           = 0.04;
+    p.mindlin_contact         = MindlinContact::moving;
+    run_history(state, p);
+  }
 } // namespace
 
 BENCHMARK_TEMPLATE(BM_history, Regime::adhesive)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
@@ -132,6 +148,7 @@ BENCHMARK_TEMPLATE(BM_history, Regime::frictional)->Arg(10)->Arg(20)->Arg(40)->U
 BENCHMARK_TEMPLATE(BM_history, Regime::mindlin)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_mindlin_automatic_step)->Arg(40)->Arg(160)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_mindlin_moving_automatic_step)->Arg(40)->Arg(160)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_kernels)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_solve)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_full_solve)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
