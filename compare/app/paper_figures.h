@@ -31,8 +31,10 @@ namespace stripcheck::app::paper
     bem::Solution solution;
     std::vector<Snapshot> snapshots;
   };
+  /// contact: mindlin's reading; the paper's (fixed) unless a figure says otherwise.
   HistoryRun run_history(bem::Regime regime, unsigned S, double B_end, double f, double ratio,
-                         const std::vector<double> &waypoints, const std::vector<double> &ratio_marks);
+                         const std::vector<double> &waypoints, const std::vector<double> &ratio_marks,
+                         bem::MindlinContact contact = bem::MindlinContact::fixed);
 
   /// The paper's runs, each computed once and shared by the figures that plot it.
   class Runs

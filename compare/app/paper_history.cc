@@ -35,7 +35,8 @@ namespace stripcheck::app::paper
   }
 
   HistoryRun run_history(bem::Regime regime, unsigned S, double B_end, double f, double ratio,
-                         const std::vector<double> &waypoints, const std::vector<double> &ratio_marks)
+                         const std::vector<double> &waypoints, const std::vector<double> &ratio_marks,
+                         bem::MindlinContact contact)
   {
     bem::Problem p;
     p.regime = regime;
@@ -45,6 +46,7 @@ namespace stripcheck::app::paper
     p.tangential_load_ratio = ratio;
     p.initial_b_over_a = 20.0;
     p.waypoints = waypoints;
+    p.mindlin_contact = contact;
     HistoryRun run;
     p.step_observer = [&](const bem::StepView &v) {
       if (v.load_ratio == 0.0)
@@ -486,14 +488,8 @@ namespace stripcheck::app::paper
     // The paper's reading holds the contact on its material points while e changes (used
     // above); the FEM moves the contact over its node pairs, and the scenes' default does
     // likewise (bem::MindlinContact, README "BEM"): say what that changes here.
-    bem::Problem mp;
-    mp.regime                  = bem::Regime::mindlin;
-    mp.elements_per_half_width = 20;
-    mp.size                    = {bem::ContactSize::Kind::b_over_a, 1.0};
-    mp.friction_coefficient    = 0.2;
-    mp.tangential_load_ratio   = 0.5;
-    mp.mindlin_contact         = bem::MindlinContact::moving;
-    const bem::Solution moving = bem::solve(mp);
+    const bem::Solution moving =
+      run_history(bem::Regime::mindlin, 20, 1.0, 0.2, 0.5, {}, {}, bem::MindlinContact::moving).solution;
     r.we_find += " This figure keeps the paper's reading, the contact held on its material points while e changes; "
                  "with the contact moving over the material instead (as in the FEM, whose results side with it, "
                  "and the scenes' default bem/mindlin contact = moving) the stick zone at Q/fP = 0.5 is [" +

@@ -80,7 +80,7 @@ namespace stripcheck::app
     p.friction_coefficient    = scene.friction_coefficient;
     p.tangential_load_ratio   = scene.tangential_load_ratio;
     p.n_cycles                = scene.n_cycles;
-    p.mindlin_contact = scene.bem_mindlin_fixed_contact ? bem::MindlinContact::fixed : bem::MindlinContact::moving;
+    p.mindlin_contact         = scene.bem_mindlin_fixed_contact ? bem::MindlinContact::fixed : bem::MindlinContact::moving;
     p.load_ratio_step         = scene.load_ratio_step;
     p.initial_b_over_a        = scene.initial_b_over_a;
     p.b_over_a_step           = scene.b_over_a_step;

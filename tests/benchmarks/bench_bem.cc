@@ -114,7 +114,7 @@ namespace
   // before a recession's solve extended the last row update by its one row
   // (ReusedFactorisation::solve_row_replaced); after, 18.7-19.8 and 231-290 ms (12.4-14.6x,
   // three runs), the same 154 and 235 solves.
-  void BM_mindlin_automatic_step(benchmark::State &state)
+  void mindlin_automatic_step(benchmark::State &state, MindlinContact contact)
   {
     Problem p;
     p.regime                  = Regime::mindlin;
@@ -123,23 +123,17 @@ namespace
     p.friction_coefficient    = 0.2;
     p.tangential_load_ratio   = 0.5;
     p.b_over_a_step           = 0.04;
+    p.mindlin_contact         = contact;
     run_history(state, p);
   }
+  void BM_mindlin_automatic_step(benchmark::State &state) { mindlin_automatic_step(state, MindlinContact::fixed); }
   // The same with the contact moving over the material (bem::MindlinContact::moving, the
   // front end's default since 2026-12-21): its stick rows' slope term in e changes K's e
   // column every increment, so the reused factorisation is refreshed 33 times at S = 160
   // against 10 (README, BEM).
   void BM_mindlin_moving_automatic_step(benchmark::State &state)
   {
-    Problem p;
-    p.regime                  = Regime::mindlin;
-    p.elements_per_half_width = state.range(0);
-    p.size                    = {ContactSize::Kind::b_over_a, 1.0};
-    p.friction_coefficient    = 0.2;
-    p.tangential_load_ratio   = 0.5;
-    p.b_over_a_step           = 0.04;
-    p.mindlin_contact         = MindlinContact::moving;
-    run_history(state, p);
+    mindlin_automatic_step(state, MindlinContact::moving);
   }
 } // namespace
 
