@@ -327,16 +327,18 @@ namespace stripcheck::bem
 
     // A configuration's solution: assembled and solved in full when changed_row < 0, else the
     // last system `sys` with that one row replaced (replace_with_slip_row), the solver
-    // extending its last row update by it (solve_row_replaced).
+    // extending its last row update by it (solve_row_replaced). K's e column is the solver's
+    // free column: the moving contact's stick rows carry alpha e there (stick_material), and
+    // alpha changes every increment.
     Eigen::VectorXd solve_or_extend(const InfluenceTable &t, const Config &cfg, double f, ConfigSystem &sys,
                                     int changed_row, internal::ReusedFactorisation &solver, double &r_norm)
     {
       if (changed_row < 0)
         {
           sys = assemble_config(t, cfg, f);
-          return solver.solve(sys.K, sys.rhs, &r_norm);
+          return solver.solve(sys.K, sys.rhs, &r_norm, sys.ie);
         }
-      return solver.solve_row_replaced(sys.K, sys.rhs, changed_row, &r_norm);
+      return solver.solve_row_replaced(sys.K, sys.rhs, changed_row, &r_norm, sys.ie);
     }
 
     // u~ at every node from the state's tractions (the tangential rows' sums).
@@ -630,12 +632,13 @@ namespace stripcheck::bem
       const unsigned max_solves = 8 * static_cast<unsigned>(S) + 16;
       // As in recede_to_coulomb, a stick node that slips turns its row into the slip row in
       // place and the solver extends its last row update by it (solve_row_replaced); a
-      // re-stick assembles the system again. The first solve of an increment stays a full one:
-      // the stick rows' slope terms (alpha e, from prev) change K's e column from increment to
-      // increment, which the reused factorisation's row updates cannot follow (moving Mindlin
-      // b/a = 1, S = 160: 0.44 s with every solve a full one, 0.38 s with this, both 33
-      // factorisations against the fixed reading's 10; lagging e in the stick rows instead
-      // kept 10 factorisations but tripled the solves, 0.47 s; measured 2026-12-21).
+      // re-stick assembles the system again. The first solve of an increment assembles in
+      // full: the stick rows' slope terms (alpha e, from prev) change K's e column from
+      // increment to increment, which the solver takes as its free column (one rank-one term
+      // besides the changed rows; solve_or_extend). Moving Mindlin b/a = 1, S = 160: 0.44 s
+      // with every solve a full one, 0.38 s with the row replacement, both 33 factorisations
+      // against the fixed reading's 10 (2026-12-21); with the free column 10 factorisations
+      // and 0.16-0.18 s, the fixed reading's 0.15-0.17 s (2026-12-22, error bars off).
       ConfigSystem sys;
       int          slipped_row = -1;
       for (;;)
@@ -661,7 +664,7 @@ namespace stripcheck::bem
             }
           double                r_norm = 0.0;
           const Eigen::VectorXd x      = solve_or_extend(t, cfg, f, sys, slipped_row, solver, r_norm);
-          const State           s      = state_of(t, sys, x, r_norm, true);
+          State                 s      = state_of(t, sys, x, r_norm, false); // u~ once no stick node slips
           slipped_row                  = -1;
           ++n_solves;
           int worst = 0, n_stick = 0;
@@ -688,6 +691,7 @@ namespace stripcheck::bem
             }
           else
             {
+              fill_u(t, s); // the back-slip check's u~ (an O(S^2) sum, so not on the solves that slip a node)
               double against = 0;
               for (int m = -(S - 1); m <= S - 1; ++m)
                 if (!stick[m + S])

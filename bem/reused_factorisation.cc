@@ -27,8 +27,45 @@ namespace stripcheck::bem::internal
     return c->second;
   }
 
-  bool ReusedFactorisation::row_update(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs, Eigen::VectorXd &x,
-                                       double &residual, bool &too_many)
+  Eigen::VectorXd ReusedFactorisation::woodbury(const RowUpdate &u, const Eigen::MatrixXd &Z,
+                                                const Eigen::VectorXd &y)
+  {
+    // (I + V^T K_0^{-1} U) s = V^T y with K_0^{-1} U = [Z, zw], V^T = [D; e_c^T]:
+    // [[I + D Z, D zw], [Z(c, :), 1 + zw(c)]], and x = y - [Z, zw] s.
+    const Eigen::Index k     = Z.cols();
+    const bool         has_w = u.column >= 0;
+    const Eigen::Index m     = k + (has_w ? 1 : 0);
+    if (m == 0)
+      return y;
+    Eigen::MatrixXd C = Eigen::MatrixXd::Identity(m, m);
+    Eigen::VectorXd g(m);
+    if (k > 0)
+      {
+        C.topLeftCorner(k, k) += u.DZ;
+        g.head(k) = u.D * y;
+      }
+    if (has_w)
+      {
+        if (k > 0)
+          {
+            C.topRightCorner(k, 1)   = u.D * u.zw;
+            C.bottomLeftCorner(1, k) = Z.row(u.column);
+          }
+        C(k, k) += u.zw(u.column);
+        g(k) = y(u.column);
+      }
+    const Eigen::VectorXd s = C.partialPivLu().solve(g);
+    Eigen::VectorXd       x = y;
+    if (k > 0)
+      x -= Z * s.head(k);
+    if (has_w)
+      x -= u.zw * s(k);
+    return x;
+  }
+
+  bool ReusedFactorisation::row_update(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs,
+                                       Eigen::Index free_column, Eigen::VectorXd &x, double &residual,
+                                       bool &too_many)
   {
     too_many = false;
     const Eigen::Index n  = K.rows();
@@ -50,14 +87,17 @@ namespace stripcheck::bem::internal
         c += changed[i];
       return c;
     };
+    const Eigen::Index first = free_column == 0 ? 1 : 0; // the first column scanned
     for (Eigen::Index j = 0; j < n; ++j, a += n, b += n)
       {
+        if (j == free_column)
+          continue; // its differences are the column term, below
         unsigned char *ch = changed.data();
         for (Eigen::Index i = 0; i < n; ++i)
           ch[i] |= static_cast<unsigned char>(a[i] != b[i]);
         // A new kernel (the next load step) changes every row: the first column tells, and
         // that is no run of row changes that outgrew the reference.
-        if (j == 0 && 2 * count() > n)
+        if (j == first && 2 * count() > n)
           return false;
         if ((j % 16 == 15 || j + 1 == n) && count() > k_max)
           {
@@ -71,26 +111,33 @@ namespace stripcheck::bem::internal
         rows.push_back(i);
     const Eigen::VectorXd y = lu->second.solve(rhs);
     RowUpdate             kept;
-    if (rows.empty())
-      x = y;
-    else
+    const Eigen::Index    k = static_cast<Eigen::Index>(rows.size());
+    Eigen::MatrixXd       Z(n, k);
+    kept.D.resize(k, n);
+    for (Eigen::Index j = 0; j < k; ++j)
+      Z.col(j) = z_column(n, rows[j]);
+    // D gathered column by column (K's storage order; a row of K strides by n).
+    for (Eigen::Index col = 0; col < n; ++col)
       {
-        const Eigen::Index k = static_cast<Eigen::Index>(rows.size());
-        Eigen::MatrixXd    Z(n, k), D(k, n);
+        const double *kc = K.col(col).data(), *k0c = K0->second.col(col).data();
         for (Eigen::Index j = 0; j < k; ++j)
-          Z.col(j) = z_column(n, rows[j]);
-        // D gathered column by column (K's storage order; a row of K strides by n).
-        for (Eigen::Index col = 0; col < n; ++col)
-          {
-            const double *kc = K.col(col).data(), *k0c = K0->second.col(col).data();
-            for (Eigen::Index j = 0; j < k; ++j)
-              D(j, col) = kc[rows[j]] - k0c[rows[j]];
-          }
-        kept.DZ = D * Z;
-        const Eigen::MatrixXd C = Eigen::MatrixXd::Identity(k, k) + kept.DZ;
-        x = y - Z * C.partialPivLu().solve(D * y);
-        kept.D = std::move(D);
+          kept.D(j, col) = kc[rows[j]] - k0c[rows[j]];
       }
+    kept.DZ = kept.D * Z;
+    if (free_column >= 0 && free_column < n)
+      {
+        // The free column's difference outside the changed rows (theirs is in D).
+        Eigen::VectorXd w = K.col(free_column) - K0->second.col(free_column);
+        for (Eigen::Index r : rows)
+          w(r) = 0.0;
+        if ((w.array() != 0.0).any())
+          {
+            kept.column = free_column;
+            kept.zw     = lu->second.solve(w);
+            kept.w      = std::move(w);
+          }
+      }
+    x = woodbury(kept, Z, y);
     if (!x.allFinite())
       return false;
     residual = (K * x - rhs).norm();
@@ -104,7 +151,8 @@ namespace stripcheck::bem::internal
   }
 
   Eigen::VectorXd ReusedFactorisation::solve_row_replaced(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs,
-                                                          Eigen::Index row, double *residual_norm)
+                                                          Eigen::Index row, double *residual_norm,
+                                                          Eigen::Index free_column)
   {
     const Eigen::Index n    = K.rows();
     const auto         last = last_row_update_.find(n);
@@ -112,14 +160,14 @@ namespace stripcheck::bem::internal
     const auto         K0   = reference_matrix_.find(n);
     if (row < 0 || row >= n || last == last_row_update_.end() || lu == reference_.end() ||
         K0 == reference_matrix_.end())
-      return solve(K, rhs, residual_norm);
+      return solve(K, rhs, residual_norm, free_column);
     RowUpdate         &u  = last->second;
     const auto         at = std::lower_bound(u.rows.begin(), u.rows.end(), row);
     const bool         is_new = at == u.rows.end() || *at != row;
     const Eigen::Index p      = at - u.rows.begin();
     const Eigen::Index k      = static_cast<Eigen::Index>(u.rows.size()) + (is_new ? 1 : 0);
     if (k > static_cast<Eigen::Index>(options_.max_changed_rows_per_unknown * n))
-      return solve(K, rhs, residual_norm); // outgrown: solve() refactorises
+      return solve(K, rhs, residual_norm, free_column); // outgrown: solve() refactorises
     ++n_solves_;
     Eigen::VectorXd d(n); // the new row of D
     for (Eigen::Index col = 0; col < n; ++col)
@@ -154,21 +202,35 @@ namespace stripcheck::bem::internal
           ++oi;
       }
     Eigen::VectorXd y = u.y + z_column(n, row) * (rhs(row) - u.rhs(row));
-    const Eigen::MatrixXd C = Eigen::MatrixXd::Identity(k, k) + DZ;
-    Eigen::VectorXd       x = y - Z * C.partialPivLu().solve(D * y);
-    const double          residual = (K * x - rhs).norm();
+    RowUpdate       next;
+    next.rows   = std::move(rows);
+    next.D      = std::move(D);
+    next.DZ     = std::move(DZ);
+    next.column = u.column;
+    if (u.column >= 0)
+      {
+        // The replaced row's free-column difference moves from w into its row of D.
+        next.w  = u.w;
+        next.zw = u.zw;
+        if (next.w(row) != 0.0)
+          {
+            next.zw -= next.w(row) * z_column(n, row);
+            next.w(row) = 0.0;
+          }
+      }
+    Eigen::VectorXd x        = woodbury(next, Z, y);
+    const double    residual = (K * x - rhs).norm();
     if (!x.allFinite() || !(residual <= options_.relative_tolerance * rhs.norm()))
       {
         --n_solves_;
         last_row_update_.erase(n);
-        return solve(K, rhs, residual_norm);
+        return solve(K, rhs, residual_norm, free_column);
       }
     ++n_row_updates_;
-    u.rows           = std::move(rows);
-    u.D              = std::move(D);
-    u.DZ             = std::move(DZ);
-    u.y              = std::move(y);
-    u.rhs(row)       = rhs(row);
+    next.y           = std::move(y);
+    next.rhs         = std::move(u.rhs);
+    next.rhs(row)    = rhs(row);
+    u                = std::move(next);
     if (residual_norm)
       *residual_norm = residual;
     return last_solution_[n] = x;
@@ -235,7 +297,7 @@ namespace stripcheck::bem::internal
   }
 
   Eigen::VectorXd ReusedFactorisation::solve(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs,
-                                             double *residual_norm)
+                                             double *residual_norm, Eigen::Index free_column)
   {
     ++n_solves_;
     auto direct_solve = [&] {
@@ -253,7 +315,7 @@ namespace stripcheck::bem::internal
       bool            too_many = false;
       // Whether the last solve of the size was a row update (its state is kept then alone).
       const bool      by_rows  = last_row_update_.count(K.rows()) > 0;
-      if (row_update(K, rhs, x, residual, too_many))
+      if (row_update(K, rhs, free_column, x, residual, too_many))
         {
           ++n_row_updates_;
           if (residual_norm)

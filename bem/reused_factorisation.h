@@ -25,6 +25,14 @@
 // That is O(n^2 + k^2 n) a solve against GMRES's k + 1 iterations of O(n^2) each (at S = 160
 // the increments took 124 solves of up to ~100 iterations and 8 LUs). The same true-residual
 // check decides, and a failure falls back to GMRES, then to the direct solve.
+//
+// A caller may also name one free column: K may differ from K_0 in that column in any row
+// (the moving Mindlin contact's stick rows carry a slope term in e that changes every
+// increment, so every stick row differs there). Its difference W outside the changed rows is
+// one more rank-one term, K = K_0 + E D + W e_c^T, with K_0^{-1} W one more triangular solve;
+// the small system grows by one row and column. Without it each increment's first solve
+// found every stick row changed and refactorised (33 LUs at S = 160 against the fixed
+// contact's 10).
 #pragma once
 
 #include <Eigen/Dense>
@@ -68,8 +76,11 @@ namespace stripcheck::bem::internal
 
     /// x with K x = rhs, to the relative tolerance (the direct LU's accuracy at worst).
     /// residual_norm, if given, receives |K x - rhs| (computed once here, so that the caller's
-    /// check of the solve costs no further product with K).
-    Eigen::VectorXd solve(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs, double *residual_norm = nullptr);
+    /// check of the solve costs no further product with K). free_column, if >= 0, is a column
+    /// in which K may differ from the reference in every row without counting as changed rows
+    /// (see above).
+    Eigen::VectorXd solve(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs, double *residual_norm = nullptr,
+                          Eigen::Index free_column = -1);
 
     /// As solve, for a K and rhs that differ from those of the last solve of their size in
     /// row `row` alone (the caller's promise: a Mindlin increment's recession turns one stick
@@ -78,7 +89,7 @@ namespace stripcheck::bem::internal
     /// the O(n^2) scan of K and the O(n k^2) product of a row update from scratch. Otherwise,
     /// or when the check fails, it is solve().
     Eigen::VectorXd solve_row_replaced(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs, Eigen::Index row,
-                                       double *residual_norm = nullptr);
+                                       double *residual_norm = nullptr, Eigen::Index free_column = -1);
 
     unsigned int n_factorisations() const { return n_factorisations_; }
     unsigned int n_iterations() const { return n_iterations_; }
@@ -100,8 +111,8 @@ namespace stripcheck::bem::internal
     // K x = rhs by row updates of the reference (see above); false when K differs in more
     // rows than the options allow (too_many: beyond a few whole rows, not a new kernel that
     // changes every entry), or the result fails the residual check.
-    bool row_update(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs, Eigen::VectorXd &x, double &residual,
-                    bool &too_many);
+    bool row_update(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs, Eigen::Index free_column,
+                    Eigen::VectorXd &x, double &residual, bool &too_many);
 
     // Z's column K_0^{-1} e_row of the size's reference, solved once and kept in z_.
     const Eigen::VectorXd &z_column(Eigen::Index n, Eigen::Index row);
@@ -110,15 +121,21 @@ namespace stripcheck::bem::internal
     std::map<Eigen::Index, Eigen::MatrixXd> reference_matrix_;              // K_0 by system size
     std::map<Eigen::Index, std::map<Eigen::Index, Eigen::VectorXd>> z_;     // K_0^{-1} e_i by size, row
     // The last row update of a size, kept for solve_row_replaced: its changed rows
-    // (ascending), D = E^T (K - K_0), D Z, y = K_0^{-1} rhs and rhs. Dropped whenever a solve
-    // of the size is not a row update (so it is there exactly when the last solve of the
-    // size was one).
+    // (ascending), D = E^T (K - K_0), D Z, y = K_0^{-1} rhs and rhs; and the free column's
+    // term, if any: the column `column`, its difference w outside the changed rows and
+    // K_0^{-1} w (column < 0: none). Dropped whenever a solve of the size is not a row update
+    // (so it is there exactly when the last solve of the size was one).
     struct RowUpdate
     {
       std::vector<Eigen::Index> rows;
       Eigen::MatrixXd           D, DZ;
       Eigen::VectorXd           y, rhs;
+      Eigen::Index              column = -1;
+      Eigen::VectorXd           w, zw;
     };
+    // x = K^{-1} rhs from y = K_0^{-1} rhs and the update u (Woodbury with U = [E, w],
+    // V^T = [D; e_c^T]); Z the columns K_0^{-1} e_row of u.rows.
+    static Eigen::VectorXd woodbury(const RowUpdate &u, const Eigen::MatrixXd &Z, const Eigen::VectorXd &y);
     std::map<Eigen::Index, RowUpdate> last_row_update_;
     unsigned int n_row_updates_ = 0;
     std::map<Eigen::Index, Eigen::PartialPivLU<Eigen::MatrixXd>> reference_; // by system size

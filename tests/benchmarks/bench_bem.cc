@@ -129,8 +129,11 @@ namespace
   void BM_mindlin_automatic_step(benchmark::State &state) { mindlin_automatic_step(state, MindlinContact::fixed); }
   // The same with the contact moving over the material (bem::MindlinContact::moving, the
   // front end's default since 2026-12-21): its stick rows' slope term in e changes K's e
-  // column every increment, so the reused factorisation is refreshed 33 times at S = 160
-  // against 10 (README, BEM).
+  // column every increment. Until the solver took that column as a free column (one more
+  // rank-one term, 2026-12-22) the reused factorisation was refreshed 33 times at S = 160
+  // against 10: 14.0 / 410 ms (29x) in one run; after, 10 factorisations and 10.4-10.8 /
+  // 181-195 ms (17-18x; three repetitions, two builds), the fixed contact's 11.7 / 175-180 ms
+  // (15x) in the same runs.
   void BM_mindlin_moving_automatic_step(benchmark::State &state)
   {
     mindlin_automatic_step(state, MindlinContact::moving);

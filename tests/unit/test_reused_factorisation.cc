@@ -117,3 +117,45 @@ TEST(ReusedFactorisation, RowReplacedExtendsTheLastRowUpdate)
   expect_direct(K, r, s.solve_row_replaced(K, r, 7));
   EXPECT_EQ(s.n_factorisations(), 2u);
 }
+
+// A free column: K may differ from the reference in that column in every row (the moving
+// Mindlin contact's e column) and still be a row update, the column one more rank-one term.
+// Every solution is the direct LU's; a row replaced after its column entry changed carries
+// that entry in its row of D. Without the free column the same changes are too many rows
+// (every row differs) and K is factorised.
+TEST(ReusedFactorisation, AFreeColumnIsOneMoreTermNotEveryRowChanged)
+{
+  const int       n = 128, c = 37; // k_max = 16 rows: the 12 changed below fit
+  std::mt19937    g(13);
+  Eigen::MatrixXd K = random_matrix(n, g);
+  Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+
+  ReusedFactorisation s;
+  expect_direct(K, r, s.solve(K, r, nullptr, c)); // the reference
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int step = 0; step < 4; ++step) // four increments: the column moves, a row changes
+    {
+      for (int i = 0; i < n; ++i)
+        K(i, c) += 0.3 * u(g);
+      K.row(5 + 11 * step) = random_row(n, 5 + 11 * step, g);
+      r(step) -= 0.2;
+      expect_direct(K, r, s.solve(K, r, nullptr, c));
+      // Within the increment, rows replaced one by one, one of them the row just changed
+      // (already in D) and one whose free-column entry differs (it moves from w into D).
+      for (int row : {9 + step, 5 + 11 * step, 60 - step})
+        {
+          K.row(row) = random_row(n, row, g);
+          r(row) += 0.25;
+          expect_direct(K, r, s.solve_row_replaced(K, r, row, nullptr, c));
+        }
+    }
+  EXPECT_EQ(s.n_factorisations(), 1u);
+  EXPECT_EQ(s.n_row_updates(), 16u); // every solve after the reference
+
+  // The same kind of change without naming the column: every row differs, a new LU.
+  for (int i = 0; i < n; ++i)
+    K(i, c) += 0.3 * u(g);
+  expect_direct(K, r, s.solve(K, r));
+  EXPECT_EQ(s.n_row_updates(), 16u);
+  EXPECT_EQ(s.n_factorisations(), 2u);
+}
