@@ -26,6 +26,18 @@ namespace stripcheck::fem
 {
   using namespace internal;
 
+  // One march of the load history over the condensed system (run_history): its states and
+  // step records, and the counters the result takes from it.
+  struct March
+  {
+    std::vector<HistoryState> states;
+    std::vector<Step>         steps;
+    std::vector<bool>         active; // per pair, in the last step
+    unsigned int              n_cutbacks = 0, n_cycle_breaks = 0, total_iterations = 0;
+    double                    max_coulomb_violation = 0, max_complementarity = 0, contact_moment = 0;
+    double                    seconds = 0;
+  };
+
   namespace
   {
     double seconds_since(std::chrono::steady_clock::time_point t0)
@@ -33,17 +45,6 @@ namespace stripcheck::fem
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
 
-    // One march of the load history over the condensed system (run_history): its states and
-    // step records, and the counters the result takes from it.
-    struct March
-    {
-      std::vector<HistoryState> states;
-      std::vector<Step>         steps;
-      std::vector<bool>         active; // per pair, in the last step
-      unsigned int              n_cutbacks = 0, n_cycle_breaks = 0, total_iterations = 0;
-      double                    max_coulomb_violation = 0, max_complementarity = 0, contact_moment = 0;
-      double                    seconds = 0;
-    };
 
     // What one rank marched, for one MPI broadcast to the others: every field as a double
     // (counts, flags and enums are small integers, exact in a double; the replicated
@@ -811,6 +812,9 @@ namespace stripcheck::fem
       }
   }
 
+  // A history run in the tutorial programs' order (step-8, step-41): the far loads, the
+  // constraints, the stiffness and its factorisation, the condensation onto the candidate
+  // pairs, the load history (with its step check), the result.
   void StripRollerModel::Impl::run_history()
   {
     const auto t0 = std::chrono::steady_clock::now();
@@ -820,7 +824,28 @@ namespace stripcheck::fem
     result.full_model = full;
     make_grid();
     setup_system();
+    setup_history_loads();
+    constrain_rigid_modes();
+    assemble_and_factorise(t0);
+    const auto      ts     = std::chrono::steady_clock::now();
+    std::size_t     centre = 0;
+    const Condensed c      = condense(centre);
+    result.condensation_seconds = seconds_since(ts);
+    take_final_state(march_with_step_check(c, centre), c);
+    disc_measures();
+    result.wall_seconds          = seconds_since(t0);
+    result.assembly_seconds      = seconds_assembly;
+    result.factorization_seconds = seconds_factorization;
+    result.solve_seconds         = seconds_since(ts);
+    done = true;
+  }
+
+
+  // The far loads of a unit tangential contact force and a unit couple (full model).
+  void StripRollerModel::Impl::setup_history_loads()
+  {
     const unsigned int n = dof_handler.n_dofs();
+    const bool         full = result.full_model;
     unit_tangential_load.reinit(n);
     unit_moment_load.reinit(n);
     if (full)
@@ -837,7 +862,14 @@ namespace stripcheck::fem
         unit_moment_load -= minus;
         unit_moment_load /= 2 * delta;
       }
+  }
 
+  // The constraints: the fixed ones, the pins that hold the roller's rigid modes, and the
+  // full model's tilt condition.
+  void StripRollerModel::Impl::constrain_rigid_modes()
+  {
+    const unsigned int n    = dof_handler.n_dofs();
+    const bool         full = result.full_model;
     // Pins on the roller's far top boundary remove its rigid modes (translations become the
     // unknowns delta_n, delta_t, closed by the force balance; the tilt stays held).
     support_points = all_support_points();
@@ -908,6 +940,14 @@ namespace stripcheck::fem
           (1 - 2 * prm.roller.poisson_ratio) / (2 * prm.roller.shear_modulus) / (2 * L);
       }
     constraints.close();
+  }
+
+  // The stiffness K under the constraints and its factorisation (or preconditioner) by the
+  // history's linear solver; the candidate pairs (|x| <= 1.25 a_H). t0: the run's start,
+  // for seconds_assembly.
+  void StripRollerModel::Impl::assemble_and_factorise(std::chrono::steady_clock::time_point t0)
+  {
+    const unsigned int n = dof_handler.n_dofs();
     // The direct solver's K, until its factorisation holds it (declared out here: it outlives
     // the pattern's block).
     SparsityPattern      direct_pattern;
@@ -995,14 +1035,21 @@ namespace stripcheck::fem
       }
     else
       factorize();
+  }
 
-    // The candidates' responses: to the far loads (one solve each) and to unit pair forces.
-    const auto ts = std::chrono::steady_clock::now();
+  // The bodies condensed onto the candidate pairs (Condensed): the candidates' responses to
+  // the far loads (one solve each) and to unit pair forces (condensed_compliance), the couple
+  // of each normal force and the augmentation constants. centre: the candidate nearest x = 0.
+  Condensed StripRollerModel::Impl::condense(std::size_t &centre)
+  {
+    const unsigned int n    = dof_handler.n_dofs();
+    const bool         full = result.full_model;
+    const double       ytop = prm.strip_semi_thickness + mesh_info.roller_size;
     Condensed c;
     c.full = full;
     c.m    = static_cast<unsigned int>(candidates.size());
     c.t_index.assign(c.m, -1);
-    std::size_t centre = 0;
+    centre = 0;
     for (unsigned int i = 0; i < c.m; ++i)
       {
         const Pair &p = pairs[candidates[i]];
@@ -1019,32 +1066,24 @@ namespace stripcheck::fem
     c.Ry.reinit(c.m, c.m + c.mt);
     c.Rx.reinit(c.m, c.m + c.mt);
     Vector<double> f(n), u(n);
-    auto respond = [&](std::vector<double> *ry, std::vector<double> *rx, unsigned int column) {
+    // The candidates' relative displacements (roller minus strip) under the far load f.
+    auto respond = [&](std::vector<double> &ry, std::vector<double> &rx) {
       for (unsigned int i = 0; i < n; ++i)
         if (constraints.is_constrained(i))
           f(i) = 0;
       solve_again(f, u);
       for (unsigned int i = 0; i < c.m; ++i)
         {
-          const Pair  &p  = pairs[candidates[i]];
-          const double gy = u(p.roller_y) - u(p.strip_y), gx = u(p.roller_x) - u(p.strip_x);
-          if (ry)
-            {
-              ry->push_back(gy);
-              rx->push_back(gx);
-            }
-          else
-            {
-              c.Ry(i, column) = gy;
-              c.Rx(i, column) = gx;
-            }
+          const Pair &p = pairs[candidates[i]];
+          ry.push_back(u(p.roller_y) - u(p.strip_y));
+          rx.push_back(u(p.roller_x) - u(p.strip_x));
         }
     };
     f = load;
     f /= prm.normal_load;
-    respond(&c.sPy, &c.sPx, 0);
+    respond(c.sPy, c.sPx);
     f = unit_tangential_load;
-    respond(&c.sQy, &c.sQx, 0);
+    respond(c.sQy, c.sQx);
     for (unsigned int i = 0; i < c.m; ++i) // the rigid rotation omega about the pin (0, y_top)
       {
         c.sQy[i] += rotation_per_unit_tangential * c.x[i];
@@ -1052,7 +1091,27 @@ namespace stripcheck::fem
       }
     std::vector<double> sMy, sMx;
     f = unit_moment_load;
-    respond(&sMy, &sMx, 0);
+    respond(sMy, sMx);
+    condensed_compliance(c);
+    for (unsigned int i = 0; i < c.m; ++i) // the couple x_j lambda_n,j of each normal force
+      for (unsigned int j = 0; j < c.m; ++j)
+        {
+          c.Ry(i, j) += c.x[j] * sMy[i];
+          c.Rx(i, j) += c.x[j] * sMx[i];
+        }
+    for (unsigned int i = 0; i < c.m; ++i)
+      {
+        c.c_n.push_back(1.0 / c.Ry(i, i));
+        c.c_t.push_back(c.t_index[i] >= 0 ? 1.0 / c.Rx(i, c.m + c.t_index[i]) : 0.0);
+      }
+    result.n_candidate_pairs = c.m;
+    return c;
+  }
+
+  // The compliance columns Ry, Rx of c (its sizes and t_index set).
+  void StripRollerModel::Impl::condensed_compliance(Condensed &c)
+  {
+    const unsigned int n = dof_handler.n_dofs();
     // The columns of Ry and Rx: the relative displacements at every pair under each unit pair
     // force g_j = e_roller - e_strip (normal, and tangential where both x DoFs are free),
     // R_ij = g_i^T K^{-1} g_j, constrained entries of g zeroed as in every right-hand side (a
@@ -1140,41 +1199,14 @@ namespace stripcheck::fem
             Utilities::MPI::sum(ArrayView<const double>(&(*R)(0, 0), R->n_elements()), comm,
                                 ArrayView<double>(&(*R)(0, 0), R->n_elements()));
       }
-    for (unsigned int i = 0; i < c.m; ++i) // the couple x_j lambda_n,j of each normal force
-      for (unsigned int j = 0; j < c.m; ++j)
-        {
-          c.Ry(i, j) += c.x[j] * sMy[i];
-          c.Rx(i, j) += c.x[j] * sMx[i];
-        }
-    for (unsigned int i = 0; i < c.m; ++i)
-      {
-        c.c_n.push_back(1.0 / c.Ry(i, i));
-        c.c_t.push_back(c.t_index[i] >= 0 ? 1.0 / c.Rx(i, c.m + c.t_index[i]) : 0.0);
-      }
-    result.n_candidate_pairs = c.m;
+  }
 
-    // ---- the load history
-    const double w = full ? 1.0 : 0.5, P = prm.normal_load, fr = prm.friction_coefficient;
-    result.condensation_seconds = seconds_since(ts);
-    const bool one_step = prm.regime == Regime::sliding || prm.regime == Regime::frictionless;
-    State      start;
-    start.lambda_n.assign(c.m, 0.0);
-    start.lambda_t.assign(c.m, 0.0);
-    start.state.assign(c.m, NodeState::open);
-    start.direction.assign(c.m, 0);
-    start.gap = c.g0;
-    start.u_rel.assign(c.m, 0.0);
-    start.anchor.assign(c.m, 0.0);
-    if (one_step)
-      // Gross slip (and frictionless contact) does not depend on the history: one step.
-      for (unsigned int i = 0; i < c.m; ++i)
-        if (std::abs(c.x[i]) <= 0.8 * aH)
-          {
-            start.state[i]     = NodeState::slip;
-            start.direction[i] = prm.regime == Regime::sliding ? 1 : 0;
-          }
-    // (P, Q) of each step, with nP normal and nQ tangential increments.
-    auto targets_of = [&](unsigned int nP, unsigned int nQ) {
+  // (P, Q) of each step of the load history, with nP normal and nQ tangential increments.
+  std::vector<std::pair<double, double>> StripRollerModel::Impl::history_targets(unsigned int nP,
+                                                                               unsigned int nQ) const
+  {
+    const double P = prm.normal_load, fr = prm.friction_coefficient;
+    const bool   one_step = prm.regime == Regime::sliding || prm.regime == Regime::frictionless;
       std::vector<std::pair<double, double>> targets;
       if (one_step)
         {
@@ -1199,7 +1231,29 @@ namespace stripcheck::fem
                 targets.emplace_back(P, -dir * Qs + dir * 2.0 * Qs * k / n2);
         }
       return targets;
-    };
+  }
+
+  // The load history over the condensed system from the unloaded state, and with
+  // Problem::step_check the same with half the increments (result.halved_increments).
+  March StripRollerModel::Impl::march_with_step_check(const Condensed &c, std::size_t centre)
+  {
+    const bool one_step = prm.regime == Regime::sliding || prm.regime == Regime::frictionless;
+    State      start;
+    start.lambda_n.assign(c.m, 0.0);
+    start.lambda_t.assign(c.m, 0.0);
+    start.state.assign(c.m, NodeState::open);
+    start.direction.assign(c.m, 0);
+    start.gap = c.g0;
+    start.u_rel.assign(c.m, 0.0);
+    start.anchor.assign(c.m, 0.0);
+    if (one_step)
+      // Gross slip (and frictionless contact) does not depend on the history: one step.
+      for (unsigned int i = 0; i < c.m; ++i)
+        if (std::abs(c.x[i]) <= 0.8 * aH)
+          {
+            start.state[i]     = NodeState::slip;
+            start.direction[i] = prm.regime == Regime::sliding ? 1 : 0;
+          }
     auto march = [&](const std::vector<std::pair<double, double>> &targets) {
       return march_history(*this, c, start, centre, targets);
     };
@@ -1209,9 +1263,9 @@ namespace stripcheck::fem
     // (replicated model) rank 0 marches the run's and rank 1 the halved one side by side, and
     // each broadcasts what it got; a failure is thrown on every rank after both broadcasts.
     const bool check = prm.step_check && !one_step;
-    const auto targets = targets_of(prm.load_increments, prm.tangential_increments);
+    const auto targets = history_targets(prm.load_increments, prm.tangential_increments);
     const auto halved_targets =
-      check ? targets_of(std::max(1u, prm.load_increments / 2), std::max(1u, prm.tangential_increments / 2)) :
+      check ? history_targets(std::max(1u, prm.load_increments / 2), std::max(1u, prm.tangential_increments / 2)) :
               std::vector<std::pair<double, double>>{};
     March                        M;
     std::optional<NoConvergence> failed; // side by side: rank 0's march, thrown on every rank
@@ -1264,6 +1318,13 @@ namespace stripcheck::fem
         if (failed)
           throw *failed;
       }
+    return M;
+  }
+
+  // The result from the march's last state (and its records); the pairs outside the
+  // candidate zone must be open.
+  void StripRollerModel::Impl::take_final_state(March &&M, const Condensed &c)
+  {
     states                          = std::move(M.states);
     result.steps                    = std::move(M.steps);
     active                          = M.active;
@@ -1274,8 +1335,9 @@ namespace stripcheck::fem
     result.contact_moment           = M.contact_moment;
     result.contact_half_width_right = states.back().a_right;
     result.contact_half_width_left  = states.back().a_left;
-    const unsigned int total_iterations = M.total_iterations;
 
+    const double       w = result.full_model ? 1.0 : 0.5, P = prm.normal_load;
+    const unsigned int total_iterations = M.total_iterations;
     // Final state: the result, and the pairs outside the candidate zone must be open.
     const State &last = states.back();
     const Step  &fin  = result.steps.back();
@@ -1315,12 +1377,6 @@ namespace stripcheck::fem
     result.h            = h;
     result.strip_length = mesh_info.strip_length;
     result.roller_size  = mesh_info.roller_size;
-    disc_measures();
-    result.wall_seconds          = seconds_since(t0);
-    result.assembly_seconds      = seconds_assembly;
-    result.factorization_seconds = seconds_factorization;
-    result.solve_seconds         = seconds_since(ts);
-    done = true;
   }
 
   void StripRollerModel::Impl::output_history(const std::string &dir, const std::string &stem, bool steps) const

@@ -31,6 +31,7 @@
 #include <mpi.h>
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -185,6 +186,9 @@ namespace stripcheck::fem
     };
   } // namespace internal
 
+  struct Condensed; // history.cc: the bodies condensed onto the candidate contact pairs
+  struct March;     // history.cc: one march of the load history
+
   // ------------------------------------------------------------------ the model
   struct StripRollerModel::Impl
   {
@@ -293,6 +297,15 @@ namespace stripcheck::fem
 
     // ---------------- history path (history.cc): friction and load history
     void run_history();
+    // run_history's stages, in order (history.cc).
+    void      setup_history_loads();   // unit_tangential_load, unit_moment_load
+    void      constrain_rigid_modes(); // constraints: fixed, the pins, the full model's tilt
+    void      assemble_and_factorise(std::chrono::steady_clock::time_point t0); // K, candidates
+    Condensed condense(std::size_t &centre);        // the bodies onto the candidate pairs
+    void      condensed_compliance(Condensed &c);   // its unit-pair-force columns
+    std::vector<std::pair<double, double>> history_targets(unsigned int nP, unsigned int nQ) const;
+    March     march_with_step_check(const Condensed &c, std::size_t centre);
+    void      take_final_state(March &&march, const Condensed &c); // result
     void partition_cells(); // cell_rank, under mpirun (history.cc)
     void output_history(const std::string &dir, const std::string &stem, bool steps) const;
     using State = internal::HistoryState;
