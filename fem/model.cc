@@ -393,8 +393,26 @@ namespace stripcheck::fem
     make_grid();
     setup_system();
     seconds_assembly += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double P = prm.normal_load;
 
+    std::vector<double> lambda, gap;
+    double              residual = 0;
+    const unsigned int  it = solve_active_set(lambda, gap, residual);
+    take_frictionless_result(it, lambda, gap, residual);
+    disc_measures();
+    result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    result.assembly_seconds      = seconds_assembly;
+    result.factorization_seconds = seconds_factorization;
+    result.solve_seconds         = result.wall_seconds - seconds_assembly - seconds_factorization;
+    done = true;
+  }
+
+  // step-41's active-set loop on the full system (semismooth Newton, Alart–Curnier): the
+  // converged pair forces lambda and gaps, the iterations it took and the complementarity
+  // residual; NoConvergence when the set cycles or does not settle, or (augmented
+  // Lagrangian) when a pair penetrates beyond the tolerance.
+  unsigned int StripRollerModel::Impl::solve_active_set(std::vector<double> &lambda, std::vector<double> &gap,
+                                                        double &residual)
+  {
     // Initial active set: the pairs inside 0.8 a_H (a lies between a_H/sqrt(2) and a_H).
     active.assign(pairs.size(), false);
     for (std::size_t i = 0; i < pairs.size(); ++i)
@@ -402,11 +420,9 @@ namespace stripcheck::fem
     active[0] = true;
 
     std::vector<std::vector<bool>> history{active};
-    std::vector<double>            lambda, gap;
     bool                           converged = false;
     unsigned int                   it        = 0;
     auto n_active = [&] { return static_cast<unsigned int>(std::count(active.begin(), active.end(), true)); };
-    double residual = 0;
     for (it = 1; it <= prm.max_iterations; ++it)
       {
         const auto ta = std::chrono::steady_clock::now();
@@ -448,7 +464,17 @@ namespace stripcheck::fem
     if (prm.method == ContactMethod::augmented_lagrangian && max_pen > prm.tolerance * aH)
       throw NoConvergence("penetration " + fmt(max_pen / aH) + " a_H above the tolerance " + fmt(prm.tolerance),
                           it, max_pen / aH, n_active(), static_cast<unsigned int>(pairs.size()) - n_active());
+    return it;
+  }
 
+  // The result of the converged frictionless full-system run: nodes, forces, the edge.
+  void StripRollerModel::Impl::take_frictionless_result(unsigned int it, const std::vector<double> &lambda,
+                                                        const std::vector<double> &gap, double residual)
+  {
+    const double P = prm.normal_load;
+    double       max_pen = 0;
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      max_pen = std::max(max_pen, -gap[i]);
     result.normal_load         = P;
     result.hertz_half_width    = aH;
     result.hertz_peak_pressure = pH;
@@ -482,9 +508,31 @@ namespace stripcheck::fem
     result.contact_force = 2 * force;
     result.pmax          = pmax;
 
-    // Contact edge: for the frozen active set the solution is affine in the load; its
-    // response u_P to the load alone (same matrix, homogeneous constraints) gives the loads
-    // P(1 + s) at which the last active force vanishes and the first open pair closes.
+    // The finite-element edge as it falls out of the discrete solution (no correction: its
+    // O(h) offset is removed by refinement, see compare/app/run_fem.cc).
+    result.contact_half_width = frozen_set_edge(last, lambda, gap);
+    // Near a smooth edge the pressure is recovered with the edge's sqrt shape (see
+    // edge_aware_pressure); not for the patch test (no edge) and not with lumped_pressure.
+    if (!prm.lumped_pressure && prm.loading == Problem::Loading::flamant && last + 1 < pairs.size())
+      {
+        const std::vector<double> pe = edge_aware_pressure(lambda_active, result.contact_half_width,
+                                                           result.contact_half_width);
+        result.pmax = 0;
+        for (std::size_t i = 0; i < pairs.size(); ++i)
+          {
+            result.nodes[i].pressure = active[i] ? pe[i] : 0.0;
+            result.pmax              = std::max(result.pmax, result.nodes[i].pressure);
+          }
+      }
+  }
+
+  // The contact edge of the frozen active set (last: its last active pair): the solution is
+  // affine in the load, so its response u_P to the load alone (same matrix, homogeneous
+  // constraints) gives the loads P(1 + s) at which the last active force vanishes and the
+  // first open pair closes; the edge is interpolated between the two pairs in x^2.
+  double StripRollerModel::Impl::frozen_set_edge(std::size_t last, const std::vector<double> &lambda,
+                                                 const std::vector<double> &gap)
+  {
     double a = pairs[last].x;
     if (last + 1 < pairs.size())
       {
@@ -522,28 +570,7 @@ namespace stripcheck::fem
         const double x0 = pk.x, x1 = pn.x;
         a = std::sqrt(x0 * x0 + t * (x1 * x1 - x0 * x0));
       }
-    // The finite-element edge as it falls out of the discrete solution (no correction: its
-    // O(h) offset is removed by refinement, see compare/app/run_fem.cc).
-    result.contact_half_width = a;
-    // Near a smooth edge the pressure is recovered with the edge's sqrt shape (see
-    // edge_aware_pressure); not for the patch test (no edge) and not with lumped_pressure.
-    if (!prm.lumped_pressure && prm.loading == Problem::Loading::flamant && last + 1 < pairs.size())
-      {
-        const std::vector<double> pe = edge_aware_pressure(lambda_active, result.contact_half_width,
-                                                           result.contact_half_width);
-        result.pmax = 0;
-        for (std::size_t i = 0; i < pairs.size(); ++i)
-          {
-            result.nodes[i].pressure = active[i] ? pe[i] : 0.0;
-            result.pmax              = std::max(result.pmax, result.nodes[i].pressure);
-          }
-      }
-    disc_measures();
-    result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    result.assembly_seconds      = seconds_assembly;
-    result.factorization_seconds = seconds_factorization;
-    result.solve_seconds         = result.wall_seconds - seconds_assembly - seconds_factorization;
-    done = true;
+    return a;
   }
 
   void StripRollerModel::Impl::disc_measures()

@@ -204,6 +204,11 @@ namespace stripcheck::fem
     explicit Impl(const Problem &p);
     void make_grid();
     void setup_system();
+    // setup_system's parts (setup.cc).
+    void make_fixed_constraints(const std::vector<Point<2>> &support);
+    void make_contact_pairs(const std::vector<Point<2>> &support);
+    void pair_weights_and_surface_mass();
+    void make_full_system();
     /// K and the far-boundary traction of the contact force (0, P load_scale) on the roller
     /// at the contact centre, plus (tangential, 0) when given (Flamant for an inclined force).
     /// (Matrix: TrilinosWrappers::SparseMatrix, or SparseMatrix<double> for the history
@@ -243,6 +248,11 @@ namespace stripcheck::fem
     /// Disc: fill Result::disc_diameter_change and hub_approach from `solution`.
     void disc_measures();
     void run();
+    // run()'s full-system frictionless path (model.cc): step-41's loop, its result, the edge.
+    unsigned int solve_active_set(std::vector<double> &lambda, std::vector<double> &gap, double &residual);
+    void         take_frictionless_result(unsigned int n_iterations, const std::vector<double> &lambda,
+                                          const std::vector<double> &gap, double residual);
+    double       frozen_set_edge(std::size_t last, const std::vector<double> &lambda, const std::vector<double> &gap);
     void output_results(const std::string &dir, const std::string &stem, bool steps) const;
     void write_fields(const Vector<double> &u, const Vector<double> &contact, const Vector<double> *shear,
                       const std::filesystem::path &file) const;

@@ -69,7 +69,33 @@ namespace stripcheck::fem
     all_dofs             = complete_index_set(n);
     locally_owned        = dof_handler.locally_owned_dofs();
 
-    // Fixed constraints: symmetry (u_x = 0 on x = 0), base (u_y = 0), strip end (u_x = 0).
+    const std::vector<Point<2>> support = all_support_points();
+    make_fixed_constraints(support);
+    make_contact_pairs(support);
+    pair_weights_and_surface_mass();
+
+    load.reinit(n);
+    system_rhs.reinit(n);
+    solution.reinit(n);
+    result.n_dofs  = n;
+    result.n_cells = tria->n_active_cells();
+    // The history path condenses K onto the pairs with its own constrained matrix and sparse
+    // Cholesky (history.cc): it needs the loads, not the unconstrained K nor the active-set
+    // system's pattern (that pattern, the two Trilinos matrices and K's assembly were 0.6 s
+    // of the 2.1 s solve of Mindlin N = 32; measured 2026-12-16).
+    if (history_path)
+      {
+        assemble_loads(1.0, load);
+        return;
+      }
+    make_full_system();
+  }
+
+  // The constraints every run has: symmetry, the base, and the disc's rigid hub (its DoFs
+  // tied to a master per component).
+  void StripRollerModel::Impl::make_fixed_constraints(const std::vector<Point<2>> &support)
+  {
+    // Symmetry (u_x = 0 on x = 0) and the base (u_y = 0).
     fixed_constraints.clear();
     const FEValuesExtractors::Scalar ux(0), uy(1);
     const Functions::ZeroFunction<2> zero(2);
@@ -82,7 +108,6 @@ namespace stripcheck::fem
       VectorTools::interpolate_boundary_values(dof_handler, id, zero, fixed_constraints, fe.component_mask(ux));
     VectorTools::interpolate_boundary_values(dof_handler, meshes::strip_base, zero, fixed_constraints,
                                              fe.component_mask(uy));
-    const std::vector<Point<2>> support = all_support_points();
     hub_x = hub_y = numbers::invalid_dof_index;
     if (disc())
       {
@@ -111,8 +136,12 @@ namespace stripcheck::fem
           }
       }
     fixed_constraints.close();
+  }
 
-    // Contact pairs: strip-top and roller-bottom support points at the same x.
+  // The contact pairs: strip-top and roller-bottom support points at the same x, by x.
+  void StripRollerModel::Impl::make_contact_pairs(const std::vector<Point<2>> &support)
+  {
+    const FEValuesExtractors::Scalar ux(0), uy(1);
     auto collect = [&](meshes::BoundaryId id, unsigned int comp) {
       std::map<long long, types::global_dof_index> m;
       const IndexSet s = DoFTools::extract_boundary_dofs(dof_handler, fe.component_mask(comp == 0 ? ux : uy), {id});
@@ -137,6 +166,11 @@ namespace stripcheck::fem
         p.weight   = 0;
         pairs.push_back(p);
       }
+  }
+
+  // The pairs' tributary weights and penalty springs, and their surface mass matrix.
+  void StripRollerModel::Impl::pair_weights_and_surface_mass()
+  {
     // Tributary weights w_i = int_top phi_i ds (positive for Lagrange elements on
     // equispaced/Gauss–Lobatto points up to degree 4).
     std::map<types::global_dof_index, double> w;
@@ -191,22 +225,13 @@ namespace stripcheck::fem
             }
         }
     });
+  }
 
-    load.reinit(n);
-    system_rhs.reinit(n);
-    solution.reinit(n);
-    result.n_dofs  = n;
-    result.n_cells = tria->n_active_cells();
-    // The history path condenses K onto the pairs with its own constrained matrix and sparse
-    // Cholesky (history.cc): it needs the loads, not the unconstrained K nor the active-set
-    // system's pattern (that pattern, the two Trilinos matrices and K's assembly were 0.6 s
-    // of the 2.1 s solve of Mindlin N = 32; measured 2026-12-16).
-    if (history_path)
-      {
-        assemble_loads(1.0, load);
-        return;
-      }
-
+  // The full system's pattern and its unconstrained stiffness K with the load (the
+  // frictionless active-set path, model.cc).
+  void StripRollerModel::Impl::make_full_system()
+  {
+    const unsigned int n = dof_handler.n_dofs();
     // Sparsity: K plus everything that condensing any subset of pairs (or a penalty spring)
     // couples: each cell's dofs, with every roller dof of a pair joined by its strip partner.
     std::map<types::global_dof_index, types::global_dof_index> partner;
