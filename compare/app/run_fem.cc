@@ -570,6 +570,222 @@ namespace stripcheck::app
       return e;
     }
 
+    // What the parts of estimate_errors share: the run, its matched levels, its own edges
+    // over a_H, the extrapolated edges (with their floor) and whether the levels are
+    // pre-asymptotic (below).
+    struct EstimateBasis
+    {
+      const Scene         &scene;
+      const fem::Result   &r0;
+      const MatchedLevels &levels;
+      double               N0, own_right, own_left;
+      compare::Estimate    er, el;
+      bool                 pre_asymptotic;
+    };
+
+    // a/a_H: the mean of the two extrapolated edges.
+    compare::Estimate a_estimate(const EstimateBasis &in)
+    {
+      compare::Estimate a;
+      a.raw   = in.r0.contact_half_width / in.r0.hertz_half_width;
+      a.value = 0.5 * (in.er.value + in.el.value);
+      a.error = in.r0.full_model ? 0.5 * (in.er.error + in.el.error) : in.er.error;
+      if (in.pre_asymptotic)
+        a.error = std::max(a.error, std::abs(a.value - a.raw));
+      return a;
+    }
+
+    // p_max/p_H into t (its raw value is the run's profile's); returns the run's nodal-peak
+    // sampling error (the method's text names it when it is not zero).
+    double estimate_pmax(const EstimateBasis &in, compare::TractionProfile &t)
+    {
+      // p_max at a fixed load converges at second order (as in the BEM): with first order the
+      // extrapolation overshot by about the raw error (b/a 3 and 20, measured 2026-12).
+      // (The profiles' largest nodal p/p_H: r.pmax / r.hertz_peak_pressure.)
+      t.pmax_over_pH_estimate = with_floor(compare::richardson({{1.0 / in.levels.N[1], in.levels.run[1].pmax},
+                                                                 {1.0 / in.levels.N[0], in.levels.run[0].pmax},
+                                                                 {1.0 / in.N0, t.pmax_over_pH()}},
+                                                                2.0));
+      compare::Estimate &p = t.pmax_over_pH_estimate;
+      if (in.pre_asymptotic) // see estimate_errors
+        p.error = std::max(p.error, std::abs(p.value - p.raw));
+      // The nodal peak's sampling error: an off-centre peak (sliding, mindlin, fretting) falls
+      // between nodes, and the largest nodal value lies below it by up to |p''| h^2/8, in a
+      // sawtooth with N that Richardson cannot remove (Mindlin b/a = 1, N = 8: the bar was 9e-5
+      // against a true error of 1.6e-4 from the BEM's peak located between nodes at S = 160).
+      // The parabola through the peak node and its neighbours measures it; it is added to the
+      // bar, not to the value, because the FE nodal pressures vary by about 2e-4 p_H from mesh
+      // to mesh and the parabola's vertex amplifies that (sliding b/a = 0.5, N = 8: the vertex-
+      // based value was 2x further from the BEM's, 1.4e-3 against 6.8e-4). Zero where the peak
+      // sits on a node by symmetry.
+      // The extrapolation combines the run's nodal peak and its next level's with the weights
+      // r^2/(r^2 - 1) and -1/(r^2 - 1), r = N0/N_1, and each carries its own sampling error,
+      // so the bar gets both through those weights (at r = 1.41 about 2x the run's plus the
+      // level's). With the run's alone the sliding b/a = 0.5 bar at N = 8 was 1.16e-3 on a
+      // true error of 1.20e-3 (the levels' sampling offsets differ; measured 2026-12-16).
+      auto         sampling_of = [](const compare::TractionProfile &p) {
+        return std::abs(compare::peak_between_nodes(p.x_over_a, p.p_over_pH) - p.pmax_over_pH());
+      };
+      const double sampling = sampling_of(t), sampling_level = sampling_of(in.levels.run[0].profile);
+      const double r2       = (in.N0 / in.levels.N[0]) * (in.N0 / in.levels.N[0]);
+      p.error += (r2 * sampling + sampling_level) / (r2 - 1.0);
+      t.extra_numbers.emplace_back("pmax_over_pH_node_sampling", sampling);
+      return sampling;
+    }
+
+    // e/a from the two extrapolated edges (a: the a/a_H estimate); e_own_sequence: its bar
+    // from e's own sequence over the levels (below).
+    compare::Estimate e_estimate(const EstimateBasis &in, const compare::Estimate &a, bool e_own_sequence)
+    {
+      compare::Estimate e;
+      e.raw = in.r0.eccentricity / in.r0.contact_half_width;
+      if (in.r0.full_model)
+        {
+          // e = -(a_right - a_left)/2 (fem.h), over a.
+          e.value = -0.5 * (in.er.value - in.el.value) / a.value;
+          // Where every contact node slips (sliding), e's own sequence is first order like the
+          // edges': d = (A_R - A_L)/2 on each level, whose Richardson is the edges'
+          // difference (linear), with the remainder and floor of d itself. The two edges'
+          // errors are alike and cancel in d, so the edges' bars summed overstated e's 5-17x
+          // on the sliding battery (b/a 0.2-10, N = 8), d's own bar 2.9-3.6x (measured
+          // 2026-12-17, against the BEM at S = 640). With a stick zone (mindlin) the
+          // stick/slip partition moves node by node with N and e follows it in a sawtooth
+          // (b/a = 1: 1.07, 1.35, 0.22 % off at N = 8, 10, 12) that d's three levels need not
+          // see: d's bar was 0.6x the true error at b/a = 1, N = 8, and 0.2x at b/a = 0.2,
+          // N = 27; there the edges' bars summed are kept (1.8-49x).
+          if (e_own_sequence)
+            {
+              auto half_difference = [](const Level &l) { return 0.5 * (l.right - l.left); };
+              const compare::Estimate d = with_floor(compare::richardson_first_order(
+                {{1.0 / in.levels.N[1], half_difference(in.levels.run[1])},
+                 {1.0 / in.levels.N[0], half_difference(in.levels.run[0])},
+                 {1.0 / in.N0, 0.5 * (in.own_right - in.own_left)}}));
+              e.error = d.error / a.value;
+            }
+          else
+            e.error = 0.5 * (in.er.error + in.el.error) / a.value;
+          e.error += std::abs(e.value) * a.error / a.value;
+          if (in.pre_asymptotic)
+            e.error = std::max(e.error, std::abs(e.value - e.raw));
+        }
+      else
+        e.error = 1e-12; // the half model is symmetric: e = 0 to round-off
+      return e;
+    }
+
+    constexpr double step_margin = 3.0; // the load stepping's bar: 3 |v(2 dt) - v(dt)| (below)
+
+    // The load stepping's error (history regimes): every level shares the run's
+    // increments, so the levels cannot see it. The model marches its own condensed system
+    // once more with half the increments (fem::Problem::step_check: the run's mesh and
+    // factorisation, so it costs one march, and under mpirun it runs on another rank beside
+    // the run's), and the bars get the change. (Until 2026-12-17 the first pass's finer
+    // level was solved again instead: one more solve of about 0.66 N, at a mesh whose
+    // stepping error is not the run's.) First order in the step
+    // would make the error at the run's step |v(2 dt) - v(dt)|, but the stepping is not yet
+    // asymptotic at the default increments (adhesive, b/a = 0.343, N = 10: p_max/p_H moved
+    // by 7.4e-5 and 6.7e-5 from 40 to 80 to 160 increments, while its error against the BEM
+    // was 2.6e-4 at 40 and the levels' bar 9.4e-6; at N = 16, 24 with 256, 400 increments
+    // the FEM reaches the BEM's 1.33341 within 4e-5; measured 2026-12-17), so each bar gets
+    // 3 |v(2 dt) - v(dt)|, the margin the levels' remainder carries too.
+    // Returns the final state's profile with half the increments (empty when not computed).
+    compare::TractionProfile add_step_errors(const EstimateBasis &in, compare::TractionProfile &t)
+    {
+      const fem::Result::HalvedIncrements &hv = in.r0.halved_increments;
+      const bool                           stepped = hv.computed;
+      double                               step_a = 0, step_p = 0, step_e = 0;
+      compare::TractionProfile             halved; // the final state with half the increments
+      if (stepped)
+        {
+          fem::Result rh = in.r0; // fem_profile reads the final state and the run's constants
+          rh.steps.clear();
+          rh.nodes                    = hv.nodes;
+          rh.contact_half_width       = hv.contact_half_width;
+          rh.eccentricity             = hv.eccentricity;
+          rh.contact_half_width_right = hv.contact_half_width_right;
+          rh.contact_half_width_left  = hv.contact_half_width_left;
+          halved                      = fem_profile(in.scene, rh);
+          const double hr = right_edge_over_aH(rh), hl = left_edge_over_aH(rh);
+          step_a = step_margin * std::abs(0.5 * (hr + hl) - 0.5 * (in.own_right + in.own_left));
+          step_p = step_margin * std::abs(halved.pmax_over_pH() - t.pmax_over_pH());
+          step_e = in.r0.full_model ? step_margin * std::abs(0.5 * ((hr - hl) - (in.own_right - in.own_left))) /
+                                        t.a_over_aH_estimate.value :
+                                      0.0;
+          t.a_over_aH_estimate.error += step_a;
+          t.pmax_over_pH_estimate.error += step_p;
+          t.e_over_a_estimate.error += step_e;
+          t.extra_numbers.emplace_back("step_error_a_over_aH", step_a);
+          t.extra_numbers.emplace_back("step_error_pmax_over_pH", step_p);
+          t.extra_numbers.emplace_back("step_error_e_over_a", step_e);
+        }
+      return halved;
+    }
+
+    // The stick boundaries' bars (and fretting's energy per cycle's) from the next level and
+    // the halved increments; the next level's profile becomes t's coarser one.
+    void estimate_stick_zones_and_energy(const EstimateBasis &in, const compare::TractionProfile &halved,
+                                         compare::TractionProfile &t)
+    {
+      compare::TractionProfile c = in.levels.run[0].profile;
+      if (!t.stick_zones.empty())
+        {
+          // Boundaries are in x/a; half the node spacing h/(k a) bounds the sub-node location
+          // (it lies between the last stick and the first slip node).
+          const double node = 1.0 / (in.N0 * in.scene.fem_element_order * t.a_over_aH_estimate.value);
+          t.stick_zones_error =
+            compare::stick_zone_errors(t.stick_zones, c.stick_zones, 1.0 / in.N0, 1.0 / in.levels.N[0], 0.5 * node);
+          // Plus the load stepping's move of each boundary (as for the numbers above).
+          const auto &zh = halved.stick_zones, &zf = t.stick_zones;
+          if (in.r0.halved_increments.computed && zh.size() == zf.size() && t.stick_zones_error.size() == zh.size())
+            for (std::size_t i = 0; i < zh.size(); ++i)
+              {
+                t.stick_zones_error[i].first += step_margin * std::abs(zh[i].first - zf[i].first);
+                t.stick_zones_error[i].second += step_margin * std::abs(zh[i].second - zf[i].second);
+              }
+        }
+      if (in.scene.regime == "fretting")
+        {
+          // The energy per cycle's error bar: first order from the coarser level (the rule of
+          // compare's W* check), |W - W_c|/(h_c/h - 1), normalised like W*.
+          const double W = t.extra("energy_per_cycle_normalised"), Wc = c.extra("energy_per_cycle_normalised");
+          t.extra_numbers.emplace_back("energy_per_cycle_normalised_error",
+                                       std::abs(W - Wc) / (in.N0 / in.levels.N[0] - 1.0));
+        }
+      t.coarser.push_back(std::move(c));
+      t.coarser_h_ratio = in.N0 / in.levels.N[0];
+    }
+
+    // The error_estimate_method text: what was solved and how each bar is formed.
+    std::string estimate_method(const EstimateBasis &in, double sampling, bool e_own_sequence)
+    {
+      const fem::Result::HalvedIncrements &hv = in.r0.halved_increments;
+      std::ostringstream                   m;
+      m << "FEM at N = " << in.levels.N[1] << ", " << in.levels.N[0] << " and " << in.N0 << " elements per a_H (";
+      if (in.r0.full_model)
+        m << "their contact zones' nodes offset by " << mesh_offset_over_aH(in.levels.offset[1], in.levels.N[1])
+          << " and " << mesh_offset_over_aH(in.levels.offset[0], in.levels.N[0])
+          << " a_H: both edges at the fractions of an element they have on the run's mesh; ";
+      else
+        m << "the edge at the same fraction of an element on every level; ";
+      m << in.levels.n_solves << " coarse solves"
+        << (in.levels.interpolated ? ", the last placement interpolated linearly between each level's last two solves" : "")
+        << "); Richardson in h of the two finest (first order for the edges, a and e, second for "
+           "p_max), error 3x the asymptotic remainder implied by the coarsest and at least 5 % of the correction"
+        << (sampling > 0 ? " (p_max's plus the nodal peaks' sampling errors, the run's and its next level's through the extrapolation's weights)" : "")
+        << (in.pre_asymptotic ? " and, the coarsest level's element size exceeding b (not yet asymptotic), at least "
+                                "the whole correction"
+                              : "")
+        << (e_own_sequence ? "; e's bar from e's own sequence, (a_right - a_left)/2 on each level" : "")
+        << "; stick boundaries: max(half a node spacing, first-order change from the next level)"
+        << (hv.computed ? "; plus the load stepping's error, 3x the change of the run's own mesh with half the "
+                          "increments (one march more)"
+                        : "")
+        << (hv.failure.empty() ? ""
+                               : "; the load stepping's error not estimated: half the increments did not converge (" +
+                                   hv.failure + ")");
+      return m.str();
+    }
+
     // The FEM's error bars from two coarser meshes (fem.h, Result::contact_half_width): the
     // raw edge is off by beta(xi) h, beta depending on the fraction xi of an element at which
     // the true edge falls. On meshes with N_i = N - k_i/A (A = a/a_H, k_i whole numbers of
@@ -593,178 +809,28 @@ namespace stripcheck::app
           return;
         }
       const MatchedLevels levels = matched_levels(scene, P, r0, k1, k2);
-      const compare::Estimate er = with_floor(levels.right), el = with_floor(levels.left);
-      compare::Estimate       a;
-      a.raw   = r0.contact_half_width / r0.hertz_half_width;
-      a.value = 0.5 * (er.value + el.value);
-      a.error = r0.full_model ? 0.5 * (er.error + el.error) : er.error;
-      t.a_over_aH_estimate = a;
-      // p_max at a fixed load converges at second order (as in the BEM): with first order the
-      // extrapolation overshot by about the raw error (b/a 3 and 20, measured 2026-12).
-      // (The profiles' largest nodal p/p_H: r.pmax / r.hertz_peak_pressure.)
-      t.pmax_over_pH_estimate = with_floor(compare::richardson({{1.0 / levels.N[1], levels.run[1].pmax},
-                                                                 {1.0 / levels.N[0], levels.run[0].pmax},
-                                                                 {1.0 / N0, t.pmax_over_pH()}},
-                                                                2.0));
       // As in the BEM: levels whose element size at the contact, a_H/N, exceeds the strip's
       // semi-thickness b do not resolve the strip's own length scale, so they are not in the
       // asymptotic range and the extrapolation is not trusted beyond its correction: the error
       // bar is at least the whole correction (b/a = 0.05, N = 8: the 3-level bar was 4 % below
       // the true error at element order 2 and 2x below at orders 3-4; measured 2026-12-16).
-      const double N_coarsest   = levels.N[1];
-      const bool   pre_asymptotic = r0.hertz_half_width / N_coarsest > scene.strip_semi_thickness;
-      if (pre_asymptotic)
-        for (compare::Estimate *x : {&t.a_over_aH_estimate, &t.pmax_over_pH_estimate})
-          x->error = std::max(x->error, std::abs(x->value - x->raw));
-      // The nodal peak's sampling error: an off-centre peak (sliding, mindlin, fretting) falls
-      // between nodes, and the largest nodal value lies below it by up to |p''| h^2/8, in a
-      // sawtooth with N that Richardson cannot remove (Mindlin b/a = 1, N = 8: the bar was 9e-5
-      // against a true error of 1.6e-4 from the BEM's peak located between nodes at S = 160).
-      // The parabola through the peak node and its neighbours measures it; it is added to the
-      // bar, not to the value, because the FE nodal pressures vary by about 2e-4 p_H from mesh
-      // to mesh and the parabola's vertex amplifies that (sliding b/a = 0.5, N = 8: the vertex-
-      // based value was 2x further from the BEM's, 1.4e-3 against 6.8e-4). Zero where the peak
-      // sits on a node by symmetry.
-      // The extrapolation combines the run's nodal peak and its next level's with the weights
-      // r^2/(r^2 - 1) and -1/(r^2 - 1), r = N0/N_1, and each carries its own sampling error,
-      // so the bar gets both through those weights (at r = 1.41 about 2x the run's plus the
-      // level's). With the run's alone the sliding b/a = 0.5 bar at N = 8 was 1.16e-3 on a
-      // true error of 1.20e-3 (the levels' sampling offsets differ; measured 2026-12-16).
-      auto         sampling_of = [](const compare::TractionProfile &p) {
-        return std::abs(compare::peak_between_nodes(p.x_over_a, p.p_over_pH) - p.pmax_over_pH());
-      };
-      const double sampling = sampling_of(t), sampling_level = sampling_of(levels.run[0].profile);
-      const double r2       = (N0 / levels.N[0]) * (N0 / levels.N[0]);
-      t.pmax_over_pH_estimate.error += (r2 * sampling + sampling_level) / (r2 - 1.0);
-      t.extra_numbers.emplace_back("pmax_over_pH_node_sampling", sampling);
-      compare::Estimate e;
-      e.raw = r0.eccentricity / r0.contact_half_width;
-      const bool e_own_sequence = r0.full_model && scene.regime == "sliding"; // see below
-      if (r0.full_model)
-        {
-          // e = -(a_right - a_left)/2 (fem.h), over a.
-          e.value = -0.5 * (er.value - el.value) / a.value;
-          // Where every contact node slips (sliding), e's own sequence is first order like the
-          // edges': d = (A_R - A_L)/2 on each level, whose Richardson is the edges'
-          // difference (linear), with the remainder and floor of d itself. The two edges'
-          // errors are alike and cancel in d, so the edges' bars summed overstated e's 5-17x
-          // on the sliding battery (b/a 0.2-10, N = 8), d's own bar 2.9-3.6x (measured
-          // 2026-12-17, against the BEM at S = 640). With a stick zone (mindlin) the
-          // stick/slip partition moves node by node with N and e follows it in a sawtooth
-          // (b/a = 1: 1.07, 1.35, 0.22 % off at N = 8, 10, 12) that d's three levels need not
-          // see: d's bar was 0.6x the true error at b/a = 1, N = 8, and 0.2x at b/a = 0.2,
-          // N = 27; there the edges' bars summed are kept (1.8-49x).
-          if (e_own_sequence)
-            {
-              auto half_difference = [](const Level &l) { return 0.5 * (l.right - l.left); };
-              const compare::Estimate d = with_floor(compare::richardson_first_order(
-                {{1.0 / levels.N[1], half_difference(levels.run[1])},
-                 {1.0 / levels.N[0], half_difference(levels.run[0])},
-                 {1.0 / N0, 0.5 * (own_right - own_left)}}));
-              e.error = d.error / a.value;
-            }
-          else
-            e.error = 0.5 * (er.error + el.error) / a.value;
-          e.error += std::abs(e.value) * t.a_over_aH_estimate.error / a.value;
-          if (pre_asymptotic)
-            e.error = std::max(e.error, std::abs(e.value - e.raw));
-        }
-      else
-        e.error = 1e-12; // the half model is symmetric: e = 0 to round-off
-      t.e_over_a_estimate = e;
-
-      // The load stepping's error (history regimes): every level shares the run's
-      // increments, so the levels cannot see it. The model marches its own condensed system
-      // once more with half the increments (fem::Problem::step_check: the run's mesh and
-      // factorisation, so it costs one march, and under mpirun it runs on another rank beside
-      // the run's), and the bars get the change. (Until 2026-12-17 the first pass's finer
-      // level was solved again instead: one more solve of about 0.66 N, at a mesh whose
-      // stepping error is not the run's.) First order in the step
-      // would make the error at the run's step |v(2 dt) - v(dt)|, but the stepping is not yet
-      // asymptotic at the default increments (adhesive, b/a = 0.343, N = 10: p_max/p_H moved
-      // by 7.4e-5 and 6.7e-5 from 40 to 80 to 160 increments, while its error against the BEM
-      // was 2.6e-4 at 40 and the levels' bar 9.4e-6; at N = 16, 24 with 256, 400 increments
-      // the FEM reaches the BEM's 1.33341 within 4e-5; measured 2026-12-17), so each bar gets
-      // 3 |v(2 dt) - v(dt)|, the margin the levels' remainder carries too.
-      const fem::Result::HalvedIncrements &hv = r0.halved_increments;
-      const bool                           stepped = hv.computed;
-      const double                         step_margin = 3.0;
-      double                               step_a = 0, step_p = 0, step_e = 0;
-      compare::TractionProfile             halved; // the final state with half the increments
-      if (stepped)
-        {
-          fem::Result rh = r0; // fem_profile reads the final state and the run's constants
-          rh.steps.clear();
-          rh.nodes                    = hv.nodes;
-          rh.contact_half_width       = hv.contact_half_width;
-          rh.eccentricity             = hv.eccentricity;
-          rh.contact_half_width_right = hv.contact_half_width_right;
-          rh.contact_half_width_left  = hv.contact_half_width_left;
-          halved                      = fem_profile(scene, rh);
-          const double hr = right_edge_over_aH(rh), hl = left_edge_over_aH(rh);
-          step_a = step_margin * std::abs(0.5 * (hr + hl) - 0.5 * (own_right + own_left));
-          step_p = step_margin * std::abs(halved.pmax_over_pH() - t.pmax_over_pH());
-          step_e = r0.full_model ? step_margin * std::abs(0.5 * ((hr - hl) - (own_right - own_left))) / a.value : 0.0;
-          t.a_over_aH_estimate.error += step_a;
-          t.pmax_over_pH_estimate.error += step_p;
-          t.e_over_a_estimate.error += step_e;
-          t.extra_numbers.emplace_back("step_error_a_over_aH", step_a);
-          t.extra_numbers.emplace_back("step_error_pmax_over_pH", step_p);
-          t.extra_numbers.emplace_back("step_error_e_over_a", step_e);
-        }
-
-      compare::TractionProfile c = levels.run[0].profile;
-      if (!t.stick_zones.empty())
-        {
-          // Boundaries are in x/a; half the node spacing h/(k a) bounds the sub-node location
-          // (it lies between the last stick and the first slip node).
-          const double node = 1.0 / (N0 * scene.fem_element_order * a.value);
-          t.stick_zones_error =
-            compare::stick_zone_errors(t.stick_zones, c.stick_zones, 1.0 / N0, 1.0 / levels.N[0], 0.5 * node);
-          // Plus the load stepping's move of each boundary (as for the numbers above).
-          const auto &zh = halved.stick_zones, &zf = t.stick_zones;
-          if (stepped && zh.size() == zf.size() && t.stick_zones_error.size() == zh.size())
-            for (std::size_t i = 0; i < zh.size(); ++i)
-              {
-                t.stick_zones_error[i].first += step_margin * std::abs(zh[i].first - zf[i].first);
-                t.stick_zones_error[i].second += step_margin * std::abs(zh[i].second - zf[i].second);
-              }
-        }
-      if (scene.regime == "fretting")
-        {
-          // The energy per cycle's error bar: first order from the coarser level (the rule of
-          // compare's W* check), |W - W_c|/(h_c/h - 1), normalised like W*.
-          const double W = t.extra("energy_per_cycle_normalised"), Wc = c.extra("energy_per_cycle_normalised");
-          t.extra_numbers.emplace_back("energy_per_cycle_normalised_error", std::abs(W - Wc) / (N0 / levels.N[0] - 1.0));
-        }
-      t.coarser.push_back(std::move(c));
-      t.coarser_h_ratio = N0 / levels.N[0];
-
-      std::ostringstream m;
-      m << "FEM at N = " << levels.N[1] << ", " << levels.N[0] << " and " << N0 << " elements per a_H (";
-      if (r0.full_model)
-        m << "their contact zones' nodes offset by " << mesh_offset_over_aH(levels.offset[1], levels.N[1]) << " and "
-          << mesh_offset_over_aH(levels.offset[0], levels.N[0])
-          << " a_H: both edges at the fractions of an element they have on the run's mesh; ";
-      else
-        m << "the edge at the same fraction of an element on every level; ";
-      m << levels.n_solves << " coarse solves"
-        << (levels.interpolated ? ", the last placement interpolated linearly between each level's last two solves" : "")
-        << "); Richardson in h of the two finest (first order for the edges, a and e, second for "
-           "p_max), error 3x the asymptotic remainder implied by the coarsest and at least 5 % of the correction"
-        << (sampling > 0 ? " (p_max's plus the nodal peaks' sampling errors, the run's and its next level's through the extrapolation's weights)" : "")
-        << (pre_asymptotic ? " and, the coarsest level's element size exceeding b (not yet asymptotic), at least the "
-                             "whole correction"
-                           : "")
-        << (e_own_sequence ? "; e's bar from e's own sequence, (a_right - a_left)/2 on each level" : "")
-        << "; stick boundaries: max(half a node spacing, first-order change from the next level)"
-        << (stepped ? "; plus the load stepping's error, 3x the change of the run's own mesh with half the "
-                      "increments (one march more)"
-                    : "")
-        << (hv.failure.empty() ? ""
-                               : "; the load stepping's error not estimated: half the increments did not converge (" +
-                                   hv.failure + ")");
-      t.error_estimate_method = m.str();
+      const EstimateBasis in{scene,
+                             r0,
+                             levels,
+                             N0,
+                             own_right,
+                             own_left,
+                             with_floor(levels.right),
+                             with_floor(levels.left),
+                             r0.hertz_half_width / levels.N[1] > scene.strip_semi_thickness};
+      t.a_over_aH_estimate  = a_estimate(in);
+      const double sampling = estimate_pmax(in, t);
+      // In sliding e's bar from e's own sequence (e_estimate).
+      const bool e_own_sequence = r0.full_model && scene.regime == "sliding";
+      t.e_over_a_estimate       = e_estimate(in, t.a_over_aH_estimate, e_own_sequence);
+      const compare::TractionProfile halved = add_step_errors(in, t);
+      estimate_stick_zones_and_energy(in, halved, t);
+      t.error_estimate_method = estimate_method(in, sampling, e_own_sequence);
       t.extra_numbers.emplace_back("error_estimate_solves", levels.n_solves);
       t.extra_numbers.emplace_back("error_estimate_level_mismatch", levels.mismatch);
       // Cost growth t ~ h^-q between the coarsest level and the run, both their model's run
