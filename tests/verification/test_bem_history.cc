@@ -420,3 +420,32 @@ TEST(MindlinMoving, InvariantsOnEveryIncrementAndTheFrettingFirstLeg)
   EXPECT_NEAR(m.stick_end, leg->stick_end, 1e-10);
   EXPECT_NEAR(m.tangential_shift, leg->tangential_shift, 1e-10 * std::abs(leg->tangential_shift));
 }
+
+// The moving contact's stick rows change K's e column every increment; the reused
+// factorisation takes that column as a free column (bem/reused_factorisation.h), so the
+// tangential increments cost the fixed contact's factorisations, not one per increment (33
+// against 10 at S = 160 before, 2026-12-21). A count, not a time: the same problem at the
+// front end's automatic b/a step, both readings.
+TEST(MindlinMoving, TheIncrementsReuseTheFactorisationAsTheFixedContactDoes)
+{
+  auto n_factorisations = [](MindlinContact contact, unsigned S) {
+    Problem p         = problem(Regime::mindlin, S, 1.0, 0.2, 0.5);
+    p.initial_b_over_a = 20.0;
+    p.b_over_a_step   = 0.04;
+    p.mindlin_contact = contact;
+    const Solution s  = solve(p);
+    for (const auto &[name, value] : s.extra_numbers)
+      if (name == "n_factorisations")
+        return value;
+    return -1.0;
+  };
+  for (unsigned S : {40u, 80u})
+    {
+      const double moving = n_factorisations(MindlinContact::moving, S);
+      const double fixed  = n_factorisations(MindlinContact::fixed, S);
+      ASSERT_GT(fixed, 0.0);
+      // Two more than the fixed contact's at most: a re-stick or a longer run of slipped rows
+      // may outgrow a reference once more (measured 10 and 10 at S = 40 and 160).
+      EXPECT_LE(moving, fixed + 2) << "S = " << S;
+    }
+}
