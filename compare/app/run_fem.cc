@@ -652,7 +652,9 @@ namespace stripcheck::app
           // stick/slip partition moves node by node with N and e follows it in a sawtooth
           // (b/a = 1: 1.07, 1.35, 0.22 % off at N = 8, 10, 12) that d's three levels need not
           // see: d's bar was 0.6x the true error at b/a = 1, N = 8, and 0.2x at b/a = 0.2,
-          // N = 27; there the edges' bars summed are kept (1.8-49x).
+          // N = 27; there the edges' bars summed are kept (1.8-49x). (Against the BEM's
+          // moving contact, 2026-12-22: d's bar covered 34 of 35 battery runs, b/a_H 0.16-10,
+          // N = 8-24, but was 0.5x at b/a = 10, N = 20, README.)
           if (e_own_sequence)
             {
               auto half_difference = [](const Level &l) { return 0.5 * (l.right - l.left); };
