@@ -105,6 +105,11 @@ namespace stripcheck::bem::internal
             return false;
           }
       }
+    if (count() > k_max) // (the count above is skipped on the free column's turn)
+      {
+        too_many = true;
+        return false;
+      }
     std::vector<Eigen::Index> rows;
     for (Eigen::Index i = 0; i < n; ++i)
       if (changed[i])

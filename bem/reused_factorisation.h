@@ -86,8 +86,9 @@ namespace stripcheck::bem::internal
     /// row `row` alone (the caller's promise: a Mindlin increment's recession turns one stick
     /// row into a slip row). When that last solve was a row update, this one extends it by
     /// the row: O(n k) for the update and one product with K for the residual check, against
-    /// the O(n^2) scan of K and the O(n k^2) product of a row update from scratch. Otherwise,
-    /// or when the check fails, it is solve().
+    /// the O(n^2) scan of K and the O(n k^2) product of a row update from scratch (a free
+    /// column's entry of the row moves into the row's update). Otherwise, or when the check
+    /// fails, it is solve(), with free_column.
     Eigen::VectorXd solve_row_replaced(const Eigen::MatrixXd &K, const Eigen::VectorXd &rhs, Eigen::Index row,
                                        double *residual_norm = nullptr, Eigen::Index free_column = -1);
 
