@@ -317,7 +317,9 @@ namespace stripcheck::meshes
     // for b < 0.16 a_H at the default length factor, moved off |x| = L_strip and was labelled
     // strip_top: its end tractions were lost and the contact's tangential force went into
     // the base pin, which at b/a_H = 0.04 in sliding took p_max/p_H from 1.388 to 2.14.)
-    const std::vector<dealii::Point<2>> unmoved = vertices;
+    // (A copy only when the nodes move.)
+    const std::vector<dealii::Point<2>>  moved_from = s.contact_zone_offset != 0 ? vertices : std::vector<dealii::Point<2>>{};
+    const std::vector<dealii::Point<2>> &unmoved    = s.contact_zone_offset != 0 ? moved_from : vertices;
     if (s.contact_zone_offset != 0)
       {
         // Spec::contact_zone_offset: the weight is 1 within 1.25 a_H of the contact centre

@@ -433,17 +433,14 @@ TEST(MindlinMoving, TheIncrementsReuseTheFactorisationAsTheFixedContactDoes)
     p.initial_b_over_a = 20.0;
     p.b_over_a_step   = 0.04;
     p.mindlin_contact = contact;
-    const Solution s  = solve(p);
-    for (const auto &[name, value] : s.extra_numbers)
-      if (name == "n_factorisations")
-        return value;
-    return -1.0;
+    return solve(p).extra("n_factorisations", -1.0);
   };
   for (unsigned S : {40u, 80u})
     {
       const double moving = n_factorisations(MindlinContact::moving, S);
       const double fixed  = n_factorisations(MindlinContact::fixed, S);
       ASSERT_GT(fixed, 0.0);
+      ASSERT_GT(moving, 0.0);
       // Two more than the fixed contact's at most: a re-stick or a longer run of slipped rows
       // may outgrow a reference once more (measured 10 and 10 at S = 40 and 160).
       EXPECT_LE(moving, fixed + 2) << "S = " << S;
