@@ -4,12 +4,11 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <algorithm>
@@ -24,7 +23,6 @@ namespace
 
   const std::string default_scene = std::string(STRIPCHECK_SOURCE_DIR) + "/compare/scenes/default.prm";
 
-  // A number of summary.json by key (NaN where the key is missing).
   // A bad value must give exit 2, a message with the entry, the value and the rule, and
   // leave no output folder behind.
   void expect_rejected(const std::string &set, const std::string &entry, const std::string &value,
