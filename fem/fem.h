@@ -340,7 +340,9 @@ namespace stripcheck::fem
     /// After run(): the stresses along the line of symmetry x = 0 through the strip (0 <= y
     /// <= b) and the roller (b <= y <= b + height_above), from the cells on its x >= 0 side,
     /// 5 points per cell edge (each cell's own field: where cells meet both values appear),
-    /// ordered by y.
+    /// ordered by y. With a contact_zone_offset the mesh line that was x = 0 is sampled: it
+    /// lies at x = offset (|offset| <= h/2) near the contact, tapering to x = 0 beyond 2.5 a_H
+    /// (meshes::axis_line_x); each sample carries its x.
     std::vector<StressSample> stresses_on_symmetry_line(double height_above) const;
     /// After run(): the stresses along the strip-base interface y = 0 for |x| <= half_width
     /// (x >= 0 only on a half model), ordered by x.

@@ -179,9 +179,12 @@ namespace stripcheck::fem
       throw std::logic_error("StripRollerModel::stresses_on_symmetry_line before run()");
     const Impl  &m   = *impl_;
     const double tol = 1e-9 * m.prm.strip_semi_thickness, top = m.prm.strip_semi_thickness + height_above;
+    // The mesh line through the axis: x = 0, or where the contact zone's offset moved it.
+    const meshes::Spec spec = mesh_spec(m.prm);
+    auto on_axis = [&](const Point<2> &p) { return std::abs(p[0] - meshes::axis_line_x(spec, p[1])) < tol; };
     auto v = sample_faces(m.fe, m.dof_handler, m.solution, m.prm,
                           [&](const Point<2> &centre, const Point<2> &v0, const Point<2> &v1) {
-                            return centre[0] > 0 && std::abs(v0[0]) < tol && std::abs(v1[0]) < tol &&
+                            return centre[0] > meshes::axis_line_x(spec, centre[1]) && on_axis(v0) && on_axis(v1) &&
                                    std::min(v0[1], v1[1]) < top - tol;
                           });
     std::stable_sort(v.begin(), v.end(), [](const StressSample &a, const StressSample &b) { return a.y < b.y; });

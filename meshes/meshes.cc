@@ -76,7 +76,19 @@ namespace stripcheck::meshes
           return i;
       return x.size() - 1;
     }
+
+    // Spec::contact_zone_offset's weight at distance d from the contact centre in x, or from
+    // the contact face in depth: 1 within 1.25 a_H, falling linearly to 0 at 2.5 a_H.
+    double offset_weight(const Spec &s, double d)
+    {
+      return std::clamp(2.0 - std::abs(d) / (1.25 * s.hertz_half_width), 0.0, 1.0);
+    }
   } // namespace
+
+  double axis_line_x(const Spec &s, double y)
+  {
+    return s.contact_zone_offset * offset_weight(s, y - s.strip_semi_thickness);
+  }
 
   void check(const Spec &s)
   {
@@ -326,12 +338,10 @@ namespace stripcheck::meshes
         // in x and of the contact face in depth, falling linearly to 0 at 2.5 a_H. Cells
         // beyond 1.25 a_H are at least h wide and the move changes by at most (h/2)/(1.25 a_H)
         // per unit length, so no cell folds.
-        const double U = 1.25 * aH;
-        auto         w = [&](double d) { return std::clamp(2.0 - d / U, 0.0, 1.0); };
         for (std::size_t v = 0; v < vertices.size(); ++v)
           {
             dealii::Point<2> &x      = vertices[v];
-            const double      weight = w(std::abs(x[0])) * w(std::abs(x[1] - b));
+            const double      weight = offset_weight(s, x[0]) * offset_weight(s, x[1] - b);
             x[0] += s.contact_zone_offset * weight;
             // A moved rim vertex lies within 2.5 a_H <= 0.63 R of the contact: on the lower
             // half of the circle, whose y is b + R - sqrt(R^2 - x^2).

@@ -110,6 +110,11 @@ namespace stripcheck::meshes
   /// Build the mesh into `tria` (which must be empty).
   Info build(const Spec &spec, dealii::Triangulation<2, 2> &tria);
 
+  /// Where the mesh line through the roller axis (x = 0 before contact_zone_offset) lies
+  /// at height y: x = offset within 1.25 a_H of the contact face in depth, tapering to 0 at
+  /// 2.5 a_H (Spec::contact_zone_offset); 0 without an offset.
+  double axis_line_x(const Spec &spec, double y);
+
   /// Build the mesh and write it as VTU (cells with material and, for each body, its name).
   Info write_vtu(const Spec &spec, const std::string &file_name);
 } // namespace stripcheck::meshes

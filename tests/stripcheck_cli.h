@@ -30,7 +30,6 @@ namespace stripcheck::testing
     return s.str();
   }
 
-  /// The comma-separated fields of one CSV line (no quoting: stripcheck writes none).
   /// The number a summary.json (or comparison.json) holds under "key": NaN when the key is
   /// missing or holds no number (null, a string, an array).
   inline double summary_number(const std::string &json, const std::string &key)
@@ -40,6 +39,7 @@ namespace stripcheck::testing
     return std::regex_search(json, m, re) ? std::stod(m[1]) : std::nan("");
   }
 
+  /// The comma-separated fields of one CSV line (no quoting: stripcheck writes none).
   inline std::vector<std::string> csv_fields(const std::string &line)
   {
     std::vector<std::string> v;

@@ -417,7 +417,11 @@ namespace stripcheck::app
     // which the true edge falls, away from a node entering the contact; the interpolation's
     // own error is second order in the two solves' mismatches.) A pass is solved when the
     // interpolation would reach further than one solve spacing beyond its solves.
-    MatchedLevels matched_levels(const Scene &scene, double P, const fem::Result &r0, double k1, double k2)
+    //
+    // o0 is the run's own offset over a_H (run_fem_once: the mesh centred on the contact):
+    // its edges lie at (A_R - o0) N0 and (A_L + o0) N0 elements from its nodes, and the
+    // levels' offsets carry it, o_i = (A_R - A_L)/2 (1 - N0/N_i) + o0 N0/N_i.
+    MatchedLevels matched_levels(const Scene &scene, double P, const fem::Result &r0, double o0, double k1, double k2)
     {
       const double  N0   = scene.fem_elements_per_hertz_half_width;
       const bool    full = r0.full_model;
@@ -426,7 +430,7 @@ namespace stripcheck::app
       double        A_R = own_right, A_L = full ? own_left : own_right;
       auto          k   = [&](int i) { return i == 0 ? k1 : k2; };
       auto target_N = [&](int i) { return N0 - k(i) / (0.5 * (A_R + A_L)); };
-      auto target_offset = [&](double N) { return full ? 0.5 * (A_R - A_L) * (1.0 - N0 / N) : 0.0; };
+      auto target_offset = [&](double N) { return full ? 0.5 * (A_R - A_L) * (1.0 - N0 / N) + o0 * N0 / N : 0.0; };
       struct Solve
       {
         double N = 0, offset = 0;
@@ -436,8 +440,8 @@ namespace stripcheck::app
       // How far a solve of level i has its edges from where the current A_R, A_L want them,
       // in elements (signed: right, left).
       auto signed_mismatch = [&](int i, const Solve &s) {
-        return std::pair{(A_R - s.offset) * s.N - (A_R * N0 - k(i)),
-                         full ? (A_L + s.offset) * s.N - (A_L * N0 - k(i)) : 0.0};
+        return std::pair{(A_R - s.offset) * s.N - ((A_R - o0) * N0 - k(i)),
+                         full ? (A_L + s.offset) * s.N - ((A_L + o0) * N0 - k(i)) : 0.0};
       };
       auto mismatch = [&](int i) {
         const auto [right, left] = signed_mismatch(i, solves[i].back());
@@ -648,13 +652,16 @@ namespace stripcheck::app
           // difference (linear), with the remainder and floor of d itself. The two edges'
           // errors are alike and cancel in d, so the edges' bars summed overstated e's 5-17x
           // on the sliding battery (b/a 0.2-10, N = 8), d's own bar 2.9-3.6x (measured
-          // 2026-12-17, against the BEM at S = 640). With a stick zone (mindlin) the
-          // stick/slip partition moves node by node with N and e follows it in a sawtooth
-          // (b/a = 1: 1.07, 1.35, 0.22 % off at N = 8, 10, 12) that d's three levels need not
-          // see: d's bar was 0.6x the true error at b/a = 1, N = 8, and 0.2x at b/a = 0.2,
-          // N = 27; there the edges' bars summed are kept (1.8-49x). (Against the BEM's
-          // moving contact, 2026-12-22: d's bar covered 34 of 35 battery runs, b/a_H 0.16-10,
-          // N = 8-24, but was 0.5x at b/a = 10, N = 20, README.)
+          // 2026-12-17, against the BEM at S = 640). With a stick zone (mindlin, fretting)
+          // the edges' bars summed are kept. On the roller-axis mesh the stick/slip partition
+          // moved node by node with N and e followed it in a sawtooth (b/a = 1: 1.07, 1.35,
+          // 0.22 % off at N = 8, 10, 12) that d's three levels did not see (0.6x the true
+          // error at b/a = 1, N = 8; 0.5x at b/a = 10, N = 20). On the mesh centred on the
+          // contact (run_fem_once), where e/a is within 0.2 % on the Mindlin batteries, d's
+          // bar still fell short twice in 68 runs (0.62x at b/a_H = 0.92, N = 24, f = 0.2;
+          // 0.79x at b/a_H = 2, nu = 0, N = 12, f = 0.6, Q/fP = 0.8), where the edges' bars
+          // summed cover all 68, at 4.7x the true error or more (measured 2026-12-22 against the moving-contact
+          // BEM at S = 320; README, "Error bars").
           if (e_own_sequence)
             {
               auto half_difference = [](const Level &l) { return 0.5 * (l.right - l.left); };
@@ -798,7 +805,10 @@ namespace stripcheck::app
     // different fractions: its levels also move the contact zone's nodes sideways
     // (matched_levels) so that one pair of meshes matches both, and a and e are formed from
     // the two extrapolated edges.
-    void estimate_errors(const Scene &scene, double P, const fem::Result &r0, compare::TractionProfile &t)
+    //
+    // run_offset: the run's mesh offset over a_H, as the mesh took it (|offset| <= h/2).
+    void estimate_errors(const Scene &scene, double P, const fem::Result &r0, double run_offset,
+                         compare::TractionProfile &t)
     {
       const double N0 = scene.fem_elements_per_hertz_half_width;
       const double own_right = right_edge_over_aH(r0), own_left = left_edge_over_aH(r0); // the run's edges
@@ -810,7 +820,7 @@ namespace stripcheck::app
                                     " elements (at least 4 are needed for two coarser levels)";
           return;
         }
-      const MatchedLevels levels = matched_levels(scene, P, r0, k1, k2);
+      const MatchedLevels levels = matched_levels(scene, P, r0, run_offset, k1, k2);
       // As in the BEM: levels whose element size at the contact, a_H/N, exceeds the strip's
       // semi-thickness b do not resolve the strip's own length scale, so they are not in the
       // asymptotic range and the extrapolation is not trusted beyond its correction: the error
@@ -827,7 +837,7 @@ namespace stripcheck::app
                              r0.hertz_half_width / levels.N[1] > scene.strip_semi_thickness};
       t.a_over_aH_estimate  = a_estimate(in);
       const double sampling = estimate_pmax(in, t);
-      // In sliding e's bar from e's own sequence (e_estimate).
+      // e's bar from e's own sequence in sliding (e_estimate).
       const bool e_own_sequence = r0.full_model && scene.regime == "sliding";
       t.e_over_a_estimate       = e_estimate(in, t.a_over_aH_estimate, e_own_sequence);
       const compare::TractionProfile halved = add_step_errors(in, t);
@@ -941,11 +951,99 @@ namespace stripcheck::app
 
   namespace
   {
-  FemRun run_fem_once(const Scene &scene, double P)
+  // Where the run's contact-zone nodes are centred (Scene::fem_centre_mesh).
+  struct MeshCentre
+  {
+    double      centre_over_aH = 0; // the contact centre (a_r - a_l)/2 the nodes are symmetric about
+    double      solve_N        = 0; // the centring solve's N (0: none, the hint or not centred)
+    double      seconds        = 0; // its time
+    bool        centred        = false;
+    std::string note; // centred: for the method text; else why not ("" where not asked)
+  };
+
+  // The full model's mesh centred on the contact. The raw edge is off by beta(xi) h, xi the
+  // fraction of an element at which the true edge falls (estimate_errors). With the nodes
+  // symmetric about the roller axis the two edges of an eccentric contact fall at fractions
+  // that differ by 2 e/h, so e = -(a_r - a_l)/2 carries (beta(xi_r) - beta(xi_l)) h/2, about
+  // beta' e, whatever h is: Mindlin b/a = 10 (f = 0.2, Q/fP = 0.5) had raw e/a -0.002281 at
+  // N = 8 and -0.002283 at N = 16 against the BEM's -0.001911 (+19 %), and the levels, which
+  // extrapolate each edge at its own fraction, left e/a -1.40 % off at N = 8 and -0.66 % at
+  // N = 24. With the nodes symmetric about the contact centre the edges sit at mirror
+  // fractions and their first-order errors cancel in e. The centre is needed only roughly: a
+  // solve at N/2 has it within about 20 % of e (the same +-beta' e), and a centre 20 % off
+  // moved the extrapolated e/a there by 0.25 % at N = 8 (measured 2026-12-22). With the hint
+  // (automatic N: the previous run's extrapolated centre) no solve is made.
+  MeshCentre mesh_centre(const Scene &scene, double P, double hint_over_aH)
+  {
+    MeshCentre c;
+    // Mindlin and fretting only: in sliding, centred, e/a was within 0.27 % on 60 battery
+    // runs (b/a_H 0.16-10, nu 0-0.49, f 0.2-0.6, N = 8-16; up to 1.93 % on the roller-axis
+    // mesh) but its bar, d's own sequence, fell short in 5 of them (0.63-0.93x, at f = 0.3
+    // and 0.6), against 1 of the 40 roller-axis runs (0.33x), so sliding keeps the mesh its
+    // bar was measured on (measured 2026-12-22, README).
+    if (!scene.fem_centre_mesh || (scene.regime != "mindlin" && scene.regime != "fretting"))
+      return c;
+    std::ostringstream note;
+    note << std::setprecision(3);
+    if (std::isfinite(hint_over_aH))
+      {
+        c.centre_over_aH = hint_over_aH;
+        note << "the run's contact-zone nodes symmetric about x = " << c.centre_over_aH
+             << " a_H, the previous run's extrapolated contact centre";
+      }
+    else
+      {
+        const double N0 = scene.fem_elements_per_hertz_half_width;
+        c.solve_N       = std::max(0.5 * N0, std::min(N0, 4.0));
+        const auto t0   = std::chrono::steady_clock::now();
+        unsigned int n_solves = 1;
+        try
+          {
+            // The raw centre on a mesh centred at o is c + g (o - c) to first order in
+            // o - c (g about +-0.2, the edges' beta' above). Two solves, at o = 0 and at the
+            // first's raw centre c0, give g and c by the secant through them, trusted where
+            // |g| <= 1/3 (|c - c1| <= |c1 - c0|/2), else the second's raw centre c1.
+            const auto   centre_at = [&](double o) {
+              const Level l = coarse_level(scene, P, c.solve_N, o);
+              return 0.5 * (l.right - l.left);
+            };
+            const double c0  = centre_at(0.0);
+            c.centre_over_aH = c0;
+            if (std::abs(c0) * c.solve_N > 1e-6) // beyond 1e-6 of an element: move the mesh
+              {
+                const double c1 = centre_at(c0);
+                n_solves        = 2;
+                const double f0 = c0, f1 = c1 - c0; // raw(o) - o at o = 0, c0
+                const double o  = c0 - f1 * c0 / (f1 - f0);
+                c.centre_over_aH = std::isfinite(o) && std::abs(o - c1) <= 0.5 * std::abs(f1) ? o : c1;
+              }
+          }
+        catch (const fem::NoConvergence &e)
+          {
+            c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            c.note    = std::string("the run's mesh not centred on the contact: its centring solve at N = ") +
+                        compare::json_number(c.solve_N) + " did not converge (" + e.what() + ")";
+            return c;
+          }
+        c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        note << "the run's contact-zone nodes symmetric about x = " << c.centre_over_aH
+             << " a_H, the contact centre from " << n_solves << (n_solves == 1 ? " solve" : " solves")
+             << " at N = " << c.solve_N << (n_solves == 2 ? " (the second centred on the first's, secant)" : "");
+      }
+    c.centred = true;
+    c.note    = note.str();
+    return c;
+  }
+
+  FemRun run_fem_once(const Scene &scene, double P, double centre_hint_over_aH = std::nan(""))
   {
     FemRun run;
     const auto t0 = std::chrono::steady_clock::now();
     fem::Problem problem = fem_problem(scene, P);
+    const MeshCentre centre = mesh_centre(scene, P, centre_hint_over_aH);
+    const double     run_offset =
+      mesh_offset_over_aH(centre.centre_over_aH, scene.fem_elements_per_hertz_half_width); // over a_H
+    problem.contact_zone_offset = run_offset * fem::mesh_spec(problem).hertz_half_width;
     // The load stepping's error for the bars (estimate_errors): the model marches its
     // condensed system once more with half the increments.
     problem.step_check = scene.fem_error_estimate && is_history_regime(scene.regime) && scene.fem_load_increments >= 2;
@@ -965,6 +1063,15 @@ namespace stripcheck::app
     const fem::Result::HalvedIncrements &hv = r.halved_increments;
     run.profile.extra_numbers.emplace_back("own_solve_seconds",
                                            r.wall_seconds - (hv.concurrent ? 0.0 : hv.seconds));
+    if (centre.centred)
+      {
+        run.profile.extra_numbers.emplace_back("mesh_centre_over_aH", centre.centre_over_aH);
+        run.profile.extra_numbers.emplace_back("mesh_centre_solve_N", centre.solve_N);
+        run.profile.extra_numbers.emplace_back("mesh_centre_seconds", centre.seconds);
+        run.profile.wall_seconds += centre.seconds;
+      }
+    else if (!centre.note.empty())
+      run.profile.warnings.push_back("FEM: " + centre.note);
     check_contact_conditions(scene, run.profile);
     add_subsurface_files(scene, r, *run.model, run.profile);
     if (scene.fem_error_estimate)
@@ -972,13 +1079,15 @@ namespace stripcheck::app
         const auto t1 = std::chrono::steady_clock::now();
         try
           {
-            estimate_errors(scene, P, r, run.profile);
+            estimate_errors(scene, P, r, run_offset, run.profile);
           }
         catch (const fem::NoConvergence &e)
           {
             run.profile.error_estimate_method = std::string("not estimated: a coarser level did not converge (") +
                                                 e.what() + ")";
           }
+        if (centre.centred)
+          run.profile.error_estimate_method = centre.note + "; " + run.profile.error_estimate_method;
         run.profile.extra_numbers.emplace_back(
           "error_estimate_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
         run.profile.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -998,7 +1107,9 @@ namespace stripcheck::app
   // Sliding's e/a bar over the eccentricity target's share of |e/a| (0 where not refined on):
   // with every node slipping the bar is e's own first-order remainder, 2.9-3.6x the true
   // error (estimate_errors), so refining on it buys e/a within the target; in Mindlin the
-  // bar is the edges' summed, 1.8-49x, and refining on it would take every run to the cap.
+  // bar is up to 150x the true error (d's on the centred mesh, the edges' summed otherwise),
+  // and refining on it would take many runs to the cap (e/a is within 0.2 % there from N = 8
+  // on the centred mesh).
   double eccentricity_excess(const Scene &scene, const compare::TractionProfile &t)
   {
     const compare::Estimate &e = t.e_over_a_estimate;
@@ -1042,6 +1153,9 @@ namespace stripcheck::app
     bool         met    = false;
     bool  failed = false, unestimated = false;
     Scene used; // the scene of the run kept
+    // The contact centre over a_H for the next run's mesh (run_fem_once: mesh_centre): the
+    // last run's extrapolated one, (a_r - a_l)/2 = -e a.
+    double centre_hint = std::nan("");
     for (;;)
       {
         const Scene sN = with_fem_resolution(scene, N);
@@ -1051,7 +1165,7 @@ namespace stripcheck::app
         else
           try
             {
-              run = run_fem_once(sN, P);
+              run = run_fem_once(sN, P, centre_hint);
             }
           catch (const fem::NoConvergence &e)
             {
@@ -1063,6 +1177,8 @@ namespace stripcheck::app
             }
         ++n_runs;
         used             = sN;
+        if (run.profile.e_over_a_estimate.estimated() && run.profile.a_over_aH_estimate.estimated())
+          centre_hint = -run.profile.e_over_a_estimate.value * run.profile.a_over_aH_estimate.value;
         const double bar = largest_bar(run.profile);
         if (bar < 0)
           {

@@ -132,6 +132,12 @@ namespace stripcheck::app
                         "closed form as (r_h/R)^2 (measured) as r_h -> 0.");
       prm.declare_entry("grading ratio", "1.25", Double(),
                         "Growth of the cell size per cell away from the contact zone, 1 < q <= 2.");
+      prm.declare_entry("centre mesh on contact", "true", Bool(),
+                        "sliding, mindlin, fretting (the full model): place the contact zone's nodes "
+                        "symmetric about the contact's centre, found by a first solve at N/2 (or, "
+                        "with automatic N, from the previous run's extrapolated edges), so that both "
+                        "edges fall at mirror fractions of an element and their O(h) errors cancel "
+                        "in e. false: nodes symmetric about the roller axis (x = 0).");
       prm.declare_entry("contact method", "augmented lagrangian", Selection("penalty|augmented lagrangian"),
                         "augmented lagrangian: Alart-Curnier semismooth Newton (primal-dual active "
                         "set), exact non-penetration. penalty: springs eps = (penalty factor) E/h.");
@@ -360,6 +366,7 @@ namespace stripcheck::app
     s.fem_strip_length_factor             = read_double(prm, "strip length factor");
     s.fem_roller_size_factor              = read_double(prm, "roller size factor");
     s.fem_grading_ratio                   = read_double(prm, "grading ratio");
+    s.fem_centre_mesh                     = prm.get_bool("centre mesh on contact");
     s.fem_roller_model                    = prm.get("roller model");
     s.fem_hub_radius_factor               = read_double(prm, "hub radius factor");
     s.fem_contact_method                  = prm.get("contact method");

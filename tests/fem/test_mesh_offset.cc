@@ -143,3 +143,28 @@ TEST(MeshOffset, BoundaryIdsDoNotMoveWithTheNodes)
       EXPECT_NEAR(end_length[0], 2 * 0.04, 1e-14);
     }
 }
+
+// meshes::axis_line_x: the vertices of the mesh line through the roller axis (x = 0 without
+// an offset) are where it says, at every height through strip and roller (the FEM samples
+// its axis stresses there, fem.h stresses_on_symmetry_line), and no others.
+TEST(MeshOffset, TheAxisLineIsWhereTheOffsetMovedIt)
+{
+  const double h = 1.0 / 8;
+  auto on_line = [](const meshes::Spec &s) {
+    dealii::Triangulation<2> tria;
+    meshes::build(s, tria);
+    std::set<double> ys;
+    for (const auto &p : tria.get_vertices())
+      if (std::abs(p[0] - meshes::axis_line_x(s, p[1])) < 1e-12)
+        ys.insert(p[1]);
+    return ys;
+  };
+  const std::set<double> unmoved = on_line(full_spec(0.0, meshes::Roller::half_plane));
+  const meshes::Spec     s       = full_spec(0.4 * h, meshes::Roller::half_plane);
+  const std::set<double> moved   = on_line(s);
+  EXPECT_GT(unmoved.size(), 20u);
+  EXPECT_EQ(moved, unmoved) << "the axis line's vertices, by height";
+  EXPECT_DOUBLE_EQ(meshes::axis_line_x(s, 1.0), 0.4 * h);        // at the contact face (b = 1)
+  EXPECT_DOUBLE_EQ(meshes::axis_line_x(s, 1.0 + 3.0), 0.0);      // beyond 2.5 a_H (a_H = 1)
+  EXPECT_DOUBLE_EQ(meshes::axis_line_x(s, 1.0 + 1.875), 0.2 * h); // half way down the taper
+}

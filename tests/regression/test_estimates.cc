@@ -82,7 +82,10 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
     {"fr-b06", "frictional", 0.6 * 0.86, 0.3, ""},
     {"ad-b0343", "adhesive", 0.343 * 0.8, 0.3, ""},
     {"mi-b1", "mindlin", 0.92, 0.3, "--set \"load/tangential load ratio=0.5\""},
-    {"mi-b5-nu0", "mindlin", 5.0, 0.0, "--set \"load/tangential load ratio=0.5\""}};
+    {"mi-b5-nu0", "mindlin", 5.0, 0.0, "--set \"load/tangential load ratio=0.5\""},
+    // The thickest strip's e/a (-0.0019): 1.40 % off at N = 8 on the roller-axis mesh, 0.03 %
+    // on the mesh centred on the contact (2026-12-22).
+    {"mi-b10", "mindlin", 10.0, 0.3, "--set \"load/tangential load ratio=0.5\""}};
   int n_checked = 0;
   for (const auto &c : cases)
     {
@@ -137,6 +140,14 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
                     {
                       EXPECT_LE(e, 0.01 * std::abs(v)) << c.name;
                     }
+                }
+              // The aim in mindlin: the FEM's e/a within 1 %, at N = 8 and at its
+              // defaults, which the mesh centred on the contact gives (0.03-0.21 % on the
+              // README's battery, b/a_H 0.16-10; 1.07 % at b/a = 5 and 1.40 % at b/a = 10 on
+              // the roller-axis mesh, 2026-12-22).
+              if (solver == "fem" && c.regime == "mindlin" && key == "e_over_a")
+                {
+                  EXPECT_LE(truth, 0.01 * std::abs(t)) << c.name << " " << run << ": the FEM's e/a";
                 }
               // The aim at the defaults, met by the FEM's a/a_H where its coarse levels
               // resolve b (b/a_H >= 0.25 here): the strip's layers keep the mesh near the
