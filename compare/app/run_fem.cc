@@ -660,8 +660,8 @@ namespace stripcheck::app
           // contact (run_fem_once), where e/a is within 0.2 % on the Mindlin batteries, d's
           // bar still fell short twice in 68 runs (0.62x at b/a_H = 0.92, N = 24, f = 0.2;
           // 0.79x at b/a_H = 2, nu = 0, N = 12, f = 0.6, Q/fP = 0.8), where the edges' bars
-          // summed cover all 68, at 4.7x the true error or more (measured 2026-12-22 against the moving-contact
-          // BEM at S = 320; README, "Error bars").
+          // summed cover all 68, at 4.7x the true error or more (measured 2026-12-22 against
+          // the moving-contact BEM at S = 320; README, "Error bars").
           if (e_own_sequence)
             {
               auto half_difference = [](const Level &l) { return 0.5 * (l.right - l.left); };
@@ -1021,7 +1021,7 @@ namespace stripcheck::app
         catch (const fem::NoConvergence &e)
           {
             c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            c.note    = std::string("the run's mesh not centred on the contact: its centring solve at N = ") +
+            c.note    = std::string("the run's mesh not centred on the contact: its centring solves at N = ") +
                         compare::json_number(c.solve_N) + " did not converge (" + e.what() + ")";
             return c;
           }
@@ -1107,9 +1107,8 @@ namespace stripcheck::app
   // Sliding's e/a bar over the eccentricity target's share of |e/a| (0 where not refined on):
   // with every node slipping the bar is e's own first-order remainder, 2.9-3.6x the true
   // error (estimate_errors), so refining on it buys e/a within the target; in Mindlin the
-  // bar is up to 150x the true error (d's on the centred mesh, the edges' summed otherwise),
-  // and refining on it would take many runs to the cap (e/a is within 0.2 % there from N = 8
-  // on the centred mesh).
+  // bar is the edges' summed, 5-1750x the true error on the battery, and refining on it
+  // would take many runs to the cap (on the centred mesh e/a is within 0.2 % from N = 8).
   double eccentricity_excess(const Scene &scene, const compare::TractionProfile &t)
   {
     const compare::Estimate &e = t.e_over_a_estimate;

@@ -133,11 +133,11 @@ namespace stripcheck::app
       prm.declare_entry("grading ratio", "1.25", Double(),
                         "Growth of the cell size per cell away from the contact zone, 1 < q <= 2.");
       prm.declare_entry("centre mesh on contact", "true", Bool(),
-                        "sliding, mindlin, fretting (the full model): place the contact zone's nodes "
-                        "symmetric about the contact's centre, found by a first solve at N/2 (or, "
-                        "with automatic N, from the previous run's extrapolated edges), so that both "
-                        "edges fall at mirror fractions of an element and their O(h) errors cancel "
-                        "in e. false: nodes symmetric about the roller axis (x = 0).");
+                        "mindlin, fretting: place the contact zone's nodes symmetric about the "
+                        "contact's centre, found by two solves at N/2 (or, with automatic N, from the "
+                        "previous run's extrapolated edges), so that both edges fall at mirror "
+                        "fractions of an element and their O(h) errors cancel in e. false: nodes "
+                        "symmetric about the roller axis (x = 0). (sliding keeps the roller-axis mesh.)");
       prm.declare_entry("contact method", "augmented lagrangian", Selection("penalty|augmented lagrangian"),
                         "augmented lagrangian: Alart-Curnier semismooth Newton (primal-dual active "
                         "set), exact non-penetration. penalty: springs eps = (penalty factor) E/h.");

@@ -55,7 +55,7 @@ namespace stripcheck::app
     double fem_strip_length_factor = 8;                // L_strip = 1.25 a_H + factor b
     double fem_roller_size_factor = 16;                // meshed roller square side = factor a_H
     double fem_grading_ratio = 1.25;                   // cell growth away from the contact
-    bool   fem_centre_mesh = true;                     // full model: nodes symmetric about the contact centre
+    bool   fem_centre_mesh = true;                     // mindlin, fretting: nodes symmetric about the contact centre
     std::string fem_roller_model = "half-plane";       // | disc (fem/fem.h Problem::roller_model)
     double fem_hub_radius_factor = 0.1;                // disc: r_h/R
     std::string fem_contact_method = "augmented lagrangian"; // | penalty

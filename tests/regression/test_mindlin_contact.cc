@@ -21,13 +21,15 @@ namespace
 {
   using namespace stripcheck::testing;
 
-  std::string solve(const std::string &tag, const std::string &args)
+  // The Mindlin loading to Q/fP = 0.5 at the scene's b/a (f = 0.2, the default scene's).
+  std::string solve(const std::string &tag, const std::string &args, const std::string &b_over_a = "0.05")
   {
     const fs::path out = scratch("mindlin-contact-" + tag);
     fs::remove_all(out);
     const std::string cmd = "solve " + scene_path("default") + " --out " + out.string() +
-                            " --set regime=mindlin --set \"load/b over a=0.05\""
-                            " --set \"load/tangential load ratio=0.5\" " + args;
+                            " --set regime=mindlin --set \"load/b over a=" + b_over_a +
+                            "\" --set \"load/friction coefficient=0.2\" --set \"load/tangential load ratio=0.5\" " +
+                            args;
     const RunResult r = run(cmd);
     EXPECT_EQ(r.exit_code, 0) << cmd << "\n" << r.err;
     return slurp(out / "summary.json");
@@ -73,16 +75,7 @@ TEST(MindlinContact, MovingBemAndFemAgreeInAThinStripWhereTheFixedReadingPartsHe
 // moving contact at S = 320 (its e/a bar 7e-8).
 TEST(MindlinContact, TheCentredMeshCancelsTheEdgesErrorsInEInAThickStripHeavy)
 {
-  auto thick = [](const std::string &tag, const std::string &args) {
-    const fs::path out = scratch("mindlin-thick-" + tag);
-    fs::remove_all(out);
-    const std::string cmd = "solve " + scene_path("default") + " --out " + out.string() +
-                            " --set regime=mindlin --set \"load/b over a=10\" --set \"load/friction coefficient=0.2\""
-                            " --set \"load/tangential load ratio=0.5\" " + args;
-    const RunResult r = run(cmd);
-    EXPECT_EQ(r.exit_code, 0) << cmd << "\n" << r.err;
-    return slurp(out / "summary.json");
-  };
+  auto thick = [](const std::string &tag, const std::string &args) { return solve("thick-" + tag, args, "10"); };
   const std::string bem     = thick("bem", "--solver bem --set \"bem/elements per half-width=320\"");
   const std::string fem_n8  = "--solver fem --set \"fem/elements per hertz half-width=8\"";
   const std::string centred = thick("fem-centred", fem_n8);
