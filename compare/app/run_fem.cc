@@ -956,7 +956,7 @@ namespace stripcheck::app
   {
     double      centre_over_aH = 0; // the contact centre (a_r - a_l)/2 the nodes are symmetric about
     double      solve_N        = 0; // the centring solve's N (0: none, the hint or not centred)
-    double      seconds        = 0; // its time
+    double      seconds        = 0; // its solves' model runs (fem::Result::wall_seconds: start-up excluded)
     bool        centred        = false;
     std::string note; // centred: for the method text; else why not ("" where not asked)
   };
@@ -995,7 +995,6 @@ namespace stripcheck::app
       {
         const double N0 = scene.fem_elements_per_hertz_half_width;
         c.solve_N       = std::max(0.5 * N0, std::min(N0, 4.0));
-        const auto t0   = std::chrono::steady_clock::now();
         unsigned int n_solves = 1;
         try
           {
@@ -1005,6 +1004,7 @@ namespace stripcheck::app
             // |g| <= 1/3 (|c - c1| <= |c1 - c0|/2), else the second's raw centre c1.
             const auto   centre_at = [&](double o) {
               const Level l = coarse_level(scene, P, c.solve_N, o);
+              c.seconds += l.run_seconds;
               return 0.5 * (l.right - l.left);
             };
             const double c0  = centre_at(0.0);
@@ -1020,12 +1020,10 @@ namespace stripcheck::app
           }
         catch (const fem::NoConvergence &e)
           {
-            c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            c.note    = std::string("the run's mesh not centred on the contact: its centring solves at N = ") +
-                        compare::json_number(c.solve_N) + " did not converge (" + e.what() + ")";
+            c.note = std::string("the run's mesh not centred on the contact: its centring solves at N = ") +
+                     compare::json_number(c.solve_N) + " did not converge (" + e.what() + ")";
             return c;
           }
-        c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         note << "the run's contact-zone nodes symmetric about x = " << c.centre_over_aH
              << " a_H, the contact centre from " << n_solves << (n_solves == 1 ? " solve" : " solves")
              << " at N = " << c.solve_N << (n_solves == 2 ? " (the second centred on the first's, secant)" : "");
