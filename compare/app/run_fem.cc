@@ -657,7 +657,7 @@ namespace stripcheck::app
           // moved node by node with N and e followed it in a sawtooth (b/a = 1: 1.07, 1.35,
           // 0.22 % off at N = 8, 10, 12) that d's three levels did not see (0.6x the true
           // error at b/a = 1, N = 8; 0.5x at b/a = 10, N = 20). On the mesh centred on the
-          // contact (run_fem_once), where e/a is within 0.2 % on the Mindlin batteries, d's
+          // contact (run_fem_once), where e/a is within 0.53 % on the Mindlin batteries, d's
           // bar still fell short twice in 68 runs (0.62x at b/a_H = 0.92, N = 24, f = 0.2;
           // 0.79x at b/a_H = 2, nu = 0, N = 12, f = 0.6, Q/fP = 0.8), where the edges' bars
           // summed cover all 68, at 4.7x the true error or more (measured 2026-12-22 against
@@ -1106,7 +1106,7 @@ namespace stripcheck::app
   // with every node slipping the bar is e's own first-order remainder, 2.9-3.6x the true
   // error (estimate_errors), so refining on it buys e/a within the target; in Mindlin the
   // bar is the edges' summed, 5-1750x the true error on the battery, and refining on it
-  // would take many runs to the cap (on the centred mesh e/a is within 0.2 % from N = 8).
+  // would take many runs to the cap (on the centred mesh e/a is within 0.53 % from N = 8).
   double eccentricity_excess(const Scene &scene, const compare::TractionProfile &t)
   {
     const compare::Estimate &e = t.e_over_a_estimate;
