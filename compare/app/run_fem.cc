@@ -585,6 +585,7 @@ namespace stripcheck::app
       double               N0, own_right, own_left;
       compare::Estimate    er, el;
       bool                 pre_asymptotic;
+      bool                 centred; // the run's mesh centred on the contact (run_fem_once)
     };
 
     // a/a_H: the mean of the two extrapolated edges.
@@ -647,6 +648,27 @@ namespace stripcheck::app
         {
           // e = -(a_right - a_left)/2 (fem.h), over a.
           e.value = -0.5 * (in.er.value - in.el.value) / a.value;
+          // On the mesh centred on the contact (run_fem_once) the edges sit at mirror
+          // fractions and the first-order terms of d = (A_R - A_L)/2 cancel: d converges at
+          // second order, and its first-order extrapolation (the edges' difference, above)
+          // overshoots. Sliding b/a_H = 2, nu = 0, f = 0.3 (centred for the measurement),
+          // d's error in a_H: raw +4.7e-5, +3.4e-5, +2.4e-5, +1.6e-5 at N = 8, 10, 12, 16;
+          // first-order -6.0e-5, -5.3e-5, -3.2e-5, -1.4e-5; second-order +6e-6, -2e-6,
+          // +1.6e-6, +4e-6. So e comes from d's own second-order extrapolation. On the
+          // Mindlin battery (50 runs) e/a is then within 0.17 % (0.53 % first order), and
+          // the edges' bars summed, kept as the bar, cover all 50 at 7x or more; d's own
+          // second-order remainder fell short in 6 (0.4-0.82x), as in sliding in 5 of 55
+          // (measured 2026-12-22).
+          if (in.centred)
+            {
+              auto half_difference = [](const Level &l) { return 0.5 * (l.right - l.left); };
+              e.value = -compare::richardson({{1.0 / in.levels.N[1], half_difference(in.levels.run[1])},
+                                              {1.0 / in.levels.N[0], half_difference(in.levels.run[0])},
+                                              {1.0 / in.N0, 0.5 * (in.own_right - in.own_left)}},
+                                             2.0)
+                           .value /
+                         a.value;
+            }
           // Where every contact node slips (sliding), e's own sequence is first order like the
           // edges': d = (A_R - A_L)/2 on each level, whose Richardson is the edges'
           // difference (linear), with the remainder and floor of d itself. The two edges'
@@ -657,8 +679,7 @@ namespace stripcheck::app
           // moved node by node with N and e followed it in a sawtooth (b/a = 1: 1.07, 1.35,
           // 0.22 % off at N = 8, 10, 12) that d's three levels did not see (0.6x the true
           // error at b/a = 1, N = 8; 0.5x at b/a = 10, N = 20). On the mesh centred on the
-          // contact (run_fem_once), where e/a is within 0.53 % on the Mindlin batteries, d's
-          // bar still fell short twice in 68 runs (0.62x at b/a_H = 0.92, N = 24, f = 0.2;
+          // contact (run_fem_once) d's first-order bar still fell short twice in 68 runs (0.62x at b/a_H = 0.92, N = 24, f = 0.2;
           // 0.79x at b/a_H = 2, nu = 0, N = 12, f = 0.6, Q/fP = 0.8), where the edges' bars
           // summed cover all 68, at 4.7x the true error or more (measured 2026-12-22 against
           // the moving-contact BEM at S = 320; README, "Error bars").
@@ -807,7 +828,7 @@ namespace stripcheck::app
     // the two extrapolated edges.
     //
     // run_offset: the run's mesh offset over a_H, as the mesh took it (|offset| <= h/2).
-    void estimate_errors(const Scene &scene, double P, const fem::Result &r0, double run_offset,
+    void estimate_errors(const Scene &scene, double P, const fem::Result &r0, double run_offset, bool centred,
                          compare::TractionProfile &t)
     {
       const double N0 = scene.fem_elements_per_hertz_half_width;
@@ -834,7 +855,8 @@ namespace stripcheck::app
                              own_left,
                              with_floor(levels.right),
                              with_floor(levels.left),
-                             r0.hertz_half_width / levels.N[1] > scene.strip_semi_thickness};
+                             r0.hertz_half_width / levels.N[1] > scene.strip_semi_thickness,
+                             centred};
       t.a_over_aH_estimate  = a_estimate(in);
       const double sampling = estimate_pmax(in, t);
       // e's bar from e's own sequence in sliding (e_estimate).
@@ -1077,7 +1099,7 @@ namespace stripcheck::app
         const auto t1 = std::chrono::steady_clock::now();
         try
           {
-            estimate_errors(scene, P, r, run_offset, run.profile);
+            estimate_errors(scene, P, r, run_offset, centre.centred, run.profile);
           }
         catch (const fem::NoConvergence &e)
           {
@@ -1106,7 +1128,7 @@ namespace stripcheck::app
   // with every node slipping the bar is e's own first-order remainder, 2.9-3.6x the true
   // error (estimate_errors), so refining on it buys e/a within the target; in Mindlin the
   // bar is the edges' summed, 5-1750x the true error on the battery, and refining on it
-  // would take many runs to the cap (on the centred mesh e/a is within 0.53 % from N = 8).
+  // would take many runs to the cap (on the centred mesh e/a is within 0.17 % from N = 8).
   double eccentricity_excess(const Scene &scene, const compare::TractionProfile &t)
   {
     const compare::Estimate &e = t.e_over_a_estimate;

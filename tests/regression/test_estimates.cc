@@ -142,7 +142,7 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
                     }
                 }
               // The aim in mindlin: the FEM's e/a within 1 %, at N = 8 and at its
-              // defaults, which the mesh centred on the contact gives (0.01-0.53 % on the
+              // defaults, which the mesh centred on the contact gives (0.00-0.17 % on the
               // README's battery, b/a_H 0.16-10; 1.07 % at b/a = 5 and 1.40 % at b/a = 10 on
               // the roller-axis mesh, 2026-12-22).
               if (solver == "fem" && c.regime == "mindlin" && key == "e_over_a")

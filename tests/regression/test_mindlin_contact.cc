@@ -71,7 +71,7 @@ TEST(MindlinContact, MovingBemAndFemAgreeInAThinStripWhereTheFixedReadingPartsHe
 // -0.0019). On the roller-axis mesh the two edges fall at fractions of an element that
 // differ by 2e/h and the raw e/a is off by +19 % at every N; centred, the edges sit at mirror
 // fractions and their first-order errors cancel (measured 2026-12-22 at N = 8: raw -0.95 %,
-// extrapolated -0.03 %, against -1.40 % on the roller-axis mesh). The truth is the BEM with the
+// extrapolated -0.04 %, against -1.40 % on the roller-axis mesh). The truth is the BEM with the
 // moving contact at S = 320 (its e/a bar 7e-8).
 TEST(MindlinContact, TheCentredMeshCancelsTheEdgesErrorsInEInAThickStripHeavy)
 {
