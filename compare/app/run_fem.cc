@@ -799,8 +799,11 @@ namespace stripcheck::app
         m << "the edge at the same fraction of an element on every level; ";
       m << in.levels.n_solves << " coarse solves"
         << (in.levels.interpolated ? ", the last placement interpolated linearly between each level's last two solves" : "")
-        << "); Richardson in h of the two finest (first order for the edges, a and e, second for "
-           "p_max), error 3x the asymptotic remainder implied by the coarsest and at least 5 % of the correction"
+        << (in.centred ? "); Richardson in h of the two finest (first order for the edges and a, second for "
+                         "e, from (a_right - a_left)/2 on each level, whose first-order terms the centred mesh "
+                         "cancels, and for p_max; e's bar the edges' summed)"
+                       : "); Richardson in h of the two finest (first order for the edges, a and e, second for p_max)")
+        << ", error 3x the asymptotic remainder implied by the coarsest and at least 5 % of the correction"
         << (sampling > 0 ? " (p_max's plus the nodal peaks' sampling errors, the run's and its next level's through the extrapolation's weights)" : "")
         << (in.pre_asymptotic ? " and, the coarsest level's element size exceeding b (not yet asymptotic), at least "
                                 "the whole correction"
