@@ -646,8 +646,12 @@ namespace stripcheck::app
       e.raw = in.r0.eccentricity / in.r0.contact_half_width;
       if (in.r0.full_model)
         {
-          // e = -(a_right - a_left)/2 (fem.h), over a.
-          e.value = -0.5 * (in.er.value - in.el.value) / a.value;
+          // d = (A_R - A_L)/2 on each level, the run's last: e = -d/a (fem.h).
+          auto half_difference = [](const Level &l) { return 0.5 * (l.right - l.left); };
+          const std::vector<std::pair<double, double>> d_levels = {
+            {1.0 / in.levels.N[1], half_difference(in.levels.run[1])},
+            {1.0 / in.levels.N[0], half_difference(in.levels.run[0])},
+            {1.0 / in.N0, 0.5 * (in.own_right - in.own_left)}};
           // On the mesh centred on the contact (run_fem_once) the edges sit at mirror
           // fractions and the first-order terms of d = (A_R - A_L)/2 cancel: d converges at
           // second order, and its first-order extrapolation (the edges' difference, above)
@@ -659,16 +663,9 @@ namespace stripcheck::app
           // the edges' bars summed, kept as the bar, cover all 50 at 7x or more; d's own
           // second-order remainder fell short in 6 (0.4-0.82x), as in sliding in 5 of 55
           // (measured 2026-12-22).
-          if (in.centred)
-            {
-              auto half_difference = [](const Level &l) { return 0.5 * (l.right - l.left); };
-              e.value = -compare::richardson({{1.0 / in.levels.N[1], half_difference(in.levels.run[1])},
-                                              {1.0 / in.levels.N[0], half_difference(in.levels.run[0])},
-                                              {1.0 / in.N0, 0.5 * (in.own_right - in.own_left)}},
-                                             2.0)
-                           .value /
-                         a.value;
-            }
+          // Elsewhere d's first-order extrapolation is the extrapolated edges' difference.
+          e.value = in.centred ? -compare::richardson(d_levels, 2.0).value / a.value
+                               : -0.5 * (in.er.value - in.el.value) / a.value;
           // Where every contact node slips (sliding), e's own sequence is first order like the
           // edges': d = (A_R - A_L)/2 on each level, whose Richardson is the edges'
           // difference (linear), with the remainder and floor of d itself. The two edges'
@@ -679,19 +676,13 @@ namespace stripcheck::app
           // moved node by node with N and e followed it in a sawtooth (b/a = 1: 1.07, 1.35,
           // 0.22 % off at N = 8, 10, 12) that d's three levels did not see (0.6x the true
           // error at b/a = 1, N = 8; 0.5x at b/a = 10, N = 20). On the mesh centred on the
-          // contact (run_fem_once) d's first-order bar still fell short twice in 68 runs (0.62x at b/a_H = 0.92, N = 24, f = 0.2;
-          // 0.79x at b/a_H = 2, nu = 0, N = 12, f = 0.6, Q/fP = 0.8), where the edges' bars
+          // contact (run_fem_once) d's first-order bar still fell short twice in 68 runs
+          // (0.62x at b/a_H = 0.92, N = 24, f = 0.2; 0.79x at b/a_H = 2, nu = 0, N = 12,
+          // f = 0.6, Q/fP = 0.8), where the edges' bars
           // summed cover all 68, at 4.7x the true error or more (measured 2026-12-22 against
           // the moving-contact BEM at S = 320; README, "Error bars").
           if (e_own_sequence)
-            {
-              auto half_difference = [](const Level &l) { return 0.5 * (l.right - l.left); };
-              const compare::Estimate d = with_floor(compare::richardson_first_order(
-                {{1.0 / in.levels.N[1], half_difference(in.levels.run[1])},
-                 {1.0 / in.levels.N[0], half_difference(in.levels.run[0])},
-                 {1.0 / in.N0, 0.5 * (in.own_right - in.own_left)}}));
-              e.error = d.error / a.value;
-            }
+            e.error = with_floor(compare::richardson_first_order(d_levels)).error / a.value;
           else
             e.error = 0.5 * (in.er.error + in.el.error) / a.value;
           e.error += std::abs(e.value) * a.error / a.value;
