@@ -600,9 +600,16 @@ namespace stripcheck::app
       return a;
     }
 
-    // p_max/p_H into t (its raw value is the run's profile's); returns the run's nodal-peak
-    // sampling error (the method's text names it when it is not zero).
-    double estimate_pmax(const EstimateBasis &in, compare::TractionProfile &t)
+    // What estimate_pmax added to p_max's bar beyond the extrapolation's remainder (the
+    // method's text names each that is not zero).
+    struct PmaxTerms
+    {
+      double sampling   = 0; // the run's nodal-peak sampling error
+      double stick_term = 0; // a stick boundary at the peak: the raw value's first-order remainder
+    };
+
+    // p_max/p_H into t (its raw value is the run's profile's).
+    PmaxTerms estimate_pmax(const EstimateBasis &in, compare::TractionProfile &t)
     {
       // p_max at a fixed load converges at second order (as in the BEM): with first order the
       // extrapolation overshot by about the raw error (b/a 3 and 20, measured 2026-12).
@@ -635,7 +642,35 @@ namespace stripcheck::app
       const double r2       = (in.N0 / in.levels.N[0]) * (in.N0 / in.levels.N[0]);
       p.error += (r2 * sampling + sampling_level) / (r2 - 1.0);
       t.extra_numbers.emplace_back("pmax_over_pH_node_sampling", sampling);
-      return sampling;
+      // A stick boundary at the peak. q has a square-root cusp there (Cattaneo-Mindlin: q - q(c)
+      // ~ (c - x)^(1/2) inside the stick zone), and in a strip q reaches p (the strip's
+      // normal-tangential coupling), so near the boundary p is not smooth and the FE's nodal
+      // stick/slip states jump with the mesh: p_max is not second order there. Thin strips,
+      // where the stick zone starts at the peak (Mindlin b/a_H = 0.43, stick zone [-0.003,
+      // 0.78] a): the raw p_max is off by -2.2e-3, -1.1e-3, -1.0e-4 at N = 8, 16, 32 against the
+      // BEM's S = 640 value, and solves 0.1 element apart differ by up to 1e-3 (N = 5.11, 5.20).
+      // Where a boundary lies within two elements of the nodal peak the bar adds the raw
+      // value's remainder at order 1/2, q's own cusp, the slowest its nodal values converge:
+      // |p0 - p1|/(r^(1/2) - 1), r = N0/N_1. Measured 2026-12-22 on 144 Mindlin runs (b/a_H
+      // 0.16-10, N = 8-28; f = 0.2, Q/fP = 0.5 and f = 0.6, Q/fP = 0.8; the BEM at S = 320):
+      // without it the bar fell short in 15, down to 0.19x; at order 1 in 5 (0.75x at
+      // b/a_H = 0.43, N = 13, the automatic N); at order 1/2 in 3, thick strips at b/a 5-10,
+      // N = 18, by 1e-5 (the roller's truncation: at roller size 32 a_H p_max moves 8e-6).
+      // The value stays the second-order extrapolation: the raw value was further off.
+      const double h_over_a = in.r0.hertz_half_width / (in.N0 * in.r0.contact_half_width);
+      double       x_peak   = 0.0;
+      if (!t.p_over_pH.empty())
+        x_peak = t.x_over_a[static_cast<std::size_t>(std::max_element(t.p_over_pH.begin(), t.p_over_pH.end()) -
+                                                     t.p_over_pH.begin())];
+      bool boundary_at_peak = false;
+      for (const auto &[x1, x2] : t.stick_zones)
+        boundary_at_peak = boundary_at_peak || std::min(std::abs(x1 - x_peak), std::abs(x2 - x_peak)) < 2.0 * h_over_a;
+      const double stick_term =
+        boundary_at_peak ? std::abs(t.pmax_over_pH() - in.levels.run[0].pmax) / (std::sqrt(in.N0 / in.levels.N[0]) - 1.0)
+                         : 0.0;
+      p.error += stick_term;
+      t.extra_numbers.emplace_back("pmax_over_pH_stick_boundary_term", stick_term);
+      return {sampling, stick_term};
     }
 
     // e/a from the two extrapolated edges (a: the a/a_H estimate); e_own_sequence: its bar
@@ -777,7 +812,7 @@ namespace stripcheck::app
     }
 
     // The error_estimate_method text: what was solved and how each bar is formed.
-    std::string estimate_method(const EstimateBasis &in, double sampling, bool e_own_sequence)
+    std::string estimate_method(const EstimateBasis &in, const PmaxTerms &pmax_terms, bool e_own_sequence)
     {
       const fem::Result::HalvedIncrements &hv = in.r0.halved_increments;
       std::ostringstream                   m;
@@ -795,7 +830,10 @@ namespace stripcheck::app
                          "cancels, and for p_max; e's bar the edges' summed)"
                        : "); Richardson in h of the two finest (first order for the edges, a and e, second for p_max)")
         << ", error 3x the asymptotic remainder implied by the coarsest and at least 5 % of the correction"
-        << (sampling > 0 ? " (p_max's plus the nodal peaks' sampling errors, the run's and its next level's through the extrapolation's weights)" : "")
+        << (pmax_terms.sampling > 0 ? " (p_max's plus the nodal peaks' sampling errors, the run's and its next level's through the extrapolation's weights)" : "")
+        << (pmax_terms.stick_term > 0 ? " (p_max's plus, a stick boundary lying within two elements of the peak, the raw "
+                                        "value's first-order remainder |p_run - p_next|/(r - 1))"
+                                      : "")
         << (in.pre_asymptotic ? " and, the coarsest level's element size exceeding b (not yet asymptotic), at least "
                                 "the whole correction"
                               : "")
@@ -852,13 +890,13 @@ namespace stripcheck::app
                              r0.hertz_half_width / levels.N[1] > scene.strip_semi_thickness,
                              centred};
       t.a_over_aH_estimate  = a_estimate(in);
-      const double sampling = estimate_pmax(in, t);
+      const PmaxTerms pmax_terms = estimate_pmax(in, t);
       // e's bar from e's own sequence in sliding (e_estimate).
       const bool e_own_sequence = r0.full_model && scene.regime == "sliding";
       t.e_over_a_estimate       = e_estimate(in, t.a_over_aH_estimate, e_own_sequence);
       const compare::TractionProfile halved = add_step_errors(in, t);
       estimate_stick_zones_and_energy(in, halved, t);
-      t.error_estimate_method = estimate_method(in, sampling, e_own_sequence);
+      t.error_estimate_method = estimate_method(in, pmax_terms, e_own_sequence);
       t.extra_numbers.emplace_back("error_estimate_solves", levels.n_solves);
       t.extra_numbers.emplace_back("error_estimate_level_mismatch", levels.mismatch);
       // Cost growth t ~ h^-q between the coarsest level and the run, both their model's run

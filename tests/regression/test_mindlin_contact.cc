@@ -15,6 +15,7 @@
 #include <cmath>
 #include <iostream>
 #include <regex>
+#include <sstream>
 #include <string>
 
 namespace
@@ -97,4 +98,44 @@ TEST(MindlinContact, TheCentredMeshCancelsTheEdgesErrorsInEInAThickStripHeavy)
   EXPECT_EQ(summary_number(centred, "mesh_centre_solve_N"), 4.0);
   EXPECT_NEAR(summary_number(centred, "mesh_centre_over_aH"), -e * a, 0.02 * std::abs(e * a));
   EXPECT_TRUE(std::isnan(summary_number(axis, "mesh_centre_over_aH"))) << "the roller-axis mesh reports no centre";
+}
+
+// The FEM's p_max/p_H bar where a stick boundary sits at the pressure peak (compare/app/
+// run_fem.cc, estimate_pmax): in a thin strip the Mindlin stick zone starts at the peak
+// (b/a_H = 0.43, f = 0.2, Q/fP = 0.5, nu = 0.3: stick zone [-0.0065, 0.79] a, the peak at
+// x/a = 0.01), q's square-root cusp there reaches p through the strip's coupling, and the raw
+// p_max converges irregularly (-2.2e-3, -1.1e-3, -1.0e-4 at N = 8, 16, 32). Without the bar's
+// stick-boundary term it fell short at N = 8 (0.82x) and at the automatic N = 13 (0.25x; true
+// error -1.1e-3, measured 2026-12-22). The truth is the BEM with the moving contact at S = 160
+// (its p_max/p_H bar 1e-6; S = 320 and 640 give the same to 2e-7), at the same prescribed load.
+TEST(MindlinContact, ThePeakPressureBarCoversAStickBoundaryAtThePeakHeavy)
+{
+  const double b_over_aH = 0.43, nu = 0.3;
+  const double aH = 1.0 / b_over_aH; // b = 1, R = 1000, mu = 1 (the default scene's)
+  std::ostringstream load;
+  load.precision(17);
+  load << M_PI * aH * aH / (4 * (1 - nu) * 1000.0);
+  auto thin = [&](const std::string &tag, const std::string &args) {
+    return solve("peak-" + tag, "--set \"load/normal load=" + load.str() + "\" " + args, "0");
+  };
+  const std::string bem = thin("bem", "--solver bem --set \"bem/elements per half-width=160\"");
+  const double      p = summary_number(bem, "pmax_over_pH"), p_bar = summary_number(bem, "pmax_over_pH_error");
+  ASSERT_TRUE(std::isfinite(p) && std::isfinite(p_bar));
+  EXPECT_LT(p_bar, 1e-5);
+  for (const std::string N : {"8", "13", "0"})
+    {
+      const std::string fem = thin("fem-" + N, "--solver fem --set \"fem/elements per hertz half-width=" + N + "\"");
+      const double      got = summary_number(fem, "pmax_over_pH"), bar = summary_number(fem, "pmax_over_pH_error");
+      ASSERT_TRUE(std::isfinite(got) && std::isfinite(bar)) << "N = " << N;
+      std::cout << "N = " << N << " (run at " << summary_number(fem, "elements_per_hertz_half_width")
+                << "): p_max/p_H " << got << " +- " << bar << " (stick-boundary term "
+                << summary_number(fem, "pmax_over_pH_stick_boundary_term") << "), BEM " << p << ": bar/true "
+                << bar / std::abs(got - p) << "\n";
+      EXPECT_GT(summary_number(fem, "pmax_over_pH_stick_boundary_term"), 0.0) << "N = " << N;
+      EXPECT_LE(std::abs(got - p), bar + p_bar) << "N = " << N;
+      if (N == "0") // the automatic N's target
+        {
+          EXPECT_LE(bar, 2e-3);
+        }
+    }
 }
