@@ -142,7 +142,7 @@ namespace stripcheck::fem
     unsigned int element_order                 = 2;  // Lagrange degree, 1..4
     double       elements_per_hertz_half_width = 8;  // N: h = a_H/N in the contact zone
     double       strip_length_factor           = 8;  // L_strip = 1.25 a_H + factor b
-    double       roller_size_factor            = 16; // L_roller = factor a_H
+    double       roller_size_factor            = 32; // L_roller = factor a_H
     double       grading_ratio                 = 1.25; // cell growth away from the contact
     double       contact_zone_offset           = 0;    // full model: the contact zone's nodes moved in x
                                                        // by this (meshes::Spec; |offset| <= h/2)

@@ -71,7 +71,7 @@ namespace stripcheck::meshes
     double hertz_half_width     = 1.0; // a_H > 0 of the load
     double elements_per_hertz_half_width = 8; // N: h = a_H / N, 1 <= N <= 1000
     double strip_length_factor  = 8;   // L_strip = 1.25 a_H + factor * b, factor > 0
-    double roller_size_factor   = 16;  // L_roller = factor * a_H, factor >= 2
+    double roller_size_factor   = 32;  // L_roller = factor * a_H, factor >= 2
     double grading_ratio        = 1.25; // 1 < q <= 2
     /// false: the half model x >= 0 (symmetric scenes); true: the full model, mirrored
     /// about x = 0 (-strip_length <= x <= strip_length, likewise the roller), with no

@@ -396,6 +396,9 @@ namespace stripcheck::app
       compare::Estimate right, left; // the edges over a_H, extrapolated (half model: left = right)
       double            mismatch = 0; // the largest |edge - target| on a level's last solve, in elements
       bool              interpolated = false; // the last pass interpolated, not solved
+      // Each level's p_max from the other of its last two solves (NaN: solved once), which sat
+      // within a few hundredths of an element of the same placement (estimate_pmax).
+      double            other_pmax[2] = {std::nan(""), std::nan("")};
     };
 
     // The matched levels, placed pass by pass (estimate_errors). Level i has N_i = N0 - k_i/A
@@ -560,6 +563,16 @@ namespace stripcheck::app
       // What the passes left (at most 6; they usually stop after 2-3): reported, since a
       // level placed at another fraction of an element carries another beta.
       m.mismatch = std::max(mismatch(0), mismatch(1));
+      for (int i = 0; i < 2; ++i)
+        if (solves[i].size() >= 2)
+          {
+            // The solve not used as the level's value: the last but one where the last was
+            // used as solved, the farther of the two where the pass interpolated.
+            const Solve &a = solves[i][solves[i].size() - 2], &b = solves[i].back();
+            m.other_pmax[i] = std::abs(a.level.pmax - m.run[i].pmax) > std::abs(b.level.pmax - m.run[i].pmax)
+                                ? a.level.pmax
+                                : b.level.pmax;
+          }
       return m;
     }
 
@@ -619,6 +632,26 @@ namespace stripcheck::app
                                                                  {1.0 / in.N0, t.pmax_over_pH()}},
                                                                 2.0));
       compare::Estimate &p = t.pmax_over_pH_estimate;
+      // The levels' placement: p_max depends on where the edge falls in its element more
+      // steeply than the edge itself, and not smoothly at the scale the placement is matched
+      // to (frictionless b/a = 0.05, N = 55: the next level's two solves at N = 37.343 and
+      // 37.290, 0.04 elements apart, gave p_max 2.5e-5 apart, and a third solve at the placed
+      // N = 37.2815 gave 7.9e-6 below the interpolation between them; the estimate was
+      // 5.4e-6 off the BEM's S = 640 value with a bar of 2.1e-6, measured 2026-12-22). So the
+      // bar adds how far the value moves when a level's p_max is taken from its other solve
+      // (MatchedLevels::other_pmax), the larger of the two levels'.
+      double placement = 0.0;
+      for (int i = 0; i < 2; ++i)
+        if (std::isfinite(in.levels.other_pmax[i]))
+          {
+            double alt[2] = {in.levels.run[0].pmax, in.levels.run[1].pmax};
+            alt[i]        = in.levels.other_pmax[i];
+            const compare::Estimate moved = compare::richardson(
+              {{1.0 / in.levels.N[1], alt[1]}, {1.0 / in.levels.N[0], alt[0]}, {1.0 / in.N0, t.pmax_over_pH()}}, 2.0);
+            placement = std::max(placement, std::abs(moved.value - p.value));
+          }
+      p.error += placement;
+      t.extra_numbers.emplace_back("pmax_over_pH_placement_term", placement);
       if (in.pre_asymptotic) // see estimate_errors
         p.error = std::max(p.error, std::abs(p.value - p.raw));
       // The nodal peak's sampling error: an off-centre peak (sliding, mindlin, fretting) falls
@@ -1188,7 +1221,7 @@ namespace stripcheck::app
     // refine while a bar exceeds the target: each bar is a Richardson remainder, second
     // order or higher in h (a/a_H: the first-order extrapolation's h^2 term; p_max/p_H: the
     // second-order one's), so N (bar/target)^(1/2) with 10 % margin, at least 1.25 N; from
-    // the second run on with the order the bars showed, within [1, 3].
+    // the second run on with the order the bars showed, within [1/2, 3].
     const auto   t0     = std::chrono::steady_clock::now();
     const double cap    = fem_max_elements_per_hertz_half_width(scene);
     const double target = scene.fem_target_error;
@@ -1252,7 +1285,10 @@ namespace stripcheck::app
         // leads, until the runs show its order.
         double q = e_excess > bar / target ? 1.0 : 2.0;
         if (last_N > 0 && excess > 0 && last_excess > excess)
-          q = std::min(3.0, std::max(1.0, std::log(last_excess / excess) / std::log(N / last_N)));
+          // Down to 1/2: the p_max bar's stick-boundary term is a remainder at order 1/2
+          // (estimate_pmax; Mindlin b/a_H = 0.43: bars 3.3e-3, 2.4e-3 at N = 15, 27, order
+          // 0.54, where a floor of 1 took the fourth run only to N = 35, bar 2.07e-3).
+          q = std::min(3.0, std::max(0.5, std::log(last_excess / excess) / std::log(N / last_N)));
         else if (last_N > 0)
           q = 1.0; // the bar did not shrink: not yet asymptotic
         last_N      = N;

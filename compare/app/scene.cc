@@ -116,9 +116,12 @@ namespace stripcheck::app
       prm.declare_entry("strip length factor", "8", Double(),
                         "The meshed strip is 0 <= x <= L (half model) with L = 1.25 a_H + factor b; "
                         "its end x = L is free (the full model: -L <= x <= L, ends free). > 0.");
-      prm.declare_entry("roller size factor", "16", Double(),
+      prm.declare_entry("roller size factor", "32", Double(),
                         "The roller (a half-plane, as in the BEM) is meshed over a square of side "
-                        "factor a_H loaded on its far sides by the half-plane (Flamant) traction of P. >= 2.");
+                        "factor a_H loaded on its far sides by the half-plane (Flamant) traction of P. >= 2. "
+                        "The default 32: at 16 the truncation moved p_max/p_H by 8e-6 and a/a_H by 1.2e-5 "
+                        "(Mindlin b/a = 10, N = 18), beyond the error bars of a thick strip; from 32 to 64 by "
+                        "2e-7, and 16 -> 32 costs about 1 % in time.");
       prm.declare_entry("roller model", "half-plane", Selection("half-plane|disc"),
                         "half-plane: the roller is the truncated half-plane of the BEM (square of side "
                         "roller size factor a_H, Flamant traction on its far sides, gap x^2/(2R)). disc: "

@@ -53,7 +53,7 @@ namespace stripcheck::app
     double fem_eccentricity_target = 0.01;             // automatic N, sliding: e/a bar / |e/a|
     bool   fem_automatic_load_increments = false;      // the entry's 0: max(40, 4N) at the N used
     double fem_strip_length_factor = 8;                // L_strip = 1.25 a_H + factor b
-    double fem_roller_size_factor = 16;                // meshed roller square side = factor a_H
+    double fem_roller_size_factor = 32;                // meshed roller square side = factor a_H
     double fem_grading_ratio = 1.25;                   // cell growth away from the contact
     bool   fem_centre_mesh = true;                     // mindlin, fretting: nodes symmetric about the contact centre
     std::string fem_roller_model = "half-plane";       // | disc (fem/fem.h Problem::roller_model)

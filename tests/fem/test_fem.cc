@@ -230,7 +230,7 @@ TEST(FemDomain, DoublingEachSizeChangesLessThanATenthPercent)
           const double da = std::abs(A(r) / A(base) - 1), dp = std::abs(Pm(r) / Pm(base) - 1);
           std::cout << "b/a " << ba << (which == 0 ? " strip x2" : which == 1 ? " roller x2" : " grading /2")
                     << ": d(a/a_H) = " << da << ", d(p_max/p_H) = " << dp << "\n";
-          EXPECT_LT(da, 1e-5); // measured <= 2.3e-6 (roller x2), 1.5e-6 (grading /2), 3e-13 (strip x2)
+          EXPECT_LT(da, 1e-5); // measured <= 2.3e-6 (roller x2, 16 -> 32 a_H: the default was 16 until 2026-12-22), 1.5e-6 (grading /2), 3e-13 (strip x2)
           EXPECT_LT(dp, 1e-5); // measured <= 2.6e-6
         }
     }
