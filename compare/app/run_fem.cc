@@ -618,7 +618,8 @@ namespace stripcheck::app
     struct PmaxTerms
     {
       double sampling   = 0; // the run's nodal-peak sampling error
-      double stick_term = 0; // a stick boundary at the peak: the raw value's first-order remainder
+      double stick_term = 0; // a stick boundary at the peak: the raw value's remainder at order 1/2
+      double placement  = 0; // the levels' placement: the value's move with a level's other solve
     };
 
     // p_max/p_H into t (its raw value is the run's profile's).
@@ -703,7 +704,7 @@ namespace stripcheck::app
                          : 0.0;
       p.error += stick_term;
       t.extra_numbers.emplace_back("pmax_over_pH_stick_boundary_term", stick_term);
-      return {sampling, stick_term};
+      return {sampling, stick_term, placement};
     }
 
     // e/a from the two extrapolated edges (a: the a/a_H estimate); e_own_sequence: its bar
@@ -865,8 +866,11 @@ namespace stripcheck::app
         << ", error 3x the asymptotic remainder implied by the coarsest and at least 5 % of the correction"
         << (pmax_terms.sampling > 0 ? " (p_max's plus the nodal peaks' sampling errors, the run's and its next level's through the extrapolation's weights)" : "")
         << (pmax_terms.stick_term > 0 ? " (p_max's plus, a stick boundary lying within two elements of the peak, the raw "
-                                        "value's first-order remainder |p_run - p_next|/(r - 1))"
+                                        "value's remainder at order 1/2, |p_run - p_next|/(r^(1/2) - 1))"
                                       : "")
+        << (pmax_terms.placement > 0 ? " (p_max's plus the levels' placement, how far the value moves with a level's p_max "
+                                       "from its other solve)"
+                                     : "")
         << (in.pre_asymptotic ? " and, the coarsest level's element size exceeding b (not yet asymptotic), at least "
                                 "the whole correction"
                               : "")
