@@ -397,7 +397,8 @@ namespace stripcheck::app
       double            mismatch = 0; // the largest |edge - target| on a level's last solve, in elements
       bool              interpolated = false; // the last pass interpolated, not solved
       // Each level's p_max from the other of its last two solves (NaN: solved once), which sat
-      // within a few hundredths of an element of the same placement (estimate_pmax).
+      // within a few hundredths of an element of the same placement (estimate_pmax reads the
+      // next level's).
       double            other_pmax[2] = {std::nan(""), std::nan("")};
     };
 
@@ -639,18 +640,17 @@ namespace stripcheck::app
       // 37.290, 0.04 elements apart, gave p_max 2.5e-5 apart, and a third solve at the placed
       // N = 37.2815 gave 7.9e-6 below the interpolation between them; the estimate was
       // 5.4e-6 off the BEM's S = 640 value with a bar of 2.1e-6, measured 2026-12-22). So the
-      // bar adds how far the value moves when a level's p_max is taken from its other solve
-      // (MatchedLevels::other_pmax), the larger of the two levels'.
+      // bar adds how far the value moves when the next level's p_max is taken from its other
+      // solve (MatchedLevels::other_pmax). The coarsest level enters the value only through
+      // the remainder, which is in the bar already.
       double placement = 0.0;
-      for (int i = 0; i < 2; ++i)
-        if (std::isfinite(in.levels.other_pmax[i]))
-          {
-            double alt[2] = {in.levels.run[0].pmax, in.levels.run[1].pmax};
-            alt[i]        = in.levels.other_pmax[i];
-            const compare::Estimate moved = compare::richardson(
-              {{1.0 / in.levels.N[1], alt[1]}, {1.0 / in.levels.N[0], alt[0]}, {1.0 / in.N0, t.pmax_over_pH()}}, 2.0);
-            placement = std::max(placement, std::abs(moved.value - p.value));
-          }
+      if (std::isfinite(in.levels.other_pmax[0]))
+        placement = std::abs(compare::richardson({{1.0 / in.levels.N[1], in.levels.run[1].pmax},
+                                                  {1.0 / in.levels.N[0], in.levels.other_pmax[0]},
+                                                  {1.0 / in.N0, t.pmax_over_pH()}},
+                                                 2.0)
+                               .value -
+                             p.value);
       p.error += placement;
       t.extra_numbers.emplace_back("pmax_over_pH_placement_term", placement);
       if (in.pre_asymptotic) // see estimate_errors
@@ -680,8 +680,8 @@ namespace stripcheck::app
       // ~ (c - x)^(1/2) inside the stick zone), and in a strip q reaches p (the strip's
       // normal-tangential coupling), so near the boundary p is not smooth and the FE's nodal
       // stick/slip states jump with the mesh: p_max is not second order there. Thin strips,
-      // where the stick zone starts at the peak (Mindlin b/a_H = 0.43, stick zone [-0.003,
-      // 0.78] a): the raw p_max is off by -2.2e-3, -1.1e-3, -1.0e-4 at N = 8, 16, 32 against the
+      // where the stick zone starts at the peak (Mindlin b/a_H = 0.43, the BEM's stick zone
+      // [-0.0065, 0.79] a): the raw p_max is off by -2.2e-3, -1.1e-3, -1.0e-4 at N = 8, 16, 32 against the
       // BEM's S = 640 value, and solves 0.1 element apart differ by up to 1e-3 (N = 5.11, 5.20).
       // Where a boundary lies within two elements of the nodal peak the bar adds the raw
       // value's remainder at order 1/2, q's own cusp, the slowest its nodal values converge:
@@ -689,8 +689,9 @@ namespace stripcheck::app
       // 0.16-10, N = 8-28; f = 0.2, Q/fP = 0.5 and f = 0.6, Q/fP = 0.8; the BEM at S = 320):
       // without it the bar fell short in 15, down to 0.19x; at order 1 in 5 (0.75x at
       // b/a_H = 0.43, N = 13, the automatic N); at order 1/2 in 3, thick strips at b/a 5-10,
-      // N = 18, by 1e-5 (the roller's truncation: at roller size 32 a_H p_max moves 8e-6).
-      // The value stays the second-order extrapolation: the raw value was further off.
+      // N = 18, by 1e-5, the 16 a_H roller's truncation (8e-6 in p_max), and in none on the
+      // 32 a_H roller with the placement term above. The value stays the second-order
+      // extrapolation: the raw value was further off.
       const double h_over_a = in.r0.hertz_half_width / (in.N0 * in.r0.contact_half_width);
       double       x_peak   = 0.0;
       if (!t.p_over_pH.empty())
