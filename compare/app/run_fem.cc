@@ -352,6 +352,8 @@ namespace stripcheck::app
       double run_seconds = 0; // fem::Result::wall_seconds: the model's run, start-up excluded
       double pmax        = 0; // the profile's largest nodal p/p_H
       compare::TractionProfile profile; // wall_seconds: construction and run; no files
+      // d = (a_right - a_left)/2 over a_H: the contact's centre, -e a (fem.h)
+      double centre() const { return 0.5 * (right - left); }
     };
 
     // The contact zone's offset as the mesh takes it (meshes::Spec, |offset| <= h/2): the
@@ -396,10 +398,10 @@ namespace stripcheck::app
       compare::Estimate right, left; // the edges over a_H, extrapolated (half model: left = right)
       double            mismatch = 0; // the largest |edge - target| on a level's last solve, in elements
       bool              interpolated = false; // the last pass interpolated, not solved
-      // Each level's p_max from the other of its last two solves (NaN: solved once), which sat
-      // within a few hundredths of an element of the same placement (estimate_pmax reads the
-      // next level's).
-      double            other_pmax[2] = {std::nan(""), std::nan("")};
+      // The next level's (run[0]'s) p_max from the other of its last two solves (NaN: solved
+      // once), which sat within a few hundredths of an element of the same placement
+      // (estimate_pmax).
+      double            next_level_other_pmax = std::nan("");
     };
 
     // The matched levels, placed pass by pass (estimate_errors). Level i has N_i = N0 - k_i/A
@@ -564,16 +566,15 @@ namespace stripcheck::app
       // What the passes left (at most 6; they usually stop after 2-3): reported, since a
       // level placed at another fraction of an element carries another beta.
       m.mismatch = std::max(mismatch(0), mismatch(1));
-      for (int i = 0; i < 2; ++i)
-        if (solves[i].size() >= 2)
-          {
-            // The solve not used as the level's value: the last but one where the last was
-            // used as solved, the farther of the two where the pass interpolated.
-            const Solve &a = solves[i][solves[i].size() - 2], &b = solves[i].back();
-            m.other_pmax[i] = std::abs(a.level.pmax - m.run[i].pmax) > std::abs(b.level.pmax - m.run[i].pmax)
-                                ? a.level.pmax
-                                : b.level.pmax;
-          }
+      if (solves[0].size() >= 2)
+        {
+          // The solve not used as the level's value: the last but one where the last was used
+          // as solved, the farther of the two where the pass interpolated.
+          const Solve &a = solves[0][solves[0].size() - 2], &b = solves[0].back();
+          m.next_level_other_pmax = std::abs(a.level.pmax - m.run[0].pmax) > std::abs(b.level.pmax - m.run[0].pmax)
+                                      ? a.level.pmax
+                                      : b.level.pmax;
+        }
       return m;
     }
 
@@ -620,7 +621,26 @@ namespace stripcheck::app
     {
       double sampling   = 0; // the run's nodal-peak sampling error
       double stick_term = 0; // a stick boundary at the peak: the raw value's remainder at order 1/2
-      double placement  = 0; // the levels' placement: the value's move with a level's other solve
+      double placement  = 0; // the levels' placement: the value's move with the next level's other solve
+
+      // For the method text: " (p_max's plus ...)" naming each part that is not zero.
+      std::string text() const
+      {
+        std::vector<std::string> parts;
+        if (sampling > 0)
+          parts.emplace_back("the nodal peaks' sampling errors, the run's and its next level's through the "
+                             "extrapolation's weights");
+        if (placement > 0)
+          parts.emplace_back("the levels' placement, how far the value moves with the next level's p_max from its "
+                             "other solve");
+        if (stick_term > 0)
+          parts.emplace_back("a stick boundary lying within two elements of the peak, the raw value's remainder at "
+                             "order 1/2, |p_run - p_next|/(r^(1/2) - 1)");
+        std::string t;
+        for (const auto &part : parts)
+          t += (t.empty() ? " (p_max's plus " : "; ") + part;
+        return t.empty() ? t : t + ")";
+      }
     };
 
     // p_max/p_H into t (its raw value is the run's profile's).
@@ -634,25 +654,6 @@ namespace stripcheck::app
                                                                  {1.0 / in.N0, t.pmax_over_pH()}},
                                                                 2.0));
       compare::Estimate &p = t.pmax_over_pH_estimate;
-      // The levels' placement: p_max depends on where the edge falls in its element more
-      // steeply than the edge itself, and not smoothly at the scale the placement is matched
-      // to (frictionless b/a = 0.05, N = 55: the next level's two solves at N = 37.343 and
-      // 37.290, 0.04 elements apart, gave p_max 2.5e-5 apart, and a third solve at the placed
-      // N = 37.2815 gave 7.9e-6 below the interpolation between them; the estimate was
-      // 5.4e-6 off the BEM's S = 640 value with a bar of 2.1e-6, measured 2026-12-22). So the
-      // bar adds how far the value moves when the next level's p_max is taken from its other
-      // solve (MatchedLevels::other_pmax). The coarsest level enters the value only through
-      // the remainder, which is in the bar already.
-      double placement = 0.0;
-      if (std::isfinite(in.levels.other_pmax[0]))
-        placement = std::abs(compare::richardson({{1.0 / in.levels.N[1], in.levels.run[1].pmax},
-                                                  {1.0 / in.levels.N[0], in.levels.other_pmax[0]},
-                                                  {1.0 / in.N0, t.pmax_over_pH()}},
-                                                 2.0)
-                               .value -
-                             p.value);
-      p.error += placement;
-      t.extra_numbers.emplace_back("pmax_over_pH_placement_term", placement);
       if (in.pre_asymptotic) // see estimate_errors
         p.error = std::max(p.error, std::abs(p.value - p.raw));
       // The nodal peak's sampling error: an off-centre peak (sliding, mindlin, fretting) falls
@@ -676,6 +677,25 @@ namespace stripcheck::app
       const double r2       = (in.N0 / in.levels.N[0]) * (in.N0 / in.levels.N[0]);
       p.error += (r2 * sampling + sampling_level) / (r2 - 1.0);
       t.extra_numbers.emplace_back("pmax_over_pH_node_sampling", sampling);
+      // The levels' placement: p_max depends on where the edge falls in its element more
+      // steeply than the edge itself, and not smoothly at the scale the placement is matched
+      // to (frictionless b/a = 0.05, N = 55: the next level's two solves at N = 37.343 and
+      // 37.290, 0.04 elements apart, gave p_max 2.5e-5 apart, and a third solve at the placed
+      // N = 37.2815 gave 7.9e-6 below the interpolation between them; the estimate was
+      // 5.4e-6 off the BEM's S = 640 value with a bar of 2.1e-6, measured 2026-12-22). So the
+      // bar adds how far the value moves when the next level's p_max is taken from its other
+      // solve (MatchedLevels::next_level_other_pmax). The coarsest level enters the value only through
+      // the remainder, which is in the bar already.
+      double placement = 0.0;
+      if (std::isfinite(in.levels.next_level_other_pmax))
+        placement = std::abs(compare::richardson({{1.0 / in.levels.N[1], in.levels.run[1].pmax},
+                                                  {1.0 / in.levels.N[0], in.levels.next_level_other_pmax},
+                                                  {1.0 / in.N0, t.pmax_over_pH()}},
+                                                 2.0)
+                               .value -
+                             p.value);
+      p.error += placement;
+      t.extra_numbers.emplace_back("pmax_over_pH_placement_term", placement);
       // A stick boundary at the peak. q has a square-root cusp there (Cattaneo-Mindlin: q - q(c)
       // ~ (c - x)^(1/2) inside the stick zone), and in a strip q reaches p (the strip's
       // normal-tangential coupling), so near the boundary p is not smooth and the FE's nodal
@@ -717,10 +737,9 @@ namespace stripcheck::app
       if (in.r0.full_model)
         {
           // d = (A_R - A_L)/2 on each level, the run's last: e = -d/a (fem.h).
-          auto half_difference = [](const Level &l) { return 0.5 * (l.right - l.left); };
           const std::vector<std::pair<double, double>> d_levels = {
-            {1.0 / in.levels.N[1], half_difference(in.levels.run[1])},
-            {1.0 / in.levels.N[0], half_difference(in.levels.run[0])},
+            {1.0 / in.levels.N[1], in.levels.run[1].centre()},
+            {1.0 / in.levels.N[0], in.levels.run[0].centre()},
             {1.0 / in.N0, 0.5 * (in.own_right - in.own_left)}};
           // On the mesh centred on the contact (run_fem_once) the edges sit at mirror
           // fractions and the first-order terms of d = (A_R - A_L)/2 cancel: d converges at
@@ -865,13 +884,7 @@ namespace stripcheck::app
                          "cancels, and for p_max; e's bar the edges' summed)"
                        : "); Richardson in h of the two finest (first order for the edges, a and e, second for p_max)")
         << ", error 3x the asymptotic remainder implied by the coarsest and at least 5 % of the correction"
-        << (pmax_terms.sampling > 0 ? " (p_max's plus the nodal peaks' sampling errors, the run's and its next level's through the extrapolation's weights)" : "")
-        << (pmax_terms.stick_term > 0 ? " (p_max's plus, a stick boundary lying within two elements of the peak, the raw "
-                                        "value's remainder at order 1/2, |p_run - p_next|/(r^(1/2) - 1))"
-                                      : "")
-        << (pmax_terms.placement > 0 ? " (p_max's plus the levels' placement, how far the value moves with a level's p_max "
-                                       "from its other solve)"
-                                     : "")
+        << pmax_terms.text()
         << (in.pre_asymptotic ? " and, the coarsest level's element size exceeding b (not yet asymptotic), at least "
                                 "the whole correction"
                               : "")
@@ -1097,7 +1110,7 @@ namespace stripcheck::app
             const auto   centre_at = [&](double o) {
               const Level l = coarse_level(scene, P, c.solve_N, o);
               c.seconds += l.run_seconds;
-              return 0.5 * (l.right - l.left);
+              return l.centre();
             };
             const double c0  = centre_at(0.0);
             c.centre_over_aH = c0;

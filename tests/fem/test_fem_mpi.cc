@@ -53,10 +53,13 @@ TEST(FemMpi, TwoRanksGiveTheSerialSummaryHeavy)
           // So is the levels' mismatch, |N_i - (N0 - k_i/A)| A: a difference of two numbers
           // near 5 that agree to 1e-4 (default scene: 4e-8 relative between serial and np = 2,
           // measured with OpenBLAS under CHOLMOD, 2026-12-16).
-          // The p_max bar's stick-boundary term is one of its parts, |p0 - p1|/(r^(1/2) - 1)
-          // (run_fem.cc): 3e-8 relative between serial and np = 2 on mindlin-b1-q05.
-          const bool error_bar = (k.size() > 6 && k.compare(k.size() - 6, 6, "_error") == 0) ||
-                                 k == "error_estimate_level_mismatch" || k == "pmax_over_pH_stick_boundary_term";
+          // The parts of a bar (pmax_over_pH_stick_boundary_term, pmax_over_pH_placement_term)
+          // are differences of levels too: the stick-boundary term, |p0 - p1|/(r^(1/2) - 1),
+          // was 3e-8 relative between serial and np = 2 on mindlin-b1-q05.
+          auto ends_with = [&](const std::string &suffix) {
+            return k.size() > suffix.size() && k.compare(k.size() - suffix.size(), suffix.size(), suffix) == 0;
+          };
+          const bool error_bar = ends_with("_error") || ends_with("_term") || k == "error_estimate_level_mismatch";
           const double rel       = error_bar ? 1e-5 : 1e-8;
           EXPECT_LE(std::abs(b.at(k) - x), rel * std::max(std::abs(x), std::abs(b.at(k))) + 1e-12)
             << scene << ": " << k << " serial " << x << ", np = 2 " << b.at(k);
