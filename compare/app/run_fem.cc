@@ -950,6 +950,15 @@ namespace stripcheck::app
       t.error_estimate_method = estimate_method(in, pmax_terms, e_own_sequence);
       t.extra_numbers.emplace_back("error_estimate_solves", levels.n_solves);
       t.extra_numbers.emplace_back("error_estimate_level_mismatch", levels.mismatch);
+      // The levels the estimate extrapolates over, coarsest first and the run last: their N
+      // and raw values, so that a reader can redo the extrapolation.
+      t.extra_lists.emplace_back("error_estimate_level_N", std::vector<double>{levels.N[1], levels.N[0], N0});
+      t.extra_lists.emplace_back("error_estimate_level_pmax_over_pH",
+                                 std::vector<double>{levels.run[1].pmax, levels.run[0].pmax, t.pmax_over_pH()});
+      t.extra_lists.emplace_back("error_estimate_level_right_edge_over_aH",
+                                 std::vector<double>{levels.run[1].right, levels.run[0].right, own_right});
+      t.extra_lists.emplace_back("error_estimate_level_left_edge_over_aH",
+                                 std::vector<double>{levels.run[1].left, levels.run[0].left, own_left});
       // Cost growth t ~ h^-q between the coarsest level and the run, both their model's run
       // alone: the widest span the run has. (The next level, about 0.7 N, against the whole
       // run with its start-up and output gave q = 4 and predicted 6x the measured time of

@@ -574,6 +574,23 @@ namespace stripcheck::app
                              " element sizes h = a_H/N thick (fewer than 4: its bending along x is not resolved, "
                              "whatever its layers resolve through the thickness); raise fem/elements per "
                              "hertz half-width to at least " + fmt(std::ceil(4.0 / b_over_aH)));
+      // Near locking (lambda/mu = 2 nu/(1 - 2 nu) = 49 at nu = 0.49) the displacement
+      // elements carry a second-order error of the strip's bulk besides the edges' first-order
+      // one. The error bar's levels (about N/2 and 2N/3) resolve the edges' alike but not the
+      // bulk's: at nu = 0.49 the a/a_H estimate sits 1e-4 to 2.6e-4 above the BEM's at N = 8
+      // for b/a_H 2-10, and at b/a_H = 5, N = 9 and 10 the levels' edges lay on a straight
+      // line in h, so the bar (3.1e-5 to 1.8e-4) fell short of the true error (1.4e-4),
+      // frictionless and Mindlin alike. It covered at N = 8 and 11-28 there, at b/a_H 1, 2 and
+      // 10, and at nu = 0.45 for b/a_H 1-10, N = 8-12 (measured 2026-12-22 against the BEM at
+      // S = 320). The automatic N refines further at nu = 0.49 (its p_max bar is above 2e-3
+      // below N = 12), so only a fixed N is warned.
+      if (!s.fem_automatic_resolution && s.fem_error_estimate && s.poisson_ratio > 0.45 &&
+          s.fem_elements_per_hertz_half_width < 12)
+        s.warnings.push_back("FEM: nu = " + fmt(s.poisson_ratio) + " > 0.45 at N = " +
+                             fmt(s.fem_elements_per_hertz_half_width) +
+                             ": near locking the elements' bulk error is second order and the error bar's coarser "
+                             "levels do not always see it (at nu = 0.49, b/a_H = 5, N = 9-10 the a/a_H bar was "
+                             "0.2-0.8x the true error, 1.4e-4); raise fem/elements per hertz half-width to 12 or more");
       if (!s.fem_automatic_resolution && !coarse_increments_warning(s).empty())
         s.warnings.push_back(coarse_increments_warning(s));
     }

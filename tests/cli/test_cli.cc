@@ -301,6 +301,26 @@ TEST(Cli, TooCoarseIncrementsAreWarned)
   EXPECT_NE(summary.find("stick zones where the regime has one"), std::string::npos);
 }
 
+// Near locking a fixed N below 12 is warned: at nu = 0.49, b/a_H = 5, N = 9 and 10 the FEM's
+// a/a_H bar fell short of the true error (scene.cc). nu = 0.45 and N = 12 are not warned.
+TEST(Cli, NearLockingAtACoarseFixedNIsWarned)
+{
+  auto warned = [](const std::string &nu, const std::string &N) {
+    const fs::path out = scratch("near-locking-" + nu + "-" + N);
+    fs::remove_all(out);
+    const RunResult r = run("solve " + default_scene + " --solver fem --out " + out.string() +
+                            " --set \"material/poisson ratio=" + nu + "\" --set \"fem/elements per hertz half-width=" +
+                            N + "\"");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const bool in_summary = slurp(out / "summary.json").find("near locking") != std::string::npos;
+    EXPECT_EQ(in_summary, r.err.find("near locking") != std::string::npos) << r.err;
+    return in_summary;
+  };
+  EXPECT_TRUE(warned("0.49", "10"));
+  EXPECT_FALSE(warned("0.49", "12"));
+  EXPECT_FALSE(warned("0.45", "10"));
+}
+
 TEST(Cli, AutomaticFemResolutionEntries)
 {
   expect_rejected("fem/elements per hertz half-width=0.5", "fem/elements per hertz half-width", "0.5",

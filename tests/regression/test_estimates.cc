@@ -215,3 +215,48 @@ TEST(Estimates, BemMindlinBarsShrinkWithS)
         }
     }
 }
+
+// The FEM's summary lists the levels its estimate extrapolates over (coarsest first, the run
+// last), so a reader can redo it: a/a_H is the mean of the two edges' first-order
+// extrapolations over the two finest (the run and its next level), p_max/p_H the second-order
+// extrapolation of the same pair (README, "Error bars"). The coarsest level enters only the
+// bars. Mindlin b/a_H = 0.92 at N = 8 (full model, both edges).
+TEST(Estimates, TheFemSummaryListsItsLevelsAndTheHeadlineValuesFollowFromThem)
+{
+  const Case        c{"levels", "mindlin", 0.92, 0.3, "--set \"load/tangential load ratio=0.5\""};
+  const std::string got = solve(c, "fem", "");
+  auto list = [&](const std::string &key) {
+    std::vector<double> v;
+    const auto          at = got.find("\"" + key + "\": [");
+    if (at == std::string::npos)
+      return v;
+    const auto        start = at + key.size() + 5;
+    const std::string body  = got.substr(start, got.find(']', start) - start);
+    const std::regex  num("-?[0-9.]+(e[-+]?[0-9]+)?");
+    for (auto it = std::sregex_iterator(body.begin(), body.end(), num); it != std::sregex_iterator(); ++it)
+      v.push_back(std::stod(it->str()));
+    return v;
+  };
+  const std::vector<double> N = list("error_estimate_level_N"), p = list("error_estimate_level_pmax_over_pH"),
+                            right = list("error_estimate_level_right_edge_over_aH"),
+                            left  = list("error_estimate_level_left_edge_over_aH");
+  ASSERT_EQ(N.size(), 3u);
+  ASSERT_EQ(p.size(), 3u);
+  ASSERT_EQ(right.size(), 3u);
+  ASSERT_EQ(left.size(), 3u);
+  EXPECT_DOUBLE_EQ(N[2], summary_number(got, "elements_per_hertz_half_width"));
+  EXPECT_LT(N[0], N[1]);
+  EXPECT_LT(N[1], N[2]);
+  // The run's own values are the raw ones.
+  EXPECT_NEAR(p[2], summary_number(got, "pmax_over_pH_raw"), 1e-11);
+  EXPECT_NEAR(0.5 * (right[2] + left[2]), summary_number(got, "a_over_aH_raw"), 1e-11);
+  // Richardson over h = 1/N at order q from the next level (c) and the run (f).
+  auto extrapolate = [&](const std::vector<double> &v, double q) {
+    const double wc = std::pow(1.0 / N[1], q), wf = std::pow(1.0 / N[2], q);
+    return (v[2] * wc - v[1] * wf) / (wc - wf);
+  };
+  // The lists carry 12 significant digits and the weights are about 3 (N[1] is about 0.7 N):
+  // 1e-10 is round-off.
+  EXPECT_NEAR(0.5 * (extrapolate(right, 1.0) + extrapolate(left, 1.0)), summary_number(got, "a_over_aH"), 1e-10);
+  EXPECT_NEAR(extrapolate(p, 2.0), summary_number(got, "pmax_over_pH"), 1e-10);
+}
