@@ -255,10 +255,29 @@ namespace stripcheck::app
     t.contact_half_width = a;
     t.n_unknowns         = r.n_dofs;
     t.wall_seconds       = r.wall_seconds;
+    unsigned int n_edge_stuck = 0; // below
     if (history)
-      t.stick_zones = compare::stick_zones_between_nodes(
-        t.x_over_a, t.p_over_pH, t.q_over_pH, t.state,
-        r.regime == fem::Regime::adhesive ? std::numeric_limits<double>::infinity() : scene.friction_coefficient);
+      {
+        // The outermost contact node alone sticking, between an open node outside and a
+        // slipping one inside, is no stick zone: a node that closes in an increment has no
+        // slip history yet, and its trial force, -c_t du over that one increment, lies inside a
+        // cone f p that closed over the same increment, so it sticks whatever the increments
+        // (frictional b/a_H = 0.92, N = 20: the zone [0.9864, 1] a with 4N, 6N and 8N
+        // increments alike, the node's p 6e-5 p_H; the BEM and the finer meshes have one zone,
+        // measured 2026-12-22). tractions.csv keeps the node's state; only the zones skip it.
+        std::vector<std::string> zone_state = t.state;
+        for (std::size_t i = 1; i + 1 < zone_state.size(); ++i)
+          if (t.state[i] == "stick")
+            for (const int outward : {-1, 1})
+              if (t.x_over_a[i] * outward > 0 && t.state[i + outward] == "open" && t.state[i - outward] == "slip")
+                {
+                  zone_state[i] = "slip";
+                  ++n_edge_stuck;
+                }
+        t.stick_zones = compare::stick_zones_between_nodes(
+          t.x_over_a, t.p_over_pH, t.q_over_pH, zone_state,
+          r.regime == fem::Regime::adhesive ? std::numeric_limits<double>::infinity() : scene.friction_coefficient);
+      }
     t.extra_numbers      = {{"n_dofs", r.n_dofs},
                        {"n_cells", r.n_cells},
                        {"nonlinear_iterations", r.nonlinear_iterations},
@@ -308,6 +327,8 @@ namespace stripcheck::app
           {"contact_moment_over_P_aH", r.contact_moment},
           {"full_model", r.full_model ? 1.0 : 0.0}};
         t.extra_numbers.insert(t.extra_numbers.end(), more.begin(), more.end());
+        if (n_edge_stuck > 0)
+          t.extra_numbers.emplace_back("edge_nodes_stuck_on_closing", n_edge_stuck);
         // u_rel in a_H^2/(2R), the BEM's unit and name (the slip of Hertzian stick is of that
         // order: x^2/(2R) at x = a_H).
         const double to_bem_unit = 2.0 * scene.roller_radius / (r.hertz_half_width * r.hertz_half_width);

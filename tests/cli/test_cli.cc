@@ -321,6 +321,42 @@ TEST(Cli, NearLockingAtACoarseFixedNIsWarned)
   EXPECT_FALSE(warned("0.45", "10"));
 }
 
+// The outermost contact node that closed in the last increment sticks whatever the
+// increments (its trial force and its cone both come from that one increment): frictional
+// b/a_H = 0.92 at N = 20 had a third stick zone [0.9864, 1] a with 4N, 6N and 8N increments.
+// It is not a stick zone (the BEM and finer meshes have one), so the run reports one zone and
+// no increment warning, counts the node, and tractions.csv keeps its state.
+TEST(Cli, AnEdgeNodeStuckOnClosingIsNoStickZone)
+{
+  const fs::path out = scratch("edge-stuck");
+  fs::remove_all(out);
+  const double aH = 1.0 / 0.92, P = M_PI * aH * aH / (4 * 0.7 * 1000.0); // b = 1, R = 1000, mu = 1
+  std::ostringstream cmd;
+  cmd.precision(17);
+  cmd << "solve " << default_scene << " --solver fem --out " << out.string()
+      << " --set regime=frictional --set \"load/b over a=0\" --set \"load/normal load=" << P << "\""
+      << " --set \"fem/elements per hertz half-width=20\" --set \"fem/error estimate=false\"";
+  const RunResult r = run(cmd.str());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string summary = slurp(out / "summary.json");
+  EXPECT_EQ(summary_number(summary, "edge_nodes_stuck_on_closing"), 2.0) << summary; // one per edge
+  const auto line = summary.substr(summary.find("\"stick_zones\""), summary.find('\n', summary.find("\"stick_zones\"")) -
+                                                                      summary.find("\"stick_zones\""));
+  EXPECT_EQ(std::count(line.begin(), line.end(), '['), 2) << line; // [[x1, x2]]: one zone
+  EXPECT_EQ(r.err.find("stick zones where the regime has one"), std::string::npos) << r.err;
+  // tractions.csv: the node just inside each edge keeps its solver state, stick.
+  std::istringstream csv(slurp(out / "tractions.csv"));
+  std::string        row, last_closed;
+  std::getline(csv, row);
+  while (std::getline(csv, row))
+    {
+      const auto f = csv_fields(row);
+      if (f.size() >= 4 && std::stod(f[0]) > 0 && f[3] != "open")
+        last_closed = f[3];
+    }
+  EXPECT_EQ(last_closed, "stick");
+}
+
 TEST(Cli, AutomaticFemResolutionEntries)
 {
   expect_rejected("fem/elements per hertz half-width=0.5", "fem/elements per hertz half-width", "0.5",
