@@ -84,9 +84,12 @@ namespace stripcheck::app
                         "History regimes: the b/a at which the incremental march starts "
                         "(there the contact is Hertzian and u_rel is linear in x). A target b/a at or above it "
                         "starts the march at 1.5 x the target instead (summary.json: march_start_b_over_a).");
-      prm.declare_entry("load ratio step", "0.02", Double(),
+      prm.declare_entry("load ratio step", "0", Double(),
                         "mindlin, fretting: the increment of Q/(fP) (each quarter cycle of fretting "
-                        "in equal steps no larger), 1e-4 <= step <= 0.5.");
+                        "in equal steps no larger), 1e-4 <= step <= 0.5. 0: automatic, min(0.02, 3.2/S), "
+                        "so that a stick boundary moves by at most about three node spacings a step "
+                        "(at S = 320 the step 0.02 broke thin strips' stick zone into 11 to 37 zones); "
+                        "the echo shows the step used.");
       prm.declare_entry("b over a step", "0", Double(),
                         "History regimes: relative growth of the contact half-width a per "
                         "load step, 0.001 <= step <= 0.2. 0: automatic, 0.04 in mindlin and "
@@ -452,8 +455,8 @@ namespace stripcheck::app
         prm.set("b over a step", s.b_over_a_step);
         prm.leave_subsection();
       }
-    require(finite(s.load_ratio_step) && s.load_ratio_step >= 1e-4 && s.load_ratio_step <= 0.5,
-            "bem/load ratio step", fmt(s.load_ratio_step), "must satisfy 1e-4 <= step <= 0.5");
+    require(finite(s.load_ratio_step) && (s.load_ratio_step == 0.0 || (s.load_ratio_step >= 1e-4 && s.load_ratio_step <= 0.5)),
+            "bem/load ratio step", fmt(s.load_ratio_step), "must satisfy 1e-4 <= step <= 0.5 (or 0: automatic)");
     require(finite(s.initial_b_over_a) && s.initial_b_over_a > 0.0 && s.initial_b_over_a <= 1e6,
             "bem/initial b over a", fmt(s.initial_b_over_a), "must satisfy 0 < value <= 1e6");
     // A target at or above the march's start is not refused: the BEM starts the march at
@@ -615,6 +618,21 @@ namespace stripcheck::app
         s.elements_per_half_width = static_cast<unsigned int>(std::max(20.0, std::min(cap, want)));
         prm.enter_subsection("bem");
         prm.set("elements per half-width", static_cast<long int>(s.elements_per_half_width));
+        prm.leave_subsection();
+      }
+    if (s.load_ratio_step == 0.0)
+      {
+        // Automatic Q/(fP) step: a step dr moves a Cattaneo stick boundary by about
+        // dr/(2 c/a) a (c/a = sqrt(1 - Q/(fP))), 0.02 a at dr = 0.02 and c/a = 0.5: 3.2 node
+        // spacings at S = 160, where the stick zones stay whole, and 6.4 at S = 320, where
+        // Mindlin f = 0.6, Q/fP = 0.8 broke into 11 zones at b/a_H = 0.43 and 37 at 0.2 (and
+        // p_max/p_H moved by 2.2e-4); at 0.01 and 0.005 one zone each, p_max/p_H within 2e-6
+        // of each other (measured 2026-12-22). So the step keeps the move at 3.2 spacings:
+        // unchanged (0.02) up to S = 160, the automatic S's cap in these regimes. The error
+        // estimate's levels (S/2, S/4) keep the run's step.
+        s.load_ratio_step = std::min(0.02, 3.2 / s.elements_per_half_width);
+        prm.enter_subsection("bem");
+        prm.set("load ratio step", s.load_ratio_step);
         prm.leave_subsection();
       }
     if (s.regime == "fretting")

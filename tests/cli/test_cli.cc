@@ -64,7 +64,7 @@ TEST(Cli, FrettingEntries)
 {
   expect_rejected("load/cycles=0", "load/cycles", "0", "1 <= cycles <= 1000");
   expect_rejected("load/cycles=1001", "load/cycles", "1001", "1 <= cycles <= 1000");
-  expect_rejected("bem/load ratio step=0", "bem/load ratio step", "0", "1e-4 <= step <= 0.5");
+  expect_rejected("bem/load ratio step=0.6", "bem/load ratio step", "0.6", "1e-4 <= step <= 0.5 (or 0: automatic)");
   const fs::path out = scratch("fretting-rejected");
   fs::remove_all(out);
   const RunResult r = run("solve " + default_scene + " --out " + out.string() +
@@ -355,6 +355,37 @@ TEST(Cli, AnEdgeNodeStuckOnClosingIsNoStickZone)
         last_closed = f[3];
     }
   EXPECT_EQ(last_closed, "stick");
+}
+
+// The BEM's automatic Q/(fP) step follows S, min(0.02, 3.2/S): at S = 320 the fixed 0.02
+// broke Mindlin f = 0.6, Q/fP = 0.8 at b/a_H = 0.43 into 11 stick zones (a boundary moving
+// about 6 node spacings a step); the automatic 0.01 keeps one, and S = 160 keeps 0.02.
+TEST(Cli, BemLoadRatioStepFollowsSHeavy)
+{
+  auto solve_at = [](int S) {
+    const fs::path out = scratch("bem-q-step-" + std::to_string(S));
+    fs::remove_all(out);
+    const double aH = 1.0 / 0.43, P = M_PI * aH * aH / (4 * 0.7 * 1000.0); // b = 1, R = 1000, mu = 1
+    std::ostringstream cmd;
+    cmd.precision(17);
+    cmd << "solve " << default_scene << " --solver bem --out " << out.string()
+        << " --set regime=mindlin --set \"load/b over a=0\" --set \"load/normal load=" << P << "\""
+        << " --set \"load/friction coefficient=0.6\" --set \"load/tangential load ratio=0.8\""
+        << " --set \"bem/elements per half-width=" << S << "\"";
+    const RunResult r = run(cmd.str());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return out;
+  };
+  const fs::path fine = solve_at(320);
+  auto step_echoed = [](const fs::path &out, const std::string &value) {
+    return std::regex_search(slurp(out / "parameters.prm"), std::regex("set load ratio step +=  *" + value + " "));
+  };
+  EXPECT_TRUE(step_echoed(fine, "0.01")) << slurp(fine / "parameters.prm");
+  const std::string summary = slurp(fine / "summary.json");
+  const auto        at      = summary.find("\"stick_zones\"");
+  const std::string line    = summary.substr(at, summary.find('\n', at) - at);
+  EXPECT_EQ(std::count(line.begin(), line.end(), '['), 2) << line; // [[x1, x2]]: one zone
+  EXPECT_TRUE(step_echoed(solve_at(160), "0.02"));
 }
 
 TEST(Cli, AutomaticFemResolutionEntries)
