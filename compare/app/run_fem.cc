@@ -860,11 +860,16 @@ namespace stripcheck::app
       compare::TractionProfile c = in.levels.run[0].profile;
       if (!t.stick_zones.empty())
         {
-          // Boundaries are in x/a; half the node spacing h/(k a) bounds the sub-node location
-          // (it lies between the last stick and the first slip node).
+          // Boundaries are in x/a; the floor is one node spacing h/(k a). The sub-node location
+          // lies between the last stick and the first slip node, but that pair is the discrete
+          // Coulomb states', which sit up to a node from the exact ones: on 380 boundaries
+          // (Mindlin, frictional, adhesive; b/a_H 0.2-10, nu 0-0.49, N = 8-28; against the BEM
+          // at S = 320) the FEM's were up to 0.91 node spacings off (10 % beyond 0.46), and with
+          // a floor of half a spacing 21 bars fell short (0.6-0.99x; frictional b/a_H = 0.43,
+          // N = 10: 0.034 a off, bar 0.030 a), none with one spacing (measured 2026-12-22).
           const double node = 1.0 / (in.N0 * in.scene.fem_element_order * t.a_over_aH_estimate.value);
           t.stick_zones_error =
-            compare::stick_zone_errors(t.stick_zones, c.stick_zones, 1.0 / in.N0, 1.0 / in.levels.N[0], 0.5 * node);
+            compare::stick_zone_errors(t.stick_zones, c.stick_zones, 1.0 / in.N0, 1.0 / in.levels.N[0], node);
           // Plus the load stepping's move of each boundary (as for the numbers above).
           const auto &zh = halved.stick_zones, &zf = t.stick_zones;
           if (in.r0.halved_increments.computed && zh.size() == zf.size() && t.stick_zones_error.size() == zh.size())
@@ -910,7 +915,7 @@ namespace stripcheck::app
                                 "the whole correction"
                               : "")
         << (e_own_sequence ? "; e's bar from e's own sequence, (a_right - a_left)/2 on each level" : "")
-        << "; stick boundaries: max(half a node spacing, first-order change from the next level)"
+        << "; stick boundaries: max(a node spacing, first-order change from the next level)"
         << (hv.computed ? "; plus the load stepping's error, 3x the change of the run's own mesh with half the "
                           "increments (one march more)"
                         : "")
