@@ -402,9 +402,18 @@ namespace stripcheck::app
           }
         t.extra_numbers.emplace_back("energy_per_cycle_normalised_step_error", step_error);
       }
+    // The stick boundaries' floor: half a node spacing (the sub-node location lies between the
+    // last stick and first slip node), a whole one in frictional and adhesive, whose normal
+    // loading moves the boundary one node at a time (README, BEM) so that the stick/slip pair
+    // itself jitters by a node: frictional b/a_H 0.2, 0.43, 0.92 (f = 0.2) at S = 20-80 fell
+    // short of the S = 320-640 value by up to 0.56x with half a spacing (b/a_H = 0.43, S = 80:
+    // 0.0083 a off, bar 0.0063 a), none with one; Mindlin's boundaries, moved by Q, covered
+    // with half (1.09x or more; b/a_H 0.16-10, S = 20-160, measured 2026-12-22).
+    const bool   node_by_node = s.regime == bem::Regime::frictional || s.regime == bem::Regime::adhesive;
+    const double stick_floor  = (node_by_node ? 1.0 : 0.5) / S;
     if (!t.stick_zones.empty())
       t.stick_zones_error = compare::stick_zone_errors(t.stick_zones, t.coarser.front().stick_zones, 1.0 / S,
-                                                       1.0 / levels[levels.size() - 2], 0.5 / S);
+                                                       1.0 / levels[levels.size() - 2], stick_floor);
     // The march's own error: its b/a step does not shrink with S, so the S levels above do
     // not see it. One more solve at S/2 with twice the step measures it; as first order in
     // the step, the change is the error at the step, and it is added to every bar.
@@ -456,7 +465,8 @@ namespace stripcheck::app
       << (pre_asymptotic ? " and, the coarsest level's node spacing exceeding b (not yet asymptotic), at least the "
                            "whole correction"
                          : "")
-      << "; stick boundaries: max(half a node spacing, first-order change from S/2)"
+      << "; stick boundaries: max(" << (node_by_node ? "a node spacing" : "half a node spacing")
+      << ", first-order change from S/2)"
       << (history ? "; plus the march's step error (S/2 at twice the b/a step against S/2)" : "");
     t.error_estimate_method = m.str();
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
