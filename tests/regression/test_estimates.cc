@@ -260,3 +260,34 @@ TEST(Estimates, TheFemSummaryListsItsLevelsAndTheHeadlineValuesFollowFromThem)
   EXPECT_NEAR(0.5 * (extrapolate(right, 1.0) + extrapolate(left, 1.0)), summary_number(got, "a_over_aH"), 1e-10);
   EXPECT_NEAR(extrapolate(p, 2.0), summary_number(got, "pmax_over_pH"), 1e-10);
 }
+
+// Stick boundaries laid down node by node: in frictional indentation both solvers' boundaries
+// jitter by about a node spacing from level to level, so their bars are at least one spacing.
+// With half a spacing these fell short against the BEM at S = 320 (its own bar added):
+// FEM N = 10 0.82x (0.034 a off, bar 0.030 a), BEM S = 80 0.56x (0.0083 a off, bar 0.0063 a),
+// frictional b/a_H = 0.43, f = 0.2 (measured 2026-12-22).
+TEST(Estimates, FrictionalStickBoundaryBarsCoverTheFineBemHeavy)
+{
+  const Case        c{"stick-fr", "frictional", 0.43, 0.3, ""};
+  const std::string ref = solve(c, "bem", "--set \"bem/elements per half-width=320\"");
+  const std::vector<double> want = stick_numbers(ref, "stick_zones"), want_error = stick_numbers(ref, "stick_zones_error");
+  ASSERT_EQ(want.size(), 2u) << ref;
+  ASSERT_EQ(want_error.size(), 2u) << ref;
+  int run_index = 0;
+  for (const auto &[solver, more] : std::vector<std::pair<std::string, std::string>>{
+         {"fem", "--set \"fem/elements per hertz half-width=10\""},
+         {"fem", "--set \"fem/elements per hertz half-width=12\""},
+         {"bem", "--set \"bem/elements per half-width=80\""}})
+    {
+      const std::string got = solve(c, solver, more, "-run" + std::to_string(run_index++));
+      const std::vector<double> zone = stick_numbers(got, "stick_zones"), error = stick_numbers(got, "stick_zones_error");
+      ASSERT_EQ(zone.size(), 2u) << solver << " " << more << "\n" << got;
+      ASSERT_EQ(error.size(), 2u) << solver << " " << more;
+      for (std::size_t k = 0; k < 2; ++k)
+        {
+          std::cout << solver << " " << more << ": boundary " << zone[k] << " ± " << error[k] << ", BEM S = 320 "
+                    << want[k] << " ± " << want_error[k] << "\n";
+          EXPECT_LE(std::abs(zone[k] - want[k]), error[k] + want_error[k]) << solver << " " << more << " " << k;
+        }
+    }
+}
