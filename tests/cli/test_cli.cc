@@ -40,6 +40,16 @@ namespace
     for (const auto &e : fs::directory_iterator(out.parent_path()))
       EXPECT_EQ(e.path().filename().string().find(".rejected.partial"), std::string::npos);
   }
+  // The --set entries of a scene at b/a_H with the load prescribed (the default scene's b = 1,
+  // R = 1000, mu = 1: P = pi a_H^2/(4 (1 - nu) R)), to 17 digits.
+  std::string load_at(double b_over_aH, double nu)
+  {
+    const double       aH = 1.0 / b_over_aH;
+    std::ostringstream s;
+    s.precision(17);
+    s << " --set \"load/b over a=0\" --set \"load/normal load=" << M_PI * aH * aH / (4 * (1 - nu) * 1000.0) << "\"";
+    return s.str();
+  }
 } // namespace
 
 TEST(Cli, PoissonRatioOutsideRange)
@@ -330,13 +340,9 @@ TEST(Cli, AnEdgeNodeStuckOnClosingIsNoStickZone)
 {
   const fs::path out = scratch("edge-stuck");
   fs::remove_all(out);
-  const double aH = 1.0 / 0.92, P = M_PI * aH * aH / (4 * 0.7 * 1000.0); // b = 1, R = 1000, mu = 1
-  std::ostringstream cmd;
-  cmd.precision(17);
-  cmd << "solve " << default_scene << " --solver fem --out " << out.string()
-      << " --set regime=frictional --set \"load/b over a=0\" --set \"load/normal load=" << P << "\""
-      << " --set \"fem/elements per hertz half-width=20\" --set \"fem/error estimate=false\"";
-  const RunResult r = run(cmd.str());
+  const RunResult r = run("solve " + default_scene + " --solver fem --out " + out.string() +
+                          " --set regime=frictional" + load_at(0.92, 0.3) +
+                          " --set \"fem/elements per hertz half-width=20\" --set \"fem/error estimate=false\"");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string summary = slurp(out / "summary.json");
   EXPECT_EQ(summary_number(summary, "edge_nodes_stuck_on_closing"), 2.0) << summary; // one per edge
@@ -365,14 +371,10 @@ TEST(Cli, BemLoadRatioStepFollowsSHeavy)
   auto solve_at = [](int S) {
     const fs::path out = scratch("bem-q-step-" + std::to_string(S));
     fs::remove_all(out);
-    const double aH = 1.0 / 0.43, P = M_PI * aH * aH / (4 * 0.7 * 1000.0); // b = 1, R = 1000, mu = 1
-    std::ostringstream cmd;
-    cmd.precision(17);
-    cmd << "solve " << default_scene << " --solver bem --out " << out.string()
-        << " --set regime=mindlin --set \"load/b over a=0\" --set \"load/normal load=" << P << "\""
-        << " --set \"load/friction coefficient=0.6\" --set \"load/tangential load ratio=0.8\""
-        << " --set \"bem/elements per half-width=" << S << "\"";
-    const RunResult r = run(cmd.str());
+    const RunResult r = run("solve " + default_scene + " --solver bem --out " + out.string() +
+                            " --set regime=mindlin" + load_at(0.43, 0.3) +
+                            " --set \"load/friction coefficient=0.6\" --set \"load/tangential load ratio=0.8\""
+                            " --set \"bem/elements per half-width=" + std::to_string(S) + "\"");
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return out;
   };
