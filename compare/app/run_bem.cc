@@ -403,13 +403,14 @@ namespace stripcheck::app
         t.extra_numbers.emplace_back("energy_per_cycle_normalised_step_error", step_error);
       }
     // The stick boundaries' floor: half a node spacing (the sub-node location lies between the
-    // last stick and first slip node), a whole one in frictional and adhesive, whose normal
-    // loading moves the boundary one node at a time (README, BEM) so that the stick/slip pair
-    // itself jitters by a node: frictional b/a_H 0.2, 0.43, 0.92 (f = 0.2) at S = 20-80 fell
-    // short of the S = 320-640 value by up to 0.56x with half a spacing (b/a_H = 0.43, S = 80:
-    // 0.0083 a off, bar 0.0063 a), none with one; Mindlin's boundaries, moved by Q, covered
-    // with half (1.09x or more; b/a_H 0.16-10, S = 20-160, measured 2026-12-22).
-    const bool   node_by_node = s.regime == bem::Regime::frictional || s.regime == bem::Regime::adhesive;
+    // last stick and first slip node), a whole one in frictional, whose normal loading moves
+    // the boundary one node at a time (README, BEM) so that the stick/slip pair itself jitters
+    // by a node: frictional b/a_H 0.2, 0.43, 0.92 (f = 0.2) at S = 20-80 fell short of the
+    // S = 320-640 value by up to 0.56x with half a spacing (b/a_H = 0.43, S = 80: 0.0083 a
+    // off, bar 0.0063 a), none with one; Mindlin's boundaries, moved by Q, covered with half
+    // (1.09x or more; b/a_H 0.16-10, S = 20-160, measured 2026-12-22). Adhesive's are the
+    // contact's edges, x/a = -1 and 1 on every level.
+    const bool   node_by_node = s.regime == bem::Regime::frictional;
     const double stick_floor  = (node_by_node ? 1.0 : 0.5) / S;
     if (!t.stick_zones.empty())
       t.stick_zones_error = compare::stick_zone_errors(t.stick_zones, t.coarser.front().stick_zones, 1.0 / S,
