@@ -39,6 +39,17 @@ namespace stripcheck::testing
     return std::regex_search(json, m, re) ? std::stod(m[1]) : std::nan("");
   }
 
+  /// The normal load P that gives b/a_H on the default scene (b = 1, R = 1000, mu = 1:
+  /// P = pi a_H^2/(4 (1 - nu) R)), to 17 digits, for `--set "load/normal load=..."`.
+  inline std::string normal_load_at(double b_over_aH, double nu)
+  {
+    const double       aH = 1.0 / b_over_aH;
+    std::ostringstream s;
+    s.precision(17);
+    s << M_PI * aH * aH / (4 * (1 - nu) * 1000.0);
+    return s.str();
+  }
+
   /// The comma-separated fields of one CSV line (no quoting: stripcheck writes none).
   inline std::vector<std::string> csv_fields(const std::string &line)
   {

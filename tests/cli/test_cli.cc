@@ -40,15 +40,10 @@ namespace
     for (const auto &e : fs::directory_iterator(out.parent_path()))
       EXPECT_EQ(e.path().filename().string().find(".rejected.partial"), std::string::npos);
   }
-  // The --set entries of a scene at b/a_H with the load prescribed (the default scene's b = 1,
-  // R = 1000, mu = 1: P = pi a_H^2/(4 (1 - nu) R)), to 17 digits.
+  // The --set entries of the default scene at b/a_H with the load prescribed.
   std::string load_at(double b_over_aH, double nu)
   {
-    const double       aH = 1.0 / b_over_aH;
-    std::ostringstream s;
-    s.precision(17);
-    s << " --set \"load/b over a=0\" --set \"load/normal load=" << M_PI * aH * aH / (4 * (1 - nu) * 1000.0) << "\"";
-    return s.str();
+    return " --set \"load/b over a=0\" --set \"load/normal load=" + normal_load_at(b_over_aH, nu) + "\"";
   }
 } // namespace
 

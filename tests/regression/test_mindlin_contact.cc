@@ -15,7 +15,6 @@
 #include <cmath>
 #include <iostream>
 #include <regex>
-#include <sstream>
 #include <string>
 
 namespace
@@ -110,13 +109,9 @@ TEST(MindlinContact, TheCentredMeshCancelsTheEdgesErrorsInEInAThickStripHeavy)
 // (its p_max/p_H bar 1e-6; S = 320 and 640 give the same to 2e-7), at the same prescribed load.
 TEST(MindlinContact, ThePeakPressureBarCoversAStickBoundaryAtThePeakHeavy)
 {
-  const double b_over_aH = 0.43, nu = 0.3;
-  const double aH = 1.0 / b_over_aH; // b = 1, R = 1000, mu = 1 (the default scene's)
-  std::ostringstream load;
-  load.precision(17);
-  load << M_PI * aH * aH / (4 * (1 - nu) * 1000.0);
+  const std::string load = normal_load_at(0.43, 0.3);
   auto thin = [&](const std::string &tag, const std::string &args) {
-    return solve("peak-" + tag, "--set \"load/normal load=" + load.str() + "\" " + args, "0");
+    return solve("peak-" + tag, "--set \"load/normal load=" + load + "\" " + args, "0");
   };
   const std::string bem = thin("bem", "--solver bem --set \"bem/elements per half-width=160\"");
   const double      p = summary_number(bem, "pmax_over_pH"), p_bar = summary_number(bem, "pmax_over_pH_error");
