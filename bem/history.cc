@@ -838,7 +838,8 @@ namespace stripcheck::bem
     };
 
     NormalStep normal_step(const InfluenceTable &t, const History &hist, double c_prev, double f, bool full_stick,
-                           internal::ReusedFactorisation &solver, int advance_hint = 0)
+                           internal::ReusedFactorisation &solver, int advance_hint = 0,
+                           const State *prev_state = nullptr)
     {
       const int S = static_cast<int>(t.elements_per_half_width());
       const double h = 1.0 / (S * t.b_over_a());
@@ -900,17 +901,14 @@ namespace stripcheck::bem
         }
       else
         {
-          // The stable reading of note 8: take the largest stick zone with no stick node
-          // above f p. A stick zone that holds also holds when smaller (the reading the
-          // node-by-node search of the paper makes too), so the largest valid advance is found
-          // by a search from a predicted advance `advance_hint` (nodes of this step's grid
-          // beyond the frozen zone M0; see solve_history for the prediction): that advance,
-          // then up or down in doubling strides to the first change of validity, then
-          // bisection. Under that monotonicity any start finds the same zone; measured: the
-          // same zones as the node-by-node search on every regression scene, and the same
-          // summaries as the search from the last step's advance (issue 15), in 1 solve a
-          // step while the contact sticks fully and 2-4 while the boundary moves. Only when
-          // no advance holds is the static zone solved, and receded from if it fails.
+          // Every step after the first: the advance a Coulomb increment asks for (below).
+          // The first step (no previous state) takes the stable reading of note 8, the
+          // largest stick zone with no stick node above f p. A stick zone that holds also
+          // holds when smaller, so the largest valid advance is found by a search from a
+          // predicted advance `advance_hint` (nodes of this step's grid beyond the frozen zone
+          // M0; see solve_history for the prediction): that advance, then up or down in
+          // doubling strides to the first change of validity, then bisection. Only when no
+          // advance holds is the static zone solved, and receded from if it fails.
           unsigned n_solves = 0;
           std::map<int, std::pair<bool, NormalStep>> advanced; // trials by M
           auto advance_to = [&](int M) {
@@ -926,7 +924,118 @@ namespace stripcheck::bem
             return it->second.first;
           };
           bool found = false;
-          if (M0 < S)
+          if (prev_state && M0 < S)
+            {
+              // The advance a Coulomb increment asks for (note 8, step 5), not the largest
+              // zone the bound allows: a node that slipped in the last step sticks only when
+              // its slip would now oppose its traction, and a node entering the contact next to
+              // the zone sticks from its first contact. The largest valid zone re-stuck
+              // slipping nodes at the limit behind a receding boundary (a band of nodes with
+              // margins 1e-5 to 1e-3 f p_H), whose width and phase set the reported boundary:
+              // frictional b/a_H = 0.92 gave c/a 0.5500, 0.5380, 0.5438, 0.5376, 0.5421 at
+              // S = 40-640; with this rule 0.5290, 0.5377, 0.5357, 0.5356, 0.5361 (measured
+              // 2026-12-22). Search: the smallest consistent advance (consistency grows with
+              // the advance), in doubling strides from M0 and bisection; then the largest
+              // valid zone up to it; the static zone, receded from while it fails, when none.
+              auto wants_more = [&](const State &s, const Config &c, int M) {
+                if (M + 1 == S || !previous_u(*prev_state, (M + 1) * h))
+                  return true; // node M + 1 enters the contact next to the zone (or is the edge)
+                for (double x : slip_against(s, *prev_state, c))
+                  if (std::abs(x) * S > M + 0.5)
+                    return true;
+                return false;
+              };
+              Config c0 = make(M0, false);
+              State  s0 = solve_symmetric_config(t, c0, f, solver);
+              ++n_solves;
+              int target = M0;
+              if (wants_more(s0, c0, M0))
+                {
+                  auto wants_at = [&](int M) {
+                    advance_to(M);
+                    const NormalStep &tr = advanced.at(M).second;
+                    return wants_more(tr.state, tr.config, M);
+                  };
+                  int lo = M0, hi = S; // lo wants more; hi is consistent (S: nothing left)
+                  const int start = std::min(S, M0 + std::max(1, advance_hint));
+                  if (start < S && wants_at(start))
+                    {
+                      lo = start;
+                      for (int stride = 1; lo + stride < S; stride *= 2)
+                        {
+                          if (!wants_at(lo + stride))
+                            {
+                              hi = lo + stride;
+                              break;
+                            }
+                          lo += stride;
+                        }
+                    }
+                  else
+                    {
+                      hi = start;
+                      for (int stride = 1; hi - stride > M0; stride *= 2)
+                        {
+                          if (wants_at(hi - stride))
+                            {
+                              lo = hi - stride;
+                              break;
+                            }
+                          hi -= stride;
+                        }
+                    }
+                  while (hi - lo > 1)
+                    {
+                      const int M = (lo + hi) / 2;
+                      (wants_at(M) ? lo : hi) = M;
+                    }
+                  target = hi;
+                }
+              // The largest valid advance in (M0, target] (validity shrinks with the advance).
+              if (target > M0)
+                {
+                  int lo = M0, hi = target + 1; // valid (or M0), invalid
+                  if (advance_to(target))
+                    lo = target;
+                  else
+                    {
+                      hi = target;
+                      for (int stride = 1; hi - stride > M0; stride *= 2)
+                        {
+                          if (advance_to(hi - stride))
+                            {
+                              lo = hi - stride;
+                              break;
+                            }
+                          hi -= stride;
+                        }
+                      while (hi - lo > 1)
+                        {
+                          const int M = (lo + hi) / 2;
+                          (advance_to(M) ? lo : hi) = M;
+                        }
+                    }
+                  if (lo > M0)
+                    {
+                      best = advanced.at(lo).second;
+                      found = true;
+                    }
+                }
+              if (!found)
+                {
+                  found = valid(s0, M0);
+                  best = {s0, c0, M0, false, M0, 0, 0, 0};
+                  for (int M = M0 - 1; M >= 0 && !found; --M)
+                    {
+                      Config c = make(M, false);
+                      State s = solve_symmetric_config(t, c, f, solver);
+                      ++n_solves;
+                      best = {s, c, M, false, M0, 0, 0, 0};
+                      found = valid(s, M);
+                    }
+                }
+            }
+          else if (M0 < S)
             {
               // Largest valid advance in (M0, S]: from the predicted one `start`, up in
               // doubling strides to the first invalid one, or down in doubling strides to the
@@ -1427,7 +1536,7 @@ namespace stripcheck::bem
     const std::vector<double> Bs = march(B0, B_end, p.b_over_a_step, p.waypoints);
     auto take_step = [&](double B) {
       const InfluenceTable t(S, B, p.quadrature);
-      NormalStep st = normal_step(t, hist, c, f, full_stick, solver, advance_two_back);
+      NormalStep st = normal_step(t, hist, c, f, full_stick, solver, advance_two_back, prev ? &*prev : nullptr);
       const std::vector<double> against = prev ? slip_against(st.state, *prev, st.config) : std::vector<double>();
       return std::make_pair(st, against);
     };

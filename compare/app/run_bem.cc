@@ -403,15 +403,17 @@ namespace stripcheck::app
         t.extra_numbers.emplace_back("energy_per_cycle_normalised_step_error", step_error);
       }
     // The stick boundaries' floor: half a node spacing (the sub-node location lies between the
-    // last stick and first slip node), a whole one in frictional, whose normal loading moves
-    // the boundary one node at a time (README, BEM) so that the stick/slip pair itself jitters
-    // by a node: frictional b/a_H 0.2, 0.43, 0.92 (f = 0.2) at S = 20-80 fell short of the
-    // S = 320-640 value by up to 0.56x with half a spacing (b/a_H = 0.43, S = 80: 0.0083 a
-    // off, bar 0.0063 a), none with one; Mindlin's boundaries, moved by Q, covered with half
-    // (1.09x or more; b/a_H 0.16-10, S = 20-160, measured 2026-12-22). Adhesive's are the
-    // contact's edges, x/a = -1 and 1 on every level.
+    // last stick and first slip node), one and a half in frictional, whose normal loading
+    // moves the boundary node by node and sticks a slipping node only once its slip would
+    // oppose its traction, so that an advancing boundary lags by about a node: frictional
+    // b/a_H = 0.2 (f = 0.2) at S = 20, 40, 80 lies 0.99, 0.97, 0.98 spacings inside the S = 640
+    // value, which is itself uncertain by about its own spacing (0.6000, 0.6031, 0.6016 at
+    // S = 160, 320, 640); with one spacing those bars covered at 1.03-1.20x, b/a_H 0.43 and
+    // 0.92 at 1.15x or more (measured 2026-12-22). Mindlin's boundaries, moved by Q, covered
+    // with half (1.09x or more; b/a_H 0.16-10, S = 20-160). Adhesive's are the contact's
+    // edges, x/a = -1 and 1 on every level.
     const bool   node_by_node = s.regime == bem::Regime::frictional;
-    const double stick_floor  = (node_by_node ? 1.0 : 0.5) / S;
+    const double stick_floor  = (node_by_node ? 1.5 : 0.5) / S;
     if (!t.stick_zones.empty())
       t.stick_zones_error = compare::stick_zone_errors(t.stick_zones, t.coarser.front().stick_zones, 1.0 / S,
                                                        1.0 / levels[levels.size() - 2], stick_floor);

@@ -95,8 +95,9 @@ namespace stripcheck::app
                         "load step, 0.001 <= step <= 0.2. 0: automatic, 0.04 in mindlin and "
                         "fretting (between steps of 0.0025 and 0.04 the normal loading's step "
                         "moves a/a_H, p_max/p_H, e/a, q_max and W* by at most 2e-6 and a stick "
-                        "boundary by at most 3e-4 a), 0.01 in adhesive and frictional (0.04 moves q_max by 1e-4 p_H "
-                        "there). The error bars add the march's own error from one more solve "
+                        "boundary by at most 3e-4 a), 0.01 in adhesive (0.04 moves q_max by 1e-4 p_H there), "
+                        "min(0.01, max(0.0025, 0.8/S)) in frictional (its stick boundary lags by about the "
+                        "step's advance: 0.006 a at b/a_H = 0.2, S = 160 with 0.01). The error bars add the march's own error from one more solve "
                         "at S/2 with twice the step; the echo shows the step used.");
       prm.leave_subsection();
       prm.enter_subsection("fem");
@@ -443,6 +444,7 @@ namespace stripcheck::app
     s.elements_per_half_width = static_cast<unsigned int>(S);
     require(finite(s.b_over_a_step) && s.b_over_a_step >= 0.0 && s.b_over_a_step <= 0.2,
             "bem/b over a step", fmt(s.b_over_a_step), "must satisfy 0.001 <= step <= 0.2 (or 0: automatic)");
+    bool automatic_frictional_step = false;
     if (s.b_over_a_step == 0.0)
       {
         // Measured (README, Benchmarks): in mindlin and fretting the march's step moves a/a_H,
@@ -450,7 +452,9 @@ namespace stripcheck::app
         // S = 40 .. 80) and the stick boundaries by at most 3e-4 a (b/a = 50), far inside the
         // discretisation's bars; in frictional and adhesive the stick zone locked during the
         // normal loading carries its history and 0.04 moves q_max by 1e-4 p_H.
+        // Frictional: refined with S below, once S is known (automatic_frictional_step).
         s.b_over_a_step = s.regime == "mindlin" || s.regime == "fretting" ? 0.04 : 0.01;
+        automatic_frictional_step = s.regime == "frictional";
         prm.enter_subsection("bem");
         prm.set("b over a step", s.b_over_a_step);
         prm.leave_subsection();
@@ -618,6 +622,22 @@ namespace stripcheck::app
         s.elements_per_half_width = static_cast<unsigned int>(std::max(20.0, std::min(cap, want)));
         prm.enter_subsection("bem");
         prm.set("elements per half-width", static_cast<long int>(s.elements_per_half_width));
+        prm.leave_subsection();
+      }
+    if (automatic_frictional_step)
+      {
+        // Frictional: a slipping node sticks once its slip would oppose its traction, so a
+        // stick boundary advancing through the contact lags by about the step's advance,
+        // (c/a + d(c/a)/d ln a) x step x a, up to step x a: at b/a_H = 0.2 (c/a 0.59 -> 0.60
+        // over the last 1 % of a) the boundary at S = 160 was 0.5938 a at the step 0.01 and
+        // 0.6000 a at 0.005, 0.0025 and 0.00125 (measured 2026-12-22). 0.8/S keeps the lag
+        // under a node spacing: 0.01 up to S = 80 (every automatic S from b/a = 0.1 up),
+        // 0.005 at 160, 0.0025 at 320 (S = 320 in 9 s at b/a_H = 0.92), and no finer: at
+        // S = 640 the step 0.0025 took 4.3 min (b/a_H = 0.2) and each halving about doubles
+        // it; the lag there, about 1.5 node spacings, is in the march's step error of the bars.
+        s.b_over_a_step = std::min(0.01, std::max(0.0025, 0.8 / s.elements_per_half_width));
+        prm.enter_subsection("bem");
+        prm.set("b over a step", s.b_over_a_step);
         prm.leave_subsection();
       }
     if (s.load_ratio_step == 0.0)

@@ -385,6 +385,40 @@ TEST(Cli, BemLoadRatioStepFollowsSHeavy)
   EXPECT_TRUE(step_echoed(solve_at(160), "0.02"));
 }
 
+// The BEM's frictional stick boundary converges with S (issue 11, item 3): the march sticks a
+// slipping node once its slip would oppose its traction, and its automatic b/a step follows S
+// (min(0.01, 0.8/S)), so the boundary's change per doubling falls. Measured at b/a = 1,
+// f = 0.2 (2026-12-22): c/a 0.5309, 0.5376, 0.5360, 0.5355 at S = 40-320, changes 6.7e-3,
+// 1.6e-3, 5e-4 (the largest valid zone gave 0.5309, 0.5376, 0.5375, 0.5355 and, at
+// b/a_H = 0.92, 0.5438 and 0.5421 at S = 160 and 640, 0.5376 at 320). Bounds: each change at
+// most half the one before; S = 160 within 0.005 a of the first-order limit from 160 and 320.
+TEST(Cli, BemFrictionalStickBoundaryConvergesWithSHeavy)
+{
+  std::vector<double> c;
+  for (const int S : {40, 80, 160, 320})
+    {
+      const fs::path out = scratch("bem-frictional-c-" + std::to_string(S));
+      fs::remove_all(out);
+      const RunResult r = run("solve " + default_scene + " --solver bem --out " + out.string() +
+                              " --set regime=frictional --set \"load/b over a=1\" --set \"load/friction coefficient=0.2\""
+                              " --set \"bem/error estimate=false\" --set \"bem/elements per half-width=" +
+                              std::to_string(S) + "\"");
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      const std::string summary = slurp(out / "summary.json");
+      const std::regex  zone("\"stick_zones\": \\[\\[(-?[0-9.eE+-]+), (-?[0-9.eE+-]+)\\]\\]");
+      std::smatch       m;
+      ASSERT_TRUE(std::regex_search(summary, m, zone)) << "one stick zone at S = " << S;
+      EXPECT_NEAR(std::stod(m[1]), -std::stod(m[2]), 1e-12) << "symmetric at S = " << S;
+      c.push_back(std::stod(m[2]));
+      if (S == 320)
+        EXPECT_TRUE(std::regex_search(slurp(out / "parameters.prm"), std::regex("set b over a step +=  *0.0025 ")));
+    }
+  for (std::size_t k = 2; k < c.size(); ++k)
+    EXPECT_LE(std::abs(c[k] - c[k - 1]), 0.5 * std::abs(c[k - 1] - c[k - 2])) << "S = " << (40 << k);
+  const double limit = 2 * c[3] - c[2];
+  EXPECT_LT(std::abs(c[2] - limit), 0.005);
+}
+
 TEST(Cli, AutomaticFemResolutionEntries)
 {
   expect_rejected("fem/elements per hertz half-width=0.5", "fem/elements per hertz half-width", "0.5",

@@ -282,11 +282,13 @@ TEST(Report, RendersInChromiumWithEveryPictureHeavy)
   std::cout << "report screenshot: " << shot << "\n";
 }
 
-// f = 0.01: a stick zone of about one FEM node, which neither solver resolves; its
-// boundaries are unresolved (their error bars exceed the tolerance), never judged.
+// f = 0.01: a stick zone of one BEM node and about one FEM node. At the scene's S = 80 both
+// solvers put its boundaries within their bars of x = 0 (BEM +-0.019 a, FEM +-0.025 a), inside
+// the 0.05 a tolerance; at S = 20 the BEM's bar is 1.5 node spacings, 0.075 a, so the combined
+// error exceeds the tolerance and the boundaries are unresolved, never judged.
 TEST(Compare, UnresolvedStickZoneIsSaidSo)
 {
-  const Outcome o = compare("extreme-frictional-f001");
+  const Outcome o = compare("extreme-frictional-f001", "--set \"bem/elements per half-width=20\"");
   EXPECT_EQ(o.code, 4) << o.err;
   const std::string md = slurp(o.out / "comparison.md");
   ASSERT_NE(md.find("| stick zone 1 start |"), std::string::npos);

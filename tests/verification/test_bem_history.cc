@@ -201,14 +201,18 @@ TEST(Frictional, InvariantsOnEveryStep)
   EXPECT_NEAR(s.e_over_a, 0.0, 1e-10);
 }
 
-TEST(Frictional, SlipAgainstTractionFallsWithS)
+TEST(Frictional, SlipAgainstTractionStaysRareAndFallsWithS)
 {
   // Note 8: on steps where the stick zone shrinks, a few nodes just outside it may slip
-  // against their traction (no nodal configuration satisfies both conditions). Their
-  // share of all slipping node-steps must fall as S grows (measured: 17 %, 5.7 %, 4.1 %).
-  double share[3];
-  int i = 0;
-  for (unsigned S : {10u, 20u, 40u})
+  // against their traction (no nodal configuration satisfies both conditions). The march
+  // sticks a slipping node once its slip would oppose its traction, so such node-steps are
+  // left only where the Coulomb bound forbids the sticking: measured 1.8, 1.7, 2.4, 1.3 and
+  // 0.4 % of all slipping node-steps at S = 10-160 (2026-12-22; the largest valid zone of
+  // the earlier search left 17, 5.7 and 4.1 % at S = 10-40). Bound: 3 % at every S, the
+  // largest measured with a margin of a quarter; and the finest at most a third of the
+  // coarsest (they fall with S, though not at every doubling).
+  std::vector<double> share;
+  for (unsigned S : {10u, 20u, 40u, 80u, 160u})
     {
       Problem p = problem(Regime::frictional, S, 0.3);
       unsigned against = 0, slipping = 0;
@@ -219,11 +223,11 @@ TEST(Frictional, SlipAgainstTractionFallsWithS)
       const Solution s = solve(p);
       for (const auto &r : s.steps)
         against += r.n_slip_against_traction;
-      share[i++] = static_cast<double>(against) / slipping;
+      ASSERT_GT(slipping, 0u) << "S = " << S;
+      share.push_back(static_cast<double>(against) / slipping);
+      EXPECT_LT(share.back(), 0.03) << "S = " << S;
     }
-  EXPECT_LT(share[1], share[0]);
-  EXPECT_LT(share[2], share[1]);
-  EXPECT_LT(share[2], 0.06);
+  EXPECT_LT(share.back(), share.front() / 3);
 }
 
 TEST(Frictional, SmallFrictionTendsToFrictionless)
