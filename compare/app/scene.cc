@@ -633,7 +633,7 @@ namespace stripcheck::app
         // 0.6000 a at 0.005, 0.0025 and 0.00125 (measured 2026-12-22). 0.8/S keeps the lag
         // under a node spacing: 0.01 up to S = 80 (every automatic S from b/a = 0.1 up),
         // 0.005 at 160, 0.0025 at 320 (S = 320 in 9 s at b/a_H = 0.92), and no finer: at
-        // S = 640 the step 0.0025 took 4.3 min (b/a_H = 0.2) and each halving about doubles
+        // S = 640 the step 0.0025 took 4.3 min (b/a_H = 0.2, bars off) and each halving about doubles
         // it; the lag there, about 1.5 node spacings, is in the march's step error of the bars.
         s.b_over_a_step = std::min(0.01, std::max(0.0025, 0.8 / s.elements_per_half_width));
         prm.enter_subsection("bem");
