@@ -217,11 +217,17 @@ namespace stripcheck::compare
   /// extrapolating m^2 linearly from the zone's last two nodes (m ~ sqrt(distance) at a
   /// smooth stick/slip transition), clamped to the interval between the two nodes. Zones of
   /// one node, and boundaries at open nodes, keep the rule of stick_zones_from_states.
+  /// max_exponent > 1/2: the margin's exponent is fitted instead, m = A |c - x|^alpha through
+  /// the zone's last three nodes with a positive margin (falling strictly towards the
+  /// boundary), alpha held in [1/2, max_exponent] (at the bound, the last two nodes give c);
+  /// 1/2 is the Cattaneo transition of a receding boundary (mindlin, fretting), while the
+  /// boundary of frictional indentation is seen with alpha of about 0.7 (README, BEM).
   std::vector<std::pair<double, double>> stick_zones_between_nodes(const std::vector<double> &x,
                                                                    const std::vector<double> &p,
                                                                    const std::vector<double> &q,
                                                                    const std::vector<std::string> &state,
-                                                                   double friction_coefficient);
+                                                                   double friction_coefficient,
+                                                                   double max_exponent = 0.5);
 
   /// The peak of a nodal profile y(x) located between nodes: the vertex of the parabola
   /// through the largest nodal value and its two neighbours (the nodal value itself at an end

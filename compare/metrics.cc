@@ -74,7 +74,7 @@ namespace stripcheck::compare
                                                                    const std::vector<double> &p,
                                                                    const std::vector<double> &q,
                                                                    const std::vector<std::string> &state,
-                                                                   double f)
+                                                                   double f, double max_exponent)
   {
     std::vector<std::pair<double, double>> zones = stick_zones_from_states(x, state);
     if (!(f > 0) || !std::isfinite(f))
@@ -103,7 +103,7 @@ namespace stripcheck::compare
         {
           if (std::sqrt(m2(k)) > tiny)
             pos.push_back(k);
-          if (pos.size() == 2 || k == (right ? i : j))
+          if (pos.size() == 3 || k == (right ? i : j))
             break;
         }
       if (pos.size() < 2)
@@ -112,9 +112,50 @@ namespace stripcheck::compare
       const double      d  = m2(in2) - m2(in);
       if (!(d > 0))
         return fallback;
-      const double c  = x[in] + m2(in) * (x[in] - x[in2]) / d;
       const double lo = std::min(x[in], x[out]), hi = std::max(x[in], x[out]);
-      return std::min(hi, std::max(lo, c));
+      const double side = x[out] > x[in] ? 1.0 : -1.0;
+      // m = A |c - x|^alpha through the last two nodes: |c - x_in| = h / (r^(1/alpha) - 1),
+      // r = m_in2 / m_in > 1; alpha = 1/2 is the m^2 line.
+      const double r   = std::sqrt(m2(in2) / m2(in));
+      auto         c_at = [&](double alpha) {
+        return x[in] + side * std::abs(x[in] - x[in2]) / (std::pow(r, 1.0 / alpha) - 1.0);
+      };
+      double alpha = 0.5;
+      if (max_exponent > 0.5 && pos.size() == 3 && m2(pos[2]) > m2(in2))
+        {
+          // The exponent at which the inner pair (in2, pos[2]) puts the zero where the outer
+          // pair does: g(alpha) = c_outer(alpha) - c_inner(alpha), bisected in
+          // [1/2, max_exponent]; without a sign change, the bound with the smaller |g|.
+          const std::size_t in3 = pos[2];
+          const double      r2  = std::sqrt(m2(in3) / m2(in2));
+          auto g = [&](double a) {
+            const double inner = x[in2] + side * std::abs(x[in2] - x[in3]) / (std::pow(r2, 1.0 / a) - 1.0);
+            return c_at(a) - inner;
+          };
+          double a0 = 0.5, a1 = max_exponent, g0 = g(a0), g1 = g(a1);
+          if (std::isfinite(g0) && std::isfinite(g1))
+            {
+              if (g0 * g1 > 0)
+                alpha = std::abs(g0) <= std::abs(g1) ? a0 : a1;
+              else
+                {
+                  for (int it = 0; it < 60; ++it)
+                    {
+                      const double am = 0.5 * (a0 + a1), gm = g(am);
+                      if (gm * g0 > 0)
+                        {
+                          a0 = am;
+                          g0 = gm;
+                        }
+                      else
+                        a1 = am;
+                    }
+                  alpha = 0.5 * (a0 + a1);
+                }
+            }
+        }
+      const double c = alpha == 0.5 ? x[in] + m2(in) * (x[in] - x[in2]) / d : c_at(alpha);
+      return std::isfinite(c) ? std::min(hi, std::max(lo, c)) : fallback;
     };
     const auto runs = stick_runs(state);
     for (std::size_t z = 0; z < runs.size() && z < zones.size(); ++z)

@@ -115,8 +115,9 @@ namespace stripcheck::app
     t.q_over_pH = s.q_over_pH;
     for (auto st : s.state)
       t.state.push_back(bem::to_string(st));
-    // Stick zones between nodes (compare.h), the same rule as the FEM's; full stick
-    // (adhesive) has no slip side.
+    // Stick zones between nodes (compare.h), the FEM's rule with the margin's exponent at
+    // 1/2 in every regime (stick_zone_exponent_bound says why); full stick (adhesive) has no
+    // slip side.
     const double f = s.regime == bem::Regime::adhesive ? std::numeric_limits<double>::infinity()
                                                        : scene.friction_coefficient;
     t.stick_zones = s.stick_zones.empty()

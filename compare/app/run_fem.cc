@@ -276,7 +276,8 @@ namespace stripcheck::app
                 }
         t.stick_zones = compare::stick_zones_between_nodes(
           t.x_over_a, t.p_over_pH, t.q_over_pH, zone_state,
-          r.regime == fem::Regime::adhesive ? std::numeric_limits<double>::infinity() : scene.friction_coefficient);
+          r.regime == fem::Regime::adhesive ? std::numeric_limits<double>::infinity() : scene.friction_coefficient,
+          stick_zone_exponent_bound(scene.regime));
       }
     t.extra_numbers      = {{"n_dofs", r.n_dofs},
                        {"n_cells", r.n_cells},

@@ -730,6 +730,7 @@ namespace stripcheck::app
 
   const HalfPlaneErrorLaw half_plane_error_a{0.381, 1.98}, half_plane_error_pmax{0.61, 2.38};
   double fretting_slip_zone_width(double r) { return 1.0 - std::sqrt(1.0 - r); }
+  double stick_zone_exponent_bound(const std::string &regime) { return regime == "frictional" ? 1.0 : 0.5; }
   bool   is_history_regime(const std::string &r)
   {
     return r == "adhesive" || r == "frictional" || r == "mindlin" || r == "fretting";

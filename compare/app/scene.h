@@ -111,6 +111,18 @@ namespace stripcheck::app
   /// than `fretting_min_slip_zone_nodes` node spacings across it W* is not resolved (measured
   /// at r = 0.05, b/a = 50: 2 nodes -23 %, 4 nodes -5 %).
   double fretting_slip_zone_width(double tangential_load_ratio);
+  /// The FEM's bound of the margin's exponent for stick boundaries located between nodes
+  /// (compare::stick_zones_between_nodes): 1 in frictional, whose indentation boundary the
+  /// FEM's nodes (a_H/(2N) apart) see with m ~ |c - x|^0.7 (b/a_H = 0.92, N = 16: the m^2 line
+  /// 0.015 a inside the BEM's boundary, the fitted exponent 0.003 a; on b/a_H 0.2-1, N = 8-20
+  /// the mean error 0.018 -> 0.009 a; README, Error bars); 1/2, the Cattaneo transition, where
+  /// Q moves the boundaries (mindlin, fretting: a fitted exponent raised the FEM's median
+  /// error from 0.005 to 0.008 a on the Mindlin battery). The BEM keeps 1/2 in every regime:
+  /// the fitted exponent moved its frictional boundaries at S = 20-160 towards the S = 640
+  /// values by 0.0002-0.011 a at b/a_H 0.2-0.92, but away at b/a = 1 (S = 20: 0.5229 ->
+  /// 0.5500 a, the limit 0.5355; S = 160: 0.5360 -> 0.5372), where with 1/2 the change per
+  /// doubling falls from S = 40 and with the fitted exponent it does not (measured 2026-12-22).
+  double stick_zone_exponent_bound(const std::string &regime);
   /// The history regimes (adhesive, frictional, mindlin, fretting): the BEM marches in b/a,
   /// the FEM steps through a load history, and each has stick zones.
   bool is_history_regime(const std::string &regime);

@@ -393,8 +393,9 @@ TEST(Converge, ResolutionStudyShowsTheOrdersAndBothReferencesAgree)
 }
 
 // Issue 11, item 3: the FEM's sub-node stick boundaries at N = 16 lie within 0.01 a of the
-// BEM's (S = 160, its bar 0.003-0.006 a). Measured differences: frictional b/a = 0.6 0.0066 a,
-// Mindlin b/a = 1 0.0023 and 0.0020 a.
+// BEM's (S = 160, its bar 0.003-0.006 a). Measured differences: frictional b/a = 0.6 0.0025 a
+// (0.0066 a before the FEM's frictional boundaries fitted the margin's exponent), Mindlin
+// b/a = 1 0.0023 and 0.0020 a.
 TEST(Compare, FemStickBoundariesAtN16WithinOneHundredthOfAHeavy)
 {
   for (const char *scene : {"frictional-f02-b06", "mindlin-b1-q05"})

@@ -108,6 +108,49 @@ TEST(StickZonesBetweenNodes, CattaneoBoundaryBetweenNodes)
     }
 }
 
+// The fitted exponent (max_exponent > 1/2): a margin m = A (c - |x|)^alpha sampled at the nodes
+// gives c back to round-off for alpha in [1/2, max_exponent], wherever c falls between nodes,
+// and the m^2 line (the default) misses it by a fraction of a spacing for alpha > 1/2. Outside
+// the bound the exponent is held at the bound (alpha = 1.5 read with alpha = 1: inside c, not
+// beyond the first slip node). The Cattaneo case (alpha = 1/2) is the same with either rule.
+TEST(StickZonesBetweenNodes, FittedExponentRecoversAPowerLawBoundary)
+{
+  const double f = 0.2;
+  auto profile = [&](int S, double c, double alpha, std::vector<double> &x, std::vector<double> &p,
+                     std::vector<double> &q, std::vector<std::string> &st) {
+    x.clear(), p.clear(), q.clear(), st.clear();
+    for (int m = -S; m <= S; ++m)
+      {
+        const double xm = static_cast<double>(m) / S, pm = std::sqrt(std::max(0.0, 1 - xm * xm));
+        const double margin = std::abs(xm) < c ? 0.1 * std::pow(c - std::abs(xm), alpha) : 0.0;
+        x.push_back(xm);
+        p.push_back(pm);
+        q.push_back(-(xm > 0 ? 1 : -1) * (f * pm - margin));
+        st.push_back(std::abs(m) == S ? "slip" : std::abs(xm) < c ? "stick" : "slip");
+      }
+  };
+  std::vector<double>      x, p, q;
+  std::vector<std::string> st;
+  for (const double alpha : {0.5, 0.7, 1.0})
+    for (const double c : {0.5371, 0.5437, 0.5492})
+      {
+        profile(40, c, alpha, x, p, q, st);
+        const auto fitted = stick_zones_between_nodes(x, p, q, st, f, 1.0);
+        ASSERT_EQ(fitted.size(), 1u);
+        EXPECT_NEAR(fitted[0].second, c, 1e-9) << "alpha = " << alpha << ", c = " << c;
+        EXPECT_NEAR(fitted[0].first, -c, 1e-9) << "alpha = " << alpha << ", c = " << c;
+        const double sqrt_rule = stick_zones_between_nodes(x, p, q, st, f)[0].second;
+        if (alpha == 0.5)
+          EXPECT_NEAR(sqrt_rule, c, 1e-9);
+        else
+          EXPECT_LT(sqrt_rule, c - 1e-3) << "alpha = " << alpha << ", c = " << c; // the m^2 line stops short
+      }
+  profile(40, 0.5437, 1.5, x, p, q, st);
+  const double held = stick_zones_between_nodes(x, p, q, st, f, 1.0)[0].second;
+  EXPECT_LT(held, 0.5437);
+  EXPECT_GE(held, 0.525); // the last stick node, x = 21/40
+}
+
 // Adhesive (f infinite) and zones ending at open nodes keep the node rule; one-node zones too.
 TEST(StickZonesBetweenNodes, NodeRuleWhereThereIsNoSlipSide)
 {
