@@ -469,7 +469,7 @@ namespace stripcheck::app
       << (pre_asymptotic ? " and, the coarsest level's node spacing exceeding b (not yet asymptotic), at least the "
                            "whole correction"
                          : "")
-      << "; stick boundaries: max(" << (node_by_node ? "a node spacing" : "half a node spacing")
+      << "; stick boundaries: max(" << (node_by_node ? "1.5 node spacings" : "half a node spacing")
       << ", first-order change from S/2)"
       << (history ? "; plus the march's step error (S/2 at twice the b/a step against S/2)" : "");
     t.error_estimate_method = m.str();

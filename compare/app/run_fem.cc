@@ -916,7 +916,8 @@ namespace stripcheck::app
                                 "the whole correction"
                               : "")
         << (e_own_sequence ? "; e's bar from e's own sequence, (a_right - a_left)/2 on each level" : "")
-        << "; stick boundaries: max(a node spacing, first-order change from the next level)"
+        << "; stick boundaries" << (in.scene.regime == "frictional" ? " (located with the margin's exponent fitted)" : "")
+        << ": max(a node spacing, first-order change from the next level)"
         << (hv.computed ? "; plus the load stepping's error, 3x the change of the run's own mesh with half the "
                           "increments (one march more)"
                         : "")
