@@ -837,6 +837,53 @@ namespace stripcheck::bem
       unsigned n_solves = 0;
     };
 
+    // The largest k in [lo, hi) at which pred holds, for a pred that holds up to some k and
+    // fails beyond it (pred(lo) is taken to hold and pred(hi) to fail; neither is evaluated):
+    // from `start`, up in doubling strides to the first failure or down in doubling strides to
+    // the first success, then bisection. Under that monotonicity any start finds the same k.
+    template <class Pred>
+    int last_holding(int lo, int hi, int start, Pred pred)
+    {
+      start = std::max(lo + 1, std::min(hi - 1, start));
+      if (start > lo && start < hi)
+        {
+          if (pred(start))
+            {
+              lo = start;
+              for (int stride = 1; lo < hi - 1; stride *= 2)
+                {
+                  const int M = std::min(hi - 1, lo + stride);
+                  if (!pred(M))
+                    {
+                      hi = M;
+                      break;
+                    }
+                  lo = M;
+                }
+            }
+          else
+            {
+              hi = start;
+              for (int stride = 1; hi > lo + 1; stride *= 2)
+                {
+                  const int M = std::max(lo + 1, hi - stride);
+                  if (pred(M))
+                    {
+                      lo = M;
+                      break;
+                    }
+                  hi = M;
+                }
+            }
+        }
+      while (hi - lo > 1)
+        {
+          const int M = lo + (hi - lo) / 2;
+          (pred(M) ? lo : hi) = M;
+        }
+      return lo;
+    }
+
     NormalStep normal_step(const InfluenceTable &t, const History &hist, double c_prev, double f, bool full_stick,
                            internal::ReusedFactorisation &solver, int advance_hint = 0,
                            const State *prev_state = nullptr)
@@ -956,65 +1003,14 @@ namespace stripcheck::bem
                     const NormalStep &tr = advanced.at(M).second;
                     return wants_more(tr.state, tr.config, M);
                   };
-                  int lo = M0, hi = S; // lo wants more; hi is consistent (S: nothing left)
-                  const int start = std::min(S, M0 + std::max(1, advance_hint));
-                  if (start < S && wants_at(start))
-                    {
-                      lo = start;
-                      for (int stride = 1; lo + stride < S; stride *= 2)
-                        {
-                          if (!wants_at(lo + stride))
-                            {
-                              hi = lo + stride;
-                              break;
-                            }
-                          lo += stride;
-                        }
-                    }
-                  else
-                    {
-                      hi = start;
-                      for (int stride = 1; hi - stride > M0; stride *= 2)
-                        {
-                          if (wants_at(hi - stride))
-                            {
-                              lo = hi - stride;
-                              break;
-                            }
-                          hi -= stride;
-                        }
-                    }
-                  while (hi - lo > 1)
-                    {
-                      const int M = (lo + hi) / 2;
-                      (wants_at(M) ? lo : hi) = M;
-                    }
-                  target = hi;
+                  // The last advance that still wants more (M0 does; S, with nothing left to
+                  // slip, does not), plus one.
+                  target = 1 + last_holding(M0, S, M0 + std::max(1, advance_hint), wants_at);
                 }
               // The largest valid advance in (M0, target] (validity shrinks with the advance).
               if (target > M0)
                 {
-                  int lo = M0, hi = target + 1; // valid (or M0), invalid
-                  if (advance_to(target))
-                    lo = target;
-                  else
-                    {
-                      hi = target;
-                      for (int stride = 1; hi - stride > M0; stride *= 2)
-                        {
-                          if (advance_to(hi - stride))
-                            {
-                              lo = hi - stride;
-                              break;
-                            }
-                          hi -= stride;
-                        }
-                      while (hi - lo > 1)
-                        {
-                          const int M = (lo + hi) / 2;
-                          (advance_to(M) ? lo : hi) = M;
-                        }
-                    }
+                  const int lo = last_holding(M0, target + 1, target, advance_to);
                   if (lo > M0)
                     {
                       best = advanced.at(lo).second;
@@ -1037,44 +1033,9 @@ namespace stripcheck::bem
             }
           else if (M0 < S)
             {
-              // Largest valid advance in (M0, S]: from the predicted one `start`, up in
-              // doubling strides to the first invalid one, or down in doubling strides to the
-              // first valid one (none: no advance holds), then bisection between the two.
-              const int start = std::min(S, M0 + std::max(1, advance_hint));
-              int lo = M0, hi = S + 1; // valid (or M0) and invalid (or S + 1)
-              if (advance_to(start))
-                {
-                  lo = start;
-                  for (int stride = 1; lo < S; stride *= 2)
-                    {
-                      const int M = std::min(S, lo + stride);
-                      if (!advance_to(M))
-                        {
-                          hi = M;
-                          break;
-                        }
-                      lo = M;
-                    }
-                }
-              else
-                {
-                  hi = start;
-                  for (int stride = 1; hi > M0 + 1; stride *= 2)
-                    {
-                      const int M = std::max(M0 + 1, hi - stride);
-                      if (advance_to(M))
-                        {
-                          lo = M;
-                          break;
-                        }
-                      hi = M;
-                    }
-                }
-              while (hi - lo > 1)
-                {
-                  const int M = (lo + hi) / 2;
-                  (advance_to(M) ? lo : hi) = M;
-                }
+              // Largest valid advance in (M0, S], searched from the predicted one (M0 itself:
+              // no advance holds).
+              const int lo = last_holding(M0, S + 1, M0 + std::max(1, advance_hint), advance_to);
               if (lo > M0)
                 {
                   best = advanced.at(lo).second;
