@@ -971,6 +971,7 @@ namespace stripcheck::bem
             return it->second.first;
           };
           bool found = false;
+          std::optional<std::pair<Config, State>> static_zone; // M0's zone, once solved
           if (prev_state && M0 < S)
             {
               // The advance a Coulomb increment asks for (note 8, step 5), not the largest
@@ -992,8 +993,9 @@ namespace stripcheck::bem
                     return true;
                 return false;
               };
-              Config c0 = make(M0, false);
-              State  s0 = solve_symmetric_config(t, c0, f, solver);
+              static_zone.emplace(make(M0, false), State{});
+              auto &[c0, s0] = *static_zone;
+              s0 = solve_symmetric_config(t, c0, f, solver);
               ++n_solves;
               int target = M0;
               if (wants_more(s0, c0, M0))
@@ -1017,19 +1019,6 @@ namespace stripcheck::bem
                       found = true;
                     }
                 }
-              if (!found)
-                {
-                  found = valid(s0, M0);
-                  best = {s0, c0, M0, false, M0, 0, 0, 0};
-                  for (int M = M0 - 1; M >= 0 && !found; --M)
-                    {
-                      Config c = make(M, false);
-                      State s = solve_symmetric_config(t, c, f, solver);
-                      ++n_solves;
-                      best = {s, c, M, false, M0, 0, 0, 0};
-                      found = valid(s, M);
-                    }
-                }
             }
           else if (M0 < S)
             {
@@ -1044,9 +1033,15 @@ namespace stripcheck::bem
             }
           if (!found)
             {
-              Config c0 = make(M0, false);
-              State s0 = solve_symmetric_config(t, c0, f, solver);
-              ++n_solves;
+              // The static zone (solved already by the consistent search), receded from while
+              // it fails.
+              if (!static_zone)
+                {
+                  static_zone.emplace(make(M0, false), State{});
+                  static_zone->second = solve_symmetric_config(t, static_zone->first, f, solver);
+                  ++n_solves;
+                }
+              const auto &[c0, s0] = *static_zone;
               found = valid(s0, M0);
               best = {s0, c0, M0, false, M0, 0, 0, 0};
               for (int M = M0 - 1; M >= 0 && !found; --M)
