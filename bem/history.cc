@@ -982,9 +982,10 @@ namespace stripcheck::bem
               // margins 1e-5 to 1e-3 f p_H), whose width and phase set the reported boundary:
               // frictional b/a_H = 0.92 gave c/a 0.5500, 0.5380, 0.5438, 0.5376, 0.5421 at
               // S = 40-640; with this rule 0.5306, 0.5380, 0.5375, 0.5376, 0.5375 (measured
-              // 2026-12-22 at the automatic step, S = 640 at 0.01). Search: the smallest consistent advance (consistency grows with
-              // the advance), in doubling strides from M0 and bisection; then the largest
-              // valid zone up to it; the static zone, receded from while it fails, when none.
+              // 2026-12-22 at the automatic step, S = 640 at 0.01). Search: the static zone;
+              // if it wants more, the smallest consistent advance (consistency grows with the
+              // advance) from the predicted one (last_holding); then the largest valid zone up
+              // to it; the static zone, receded from while it fails, when none.
               auto wants_more = [&](const State &s, const Config &c, int M) {
                 if (M + 1 == S || !previous_u(*prev_state, (M + 1) * h))
                   return true; // node M + 1 enters the contact next to the zone (or is the edge)

@@ -221,7 +221,7 @@ namespace stripcheck::compare
   /// the zone's last three nodes with a positive margin (falling strictly towards the
   /// boundary), alpha held in [1/2, max_exponent] (at the bound, the last two nodes give c);
   /// 1/2 is the Cattaneo transition of a receding boundary (mindlin, fretting), while the
-  /// boundary of frictional indentation is seen with alpha of about 0.7 (README, BEM).
+  /// boundary of frictional indentation is seen with alpha of about 0.7 (README, Error bars).
   std::vector<std::pair<double, double>> stick_zones_between_nodes(const std::vector<double> &x,
                                                                    const std::vector<double> &p,
                                                                    const std::vector<double> &q,

@@ -114,11 +114,11 @@ namespace stripcheck::compare
         return fallback;
       const double lo = std::min(x[in], x[out]), hi = std::max(x[in], x[out]);
       const double side = x[out] > x[in] ? 1.0 : -1.0;
-      // m = A |c - x|^alpha through the last two nodes: |c - x_in| = h / (r^(1/alpha) - 1),
-      // r = m_in2 / m_in > 1; alpha = 1/2 is the m^2 line.
-      const double r   = std::sqrt(m2(in2) / m2(in));
-      auto         c_at = [&](double alpha) {
-        return x[in] + side * std::abs(x[in] - x[in2]) / (std::pow(r, 1.0 / alpha) - 1.0);
+      // m = A |c - x|^alpha through a pair (near, far) with m_far / m_near = r > 1:
+      // |c - x_near| = |x_near - x_far| / (r^(1/alpha) - 1); alpha = 1/2 is the m^2 line.
+      auto zero_from = [&](std::size_t near, std::size_t far, double alpha) {
+        const double r = std::sqrt(m2(far) / m2(near));
+        return x[near] + side * std::abs(x[near] - x[far]) / (std::pow(r, 1.0 / alpha) - 1.0);
       };
       double alpha = 0.5;
       if (max_exponent > 0.5 && pos.size() == 3 && m2(pos[2]) > m2(in2))
@@ -126,12 +126,7 @@ namespace stripcheck::compare
           // The exponent at which the inner pair (in2, pos[2]) puts the zero where the outer
           // pair does: g(alpha) = c_outer(alpha) - c_inner(alpha), bisected in
           // [1/2, max_exponent]; without a sign change, the bound with the smaller |g|.
-          const std::size_t in3 = pos[2];
-          const double      r2  = std::sqrt(m2(in3) / m2(in2));
-          auto g = [&](double a) {
-            const double inner = x[in2] + side * std::abs(x[in2] - x[in3]) / (std::pow(r2, 1.0 / a) - 1.0);
-            return c_at(a) - inner;
-          };
+          auto g = [&](double a) { return zero_from(in, in2, a) - zero_from(in2, pos[2], a); };
           double a0 = 0.5, a1 = max_exponent, g0 = g(a0), g1 = g(a1);
           if (std::isfinite(g0) && std::isfinite(g1))
             {
@@ -154,7 +149,7 @@ namespace stripcheck::compare
                 }
             }
         }
-      const double c = alpha == 0.5 ? x[in] + m2(in) * (x[in] - x[in2]) / d : c_at(alpha);
+      const double c = zero_from(in, in2, alpha);
       return std::isfinite(c) ? std::min(hi, std::max(lo, c)) : fallback;
     };
     const auto runs = stick_runs(state);

@@ -256,7 +256,7 @@ TEST(Estimates, TheFemSummaryListsItsLevelsAndTheHeadlineValuesFollowFromThem)
     return (v[2] * wc - v[1] * wf) / (wc - wf);
   };
   // The lists carry 12 significant digits and the weights are about 3 (N[1] is about 0.7 N):
-  // 1e-10 is round-off.
+  // 1e-10 is round-off. (0.5 is the mean of the two edges, not a tolerance.)
   EXPECT_NEAR(0.5 * (extrapolate(right, 1.0) + extrapolate(left, 1.0)), summary_number(got, "a_over_aH"), 1e-10);
   EXPECT_NEAR(extrapolate(p, 2.0), summary_number(got, "pmax_over_pH"), 1e-10);
 }
