@@ -424,6 +424,9 @@ namespace stripcheck::app
       // once), which sat within a few hundredths of an element of the same placement
       // (estimate_pmax).
       double            next_level_other_pmax = std::nan("");
+      // Its centre (a_right - a_left)/2 over a_H from the other of its last two solves, chosen
+      // like next_level_other_pmax (NaN: solved once; e_estimate).
+      double            next_level_other_centre = std::nan("");
     };
 
     // The matched levels, placed pass by pass (estimate_errors). Level i has N_i = N0 - k_i/A
@@ -596,6 +599,10 @@ namespace stripcheck::app
           m.next_level_other_pmax = std::abs(a.level.pmax - m.run[0].pmax) > std::abs(b.level.pmax - m.run[0].pmax)
                                       ? a.level.pmax
                                       : b.level.pmax;
+          m.next_level_other_centre =
+            std::abs(a.level.centre() - m.run[0].centre()) > std::abs(b.level.centre() - m.run[0].centre())
+              ? a.level.centre()
+              : b.level.centre();
         }
       return m;
     }
@@ -750,6 +757,38 @@ namespace stripcheck::app
       return {sampling, stick_term, placement};
     }
 
+    // The error of d = (a_right - a_left)/2 over a_H extrapolated at second order on the mesh
+    // centred on the contact (e_estimate), from d's own levels (coarsest first, the run last).
+    // The centring cancels d's first-order terms only as far as the centre is right (the
+    // secant centre is within about 1 % of the extrapolated one, run_fem_once) and the two
+    // edges' beta are mirror images, so d may keep part of a first-order term. If it kept all
+    // of it (d = d* + A h), the second-order extrapolation would be off by exactly its
+    // distance from the first-order one, |v2 - v1|; with none of it, by the second-order
+    // remainder. The bar is the sum of the two, plus how far the value moves when the next
+    // level's d is taken from its other solve (as for p_max: the stick/slip partition moves
+    // a node between solves a few hundredths of an element apart). Until 2026-12-22 e's bar
+    // was the edges' bars summed, whose errors are alike and cancel in d: on the Mindlin
+    // battery below it was 3.6-1600x the true error, median 70x (b/a = 10, N = 8: e/a
+    // -0.00191 +- 0.00103 on a true error of 4e-7). On 85 Mindlin runs (f = 0.2, Q/fP = 0.5:
+    // b/a_H 0.16-0.92 at nu 0.3, 5 at nu 0, 10 at nu 0.3, N = 8-28; f = 0.6, Q/fP = 0.8:
+    // b/a_H 0.2, 0.43, 1, 2 at nu 0, 5 at nu 0.49, 10, N = 8-24; against the BEM at S = 320,
+    // the same final load, the true error taken as at least the BEM's own bar) this bar
+    // covers all 85 at 1.12x or more, median 5.7x; the second-order remainder alone fell
+    // short in 10 (0.36-0.98x), the first-order one in 8 (measured 2026-12-22).
+    double centred_d_error(const EstimateBasis &in, const std::vector<std::pair<double, double>> &d_levels)
+    {
+      const compare::Estimate second = with_floor(compare::richardson(d_levels, 2.0));
+      const compare::Estimate first  = compare::richardson_first_order(d_levels);
+      double                  placement = 0.0;
+      if (std::isfinite(in.levels.next_level_other_centre))
+        {
+          std::vector<std::pair<double, double>> other = d_levels;
+          other[1].second                             = in.levels.next_level_other_centre;
+          placement = std::abs(compare::richardson(other, 2.0).value - second.value);
+        }
+      return second.error + std::abs(second.value - first.value) + placement;
+    }
+
     // e/a from the two extrapolated edges (a: the a/a_H estimate); e_own_sequence: its bar
     // from e's own sequence over the levels (below).
     compare::Estimate e_estimate(const EstimateBasis &in, const compare::Estimate &a, bool e_own_sequence)
@@ -770,10 +809,10 @@ namespace stripcheck::app
           // d's error in a_H: raw +4.7e-5, +3.4e-5, +2.4e-5, +1.6e-5 at N = 8, 10, 12, 16;
           // first-order -6.0e-5, -5.3e-5, -3.2e-5, -1.4e-5; second-order +6e-6, -2e-6,
           // +1.6e-6, +4e-6. So e comes from d's own second-order extrapolation. On the
-          // Mindlin battery (50 runs) e/a is then within 0.17 % (0.53 % first order), and
-          // the edges' bars summed, kept as the bar, cover all 50 at 7x or more; d's own
-          // second-order remainder fell short in 6 (0.4-0.82x), as in sliding in 5 of 55
-          // (measured 2026-12-22).
+          // Mindlin battery (50 runs) e/a is then within 0.17 % (0.53 % first order; 0.31 %
+          // on 56 runs on the 32 a_H roller); its
+          // bar there is centred_d_error (d's second-order remainder alone fell short in 6 of
+          // the 50, 0.4-0.82x, as in sliding in 5 of 55; measured 2026-12-22).
           // Elsewhere d's first-order extrapolation is the extrapolated edges' difference.
           e.value = in.centred ? -compare::richardson(d_levels, 2.0).value / a.value
                                : -0.5 * (in.er.value - in.el.value) / a.value;
@@ -783,7 +822,7 @@ namespace stripcheck::app
           // errors are alike and cancel in d, so the edges' bars summed overstated e's 5-17x
           // on the sliding battery (b/a 0.2-10, N = 8), d's own bar 2.9-3.6x (measured
           // 2026-12-17, against the BEM at S = 640). With a stick zone (mindlin, fretting)
-          // the edges' bars summed are kept. On the roller-axis mesh the stick/slip partition
+          // on the roller-axis mesh the edges' bars summed are kept: there the stick/slip partition
           // moved node by node with N and e followed it in a sawtooth (b/a = 1: 1.07, 1.35,
           // 0.22 % off at N = 8, 10, 12) that d's three levels did not see (0.6x the true
           // error at b/a = 1, N = 8; 0.5x at b/a = 10, N = 20). On the mesh centred on the
@@ -791,9 +830,12 @@ namespace stripcheck::app
           // (0.62x at b/a_H = 0.92, N = 24, f = 0.2; 0.79x at b/a_H = 2, nu = 0, N = 12,
           // f = 0.6, Q/fP = 0.8), where the edges' bars
           // summed cover all 68, at 4.7x the true error or more (measured 2026-12-22 against
-          // the moving-contact BEM at S = 320; README, "Error bars").
+          // the moving-contact BEM at S = 320; README, "Error bars"); on the centred mesh the
+          // bar is centred_d_error.
           if (e_own_sequence)
             e.error = with_floor(compare::richardson_first_order(d_levels)).error / a.value;
+          else if (in.centred)
+            e.error = centred_d_error(in, d_levels) / a.value;
           else
             e.error = 0.5 * (in.er.error + in.el.error) / a.value;
           e.error += std::abs(e.value) * a.error / a.value;
@@ -908,7 +950,8 @@ namespace stripcheck::app
         << (in.levels.interpolated ? ", the last placement interpolated linearly between each level's last two solves" : "")
         << (in.centred ? "); Richardson in h of the two finest (first order for the edges and a, second for "
                          "e, from (a_right - a_left)/2 on each level, whose first-order terms the centred mesh "
-                         "cancels, and for p_max; e's bar the edges' summed)"
+                         "cancels, and for p_max; e's bar that extrapolation's remainder plus its distance from "
+                         "the first-order one plus its change with the next level's other solve)"
                        : "); Richardson in h of the two finest (first order for the edges, a and e, second for p_max)")
         << ", error 3x the asymptotic remainder implied by the coarsest and at least 5 % of the correction"
         << pmax_terms.text()
@@ -1246,9 +1289,11 @@ namespace stripcheck::app
 
   // Sliding's e/a bar over the eccentricity target's share of |e/a| (0 where not refined on):
   // with every node slipping the bar is e's own first-order remainder, 2.9-3.6x the true
-  // error (estimate_errors), so refining on it buys e/a within the target; in Mindlin the
-  // bar is the edges' summed, 5-1750x the true error on the battery, and refining on it
-  // would take many runs to the cap (on the centred mesh e/a is within 0.17 % from N = 8).
+  // error (estimate_errors), so refining on it buys e/a within the target. Mindlin is not
+  // refined on e: on the centred mesh e/a is within 0.31 % from N = 8 on the battery, and
+  // its bar (centred_d_error) a median 0.16 % of |e/a| (until 2026-12-22 the bar was the
+  // edges' summed, 5-1750x the true error, and refining on it would have taken many runs
+  // to the cap).
   double eccentricity_excess(const Scene &scene, const compare::TractionProfile &t)
   {
     const compare::Estimate &e = t.e_over_a_estimate;

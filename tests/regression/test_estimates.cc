@@ -142,12 +142,17 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
                     }
                 }
               // The aim in mindlin: the FEM's e/a within 1 %, at N = 8 and at its
-              // defaults, which the mesh centred on the contact gives (0.00-0.17 % on the
+              // defaults, which the mesh centred on the contact gives (0.00-0.31 % on the
               // README's battery, b/a_H 0.16-10; 1.07 % at b/a = 5 and 1.40 % at b/a = 10 on
               // the roller-axis mesh, 2026-12-22).
               if (solver == "fem" && c.regime == "mindlin" && key == "e_over_a")
                 {
                   EXPECT_LE(truth, 0.01 * std::abs(t)) << c.name << " " << run << ": the FEM's e/a";
+                  // And its bar says so: from d's second-order sequence on the centred mesh it
+                  // is a median 0.16 % of |e/a| on the README's battery (at most 0.79 % for
+                  // b/a_H >= 0.92, at N = 8); the edges' bars summed, the bar until 2026-12-22, were 54 %
+                  // of |e/a| at b/a = 10 and 25 % at b/a = 5, telling the user nothing.
+                  EXPECT_LE(e, 0.01 * std::abs(v)) << c.name << " " << run << ": the FEM's e/a bar";
                 }
               // The aim at the defaults, met by the FEM's a/a_H where its coarse levels
               // resolve b (b/a_H >= 0.25 here): the strip's layers keep the mesh near the

@@ -90,6 +90,10 @@ TEST(MindlinContact, TheCentredMeshCancelsTheEdgesErrorsInEInAThickStripHeavy)
   // The target, e/a within 1 % at the FEM's default N = 8, and within the bars.
   EXPECT_LE(std::abs(got - e), 0.01 * std::abs(e));
   EXPECT_LE(std::abs(got - e), bar + e_bar);
+  // And a bar that shows it: from d's second-order sequence it is 0.16 % of |e/a| here
+  // (3.1e-6, 7x the true error); the edges' bars summed, the bar until 2026-12-22, were
+  // 1.03e-3, 54 % of |e/a| (measured 2026-12-22).
+  EXPECT_LE(bar, 0.01 * std::abs(e));
   // The mechanism: the raw e/a off by more than 10 % on the roller-axis mesh, within 3 % centred.
   EXPECT_GT(std::abs(summary_number(axis, "e_over_a_raw") - e), 0.10 * std::abs(e));
   EXPECT_LT(std::abs(summary_number(centred, "e_over_a_raw") - e), 0.03 * std::abs(e));
