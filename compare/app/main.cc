@@ -1,6 +1,6 @@
 // stripcheck: the command-line front end. Exit codes (listed in full in the usage text):
 // 0 success, 1 a comparison outside its tolerance, 2 bad input or a refused output folder,
-// 3 no convergence, 4 compare unresolved, 5 file-system error, 6 out of memory, 7 internal.
+// 3 no convergence or no valid solution, 4 compare unresolved, 5 file-system error, 6 out of memory, 7 internal.
 #include "bem/bem.h"
 #include "compare/app/cli.h"
 #include "compare/app/compare_command.h"
@@ -96,7 +96,8 @@ Exit codes:
   2  bad input: a scene entry, option or value (the message names the entry, its value and
      the rule), or an output folder stripcheck may not use
   3  a solver did not converge (iterations, residual and set sizes are reported), or its
-     solution violates the contact conditions (tensile pressure, |q| > f p)
+     solution is not valid (a non-finite value, or a state that violates the contact
+     conditions: tensile pressure, |q| > f p)
   4  compare: nothing disagrees, but some quantity is unresolved (its combined error bar
      exceeds its tolerance: the resolution is too coarse to tell)
   5  file-system error while writing the outputs (the message names the path and reason)
@@ -279,7 +280,7 @@ int main(int argc, char **argv)
     }
   catch (const compare::NonFiniteResult &e)
     {
-      if (!ctx.quiet_rank) std::cerr << "stripcheck: no convergence: " << e.what() << "\n";
+      if (!ctx.quiet_rank) std::cerr << "stripcheck: no valid solution: " << e.what() << "\n";
       return 3;
     }
   catch (const compare::OutputFailed &e)
