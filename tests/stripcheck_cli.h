@@ -1,6 +1,8 @@
 // Shared by the tests that drive the stripcheck executable: run it, read its files.
 #pragma once
 
+#include "scratch.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -58,14 +60,6 @@ namespace stripcheck::testing
     for (std::string c; std::getline(l, c, ',');)
       v.push_back(c);
     return v;
-  }
-
-  /// A path in this test process's own scratch folder (parent created).
-  inline fs::path scratch(const std::string &name)
-  {
-    const fs::path d = fs::temp_directory_path() / ("stripcheck-test-" + std::to_string(::getpid())) / name;
-    fs::create_directories(d.parent_path());
-    return d;
   }
 
   /// Run `stripcheck ARGS`, capturing stdout, stderr and the exit code.

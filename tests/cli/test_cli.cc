@@ -411,7 +411,9 @@ TEST(Cli, BemFrictionalStickBoundaryConvergesWithSHeavy)
       EXPECT_NEAR(std::stod(m[1]), -std::stod(m[2]), 1e-12) << "symmetric at S = " << S;
       c.push_back(std::stod(m[2]));
       if (S == 320)
-        EXPECT_TRUE(std::regex_search(slurp(out / "parameters.prm"), std::regex("set b over a step +=  *0.0025 ")));
+        {
+          EXPECT_TRUE(std::regex_search(slurp(out / "parameters.prm"), std::regex("set b over a step +=  *0.0025 ")));
+        }
     }
   for (std::size_t k = 2; k < c.size(); ++k)
     EXPECT_LE(std::abs(c[k] - c[k - 1]), 0.5 * std::abs(c[k - 1] - c[k - 2])) << "S = " << (40 << k);

@@ -3,6 +3,7 @@
 // domain-size study, the edge-offset table, and the command line for --solver fem / mesh.
 #include "bem/bem.h"
 #include "fem/fem.h"
+#include "scratch.h"
 
 #include <gtest/gtest.h>
 
@@ -291,7 +292,7 @@ namespace
   }
   fs::path scratch(const std::string &name)
   {
-    const fs::path d = fs::temp_directory_path() / ("stripcheck-fem-" + std::to_string(::getpid())) / name;
+    const fs::path d = stripcheck::testing::scratch_root() / "fem" / name;
     fs::create_directories(d.parent_path());
     return d;
   }

@@ -32,7 +32,7 @@ namespace
 
   Outcome compare(const std::string &scene, const std::string &extra = "")
   {
-    const fs::path base = fs::temp_directory_path() / ("stripcheck-compare-" + std::to_string(::getpid()));
+    const fs::path base = stripcheck::testing::scratch_root() / "compare";
     fs::create_directories(base);
     const fs::path out = base / (scene + (extra.empty() ? "" : "-misset"));
     const fs::path err = base / (scene + ".err");
@@ -305,7 +305,7 @@ TEST(Compare, UnresolvedStickZoneIsSaidSo)
 // coarsest to the next-to-finest (the stick reference error is O(step)).
 TEST(Converge, FemIncrementStudyConverges)
 {
-  const fs::path out = fs::temp_directory_path() / ("stripcheck-converge-" + std::to_string(::getpid()));
+  const fs::path out = stripcheck::testing::scratch_root() / "converge";
   fs::remove_all(out);
   const std::string cmd = std::string(STRIPCHECK_EXE) + " converge " + STRIPCHECK_SOURCE_DIR +
                           "/compare/scenes/frictional-f02-b06.prm --solver fem --study increments --out " +
@@ -333,7 +333,7 @@ TEST(Converge, FemIncrementStudyConverges)
 // plot is written.
 TEST(Converge, ResolutionStudyShowsTheOrdersAndBothReferencesAgree)
 {
-  const fs::path out = fs::temp_directory_path() / ("stripcheck-converge-res-" + std::to_string(::getpid()));
+  const fs::path out = stripcheck::testing::scratch_root() / "converge-res";
   fs::remove_all(out);
   const std::string cmd = std::string(STRIPCHECK_EXE) + " converge " + STRIPCHECK_SOURCE_DIR +
                           "/compare/scenes/default.prm --solver both --out " + out.string() + " > /dev/null 2>&1";
@@ -425,7 +425,7 @@ TEST(Compare, FemStickBoundariesAtN16WithinOneHundredthOfAHeavy)
 // from the coarsest rows (BEM S = 5: 7.2e-3, FEM N = 2: 1.1e-2) by at least 20x at the finest.
 TEST(Converge, FrettingStudyCarriesTheEnergyPerCycleHeavy)
 {
-  const fs::path out = fs::temp_directory_path() / ("stripcheck-converge-fret-" + std::to_string(::getpid()));
+  const fs::path out = stripcheck::testing::scratch_root() / "converge-fret";
   fs::remove_all(out);
   const std::string cmd = std::string(STRIPCHECK_EXE) + " converge " + STRIPCHECK_SOURCE_DIR +
                           "/compare/scenes/fretting-b1-q06.prm --solver both --out " + out.string() +

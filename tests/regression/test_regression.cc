@@ -111,8 +111,7 @@ class Regression : public ::testing::TestWithParam<fs::path>
 TEST_P(Regression, GoldFolder)
 {
   const fs::path dir = GetParam();
-  const fs::path out = fs::temp_directory_path() / ("stripcheck-regression-" + std::to_string(::getpid())) /
-                       dir.filename();
+  const fs::path out = stripcheck::testing::scratch_root() / "regression" / dir.filename();
   fs::remove_all(out);
   std::istringstream gold(slurp(dir / "gold.txt"));
   std::string        solver = "bem";

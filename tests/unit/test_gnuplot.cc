@@ -2,6 +2,7 @@
 // by side): each script's own success is reported, a failing one does not stop the others,
 // and every good script's PNG is made in the folder.
 #include "compare/compare.h"
+#include "scratch.h"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +17,7 @@ using namespace stripcheck;
 
 TEST(Gnuplot, ScriptsRunSideBySideEachWithItsOwnOutcome)
 {
-  const fs::path out = fs::temp_directory_path() / ("stripcheck-unit-gnuplot-" + std::to_string(getpid()));
+  const fs::path out = stripcheck::testing::scratch_root() / "unit-gnuplot";
   fs::remove_all(out);
   std::vector<std::pair<std::string, std::string>> scripts;
   for (int i = 0; i < 5; ++i)
