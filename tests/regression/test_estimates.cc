@@ -4,12 +4,14 @@
 // the history regimes, at the same load). The true error must lie within the solver's error
 // bar (plus the reference's own) every time, and at the defaults the a/a_H and p_max/p_H
 // bars are at most 2e-3 (the FEM's automatic N refines to that target). How pessimistic the
-// bars are is printed (README, "Error bars": measured 1.2-9x for most, up to 60-200x where
-// the true error is below 1e-4).
+// bars are is printed, and each solver's median bar / true error must be at most 10 (README,
+// "Error bars": measured 3.4x BEM and 7.1x FEM, up to 60-700x where the true error is below
+// 1e-5).
 #include "stripcheck_cli.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <regex>
@@ -87,6 +89,9 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
     // on the mesh centred on the contact (2026-12-22).
     {"mi-b10", "mindlin", 10.0, 0.3, "--set \"load/tangential load ratio=0.5\""}};
   int n_checked = 0;
+  // How pessimistic each solver's bars are: bar / true error, the true error taken as at
+  // least the reference's own bar (below it the truth is not known better).
+  std::map<std::string, std::vector<double>> pessimism;
   for (const auto &c : cases)
     {
       const bool        history = c.regime == "adhesive" || c.regime == "frictional" || c.regime == "mindlin";
@@ -114,6 +119,8 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
                         << (truth > 1e-9 ? e / truth : 0.0) << "\n";
               EXPECT_LE(truth, e + te + 1e-9) << c.name << " " << run << " " << key;
               ++n_checked;
+              if (!(key == "e_over_a" && c.regime == "frictionless"))
+                pessimism[solver].push_back(e / std::max({truth, te, 1e-12}));
               // The aim at the defaults: a/a_H and p_max/p_H bars at most 2e-3 (the
               // FEM's automatic N says when its cap, N k <= 128, stops it short).
               // At element order 4 the cap is N = 32, and at b/a = 0.05 its coarsest level's
@@ -178,10 +185,25 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
                         << ", reference " << zr[i] << ", bar/true " << (truth > 1e-9 ? ze[i] / truth : 0.0) << "\n";
               EXPECT_LE(truth, ze[i] + zre[i] + 1e-9) << c.name << " " << run << " stick boundary " << i;
               ++n_checked;
+              pessimism[solver].push_back(ze[i] / std::max({truth, zre[i], 1e-12}));
             }
         }
     }
   EXPECT_GE(n_checked, 140);
+  // The "not more than about 10x too pessimistic", read as the median over the
+  // battery: a bar is necessarily many times a true error that happens to be tiny (a value
+  // that lands on the truth by chance), so single ratios are unbounded, but a solver whose
+  // bars were typically 10x its errors would tell its users little. Measured 2026-12-22:
+  // median 3.4x for the BEM and 7.1x for the FEM (90th percentiles 8.3x and 29x; the FEM's
+  // Mindlin e/a bars were 60-2400x here before they came from d's second-order sequence).
+  for (auto &[solver, r] : pessimism)
+    {
+      std::sort(r.begin(), r.end());
+      const double median = r[r.size() / 2], p90 = r[r.size() * 9 / 10];
+      std::cout << solver << ": bar / true error over " << r.size() << " numbers: median " << median
+                << ", 90th percentile " << p90 << "\n";
+      EXPECT_LE(median, 10.0) << solver << ": the bars' median pessimism";
+    }
 }
 
 // The BEM's Mindlin bars shrink with S and cover the truth at every S. Every level of the
