@@ -769,11 +769,11 @@ namespace stripcheck::app
     // a node between solves a few hundredths of an element apart). Until 2026-12-22 e's bar
     // was the edges' bars summed, whose errors are alike and cancel in d: on the Mindlin
     // battery below it was 3.6-1600x the true error, median 70x (b/a = 10, N = 8: e/a
-    // -0.00191 +- 0.00103 on a true error of 4e-7). On 85 Mindlin runs (f = 0.2, Q/fP = 0.5:
+    // -0.00191 +- 0.00103 on a true error of 4e-7). On 86 Mindlin runs (f = 0.2, Q/fP = 0.5:
     // b/a_H 0.16-0.92 at nu 0.3, 5 at nu 0, 10 at nu 0.3, N = 8-28; f = 0.6, Q/fP = 0.8:
     // b/a_H 0.2, 0.43, 1, 2 at nu 0, 5 at nu 0.49, 10, N = 8-24; against the BEM at S = 320,
     // the same final load, the true error taken as at least the BEM's own bar) this bar
-    // covers all 85 at 1.12x or more, median 5.7x; the second-order remainder alone fell
+    // covers all 86 at 1.11x or more, median 5.7x; the second-order remainder alone fell
     // short in 10 (0.36-0.98x), the first-order one in 8 (measured 2026-12-22).
     double centred_d_error(const EstimateBasis &in, const std::vector<std::pair<double, double>> &d_levels)
     {
@@ -810,9 +810,9 @@ namespace stripcheck::app
           // first-order -6.0e-5, -5.3e-5, -3.2e-5, -1.4e-5; second-order +6e-6, -2e-6,
           // +1.6e-6, +4e-6. So e comes from d's own second-order extrapolation. On the
           // Mindlin battery (50 runs) e/a is then within 0.17 % (0.53 % first order; 0.31 %
-          // on 56 runs on the 32 a_H roller); its
-          // bar there is centred_d_error (d's second-order remainder alone fell short in 6 of
-          // the 50, 0.4-0.82x, as in sliding in 5 of 55; measured 2026-12-22).
+          // on 56 runs on the 32 a_H roller), with its bar from centred_d_error (d's
+          // second-order remainder alone fell short in 6 of the 50, 0.4-0.82x, as in sliding
+          // in 5 of 55; measured 2026-12-22).
           // Elsewhere d's first-order extrapolation is the extrapolated edges' difference.
           e.value = in.centred ? -compare::richardson(d_levels, 2.0).value / a.value
                                : -0.5 * (in.er.value - in.el.value) / a.value;
