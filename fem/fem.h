@@ -27,7 +27,8 @@
 //     converged step (stick: the pair's relative tangential displacement u_rel = u_x(roller)
 //     - u_x(strip) keeps its value of the last converged step; slip: the roller's tangential
 //     nodal force is -sign(du_rel) f lambda_n). adhesive: every closed pair sticks (f = inf).
-//   * The elastic bodies are condensed onto the candidate contact pairs (|x| <= 1.25 a_H):
+//   * The elastic bodies are condensed onto the candidate contact pairs (|x| <= 1.25 a_H, or
+//     the uniform zone at the contact where it reaches further):
 //     one sparse factorisation of K (direct solver: a Cholesky with the pairs' DoFs ordered
 //     last, whose trailing block L_cc gives their compliance (K^{-1})_cc = (L_cc L_cc^T)^{-1};
 //     amg cg: one solve per pair force), one solve per far load, then a small dense contact

@@ -542,7 +542,7 @@ namespace stripcheck::fem
               kl = std::min(kl, i);
             }
         if (kr + 1 >= m || (c_.full && kl == 0))
-          throw NoConvergence("the contact reached the end of the candidate zone |x| <= 1.25 a_H", 0, 0,
+          throw NoConvergence("the contact reached the end of the candidate zone (its last pair)", 0, 0,
                               static_cast<unsigned int>(m), 0);
         out.a_right = bracket(kr, kr + 1);
         out.a_left  = c_.full ? bracket(kl, kl - 1) : out.a_right;
@@ -943,7 +943,7 @@ namespace stripcheck::fem
   }
 
   // The stiffness K under the constraints and its factorisation (or preconditioner) by the
-  // history's linear solver; the candidate pairs (|x| <= 1.25 a_H). t0: the run's start,
+  // history's linear solver; the candidate pairs (|x| <= candidate_half_width()). t0: the run's start,
   // for seconds_assembly.
   void StripRollerModel::Impl::assemble_and_factorise(std::chrono::steady_clock::time_point t0)
   {
@@ -986,7 +986,7 @@ namespace stripcheck::fem
     seconds_assembly = seconds_since(t0);
     candidates.clear();
     for (std::size_t i = 0; i < pairs.size(); ++i)
-      if (std::abs(pairs[i].x) <= 1.25 * aH * (1 + 1e-9))
+      if (std::abs(pairs[i].x) <= candidate_half_width() * (1 + 1e-9))
         candidates.push_back(i);
     // The direct solver: one sparse Cholesky of K (symmetric; positive definite once the pins
     // hold the rigid modes) with the candidates' free DoFs ordered last, for the
@@ -1344,10 +1344,11 @@ namespace stripcheck::fem
     solution          = field(last);
     double worst_outside = 0;
     for (std::size_t i = 0; i < pairs.size(); ++i)
-      if (std::abs(pairs[i].x) > 1.25 * aH * (1 + 1e-9))
+      if (std::abs(pairs[i].x) > candidate_half_width() * (1 + 1e-9))
         worst_outside = std::min(worst_outside, initial_gap(pairs[i].x) + solution(pairs[i].roller_y) - solution(pairs[i].strip_y));
     if (worst_outside < -prm.tolerance * aH)
-      throw NoConvergence("a pair outside the candidate zone |x| <= 1.25 a_H penetrates by " + fmt(-worst_outside / aH) +
+      throw NoConvergence("a pair outside the candidate zone |x| <= " + fmt(candidate_half_width() / aH) +
+                            " a_H penetrates by " + fmt(-worst_outside / aH) +
                             " a_H",
                           total_iterations, -worst_outside / aH, 0, 0);
     result.normal_load         = P;
@@ -1411,7 +1412,7 @@ namespace stripcheck::fem
             shear(p.strip_y) = shear(p.roller_y) = nd.slip;
           }
         for (std::size_t i = 0; i < pairs.size(); ++i)
-          if (std::abs(pairs[i].x) > 1.25 * aH * (1 + 1e-9))
+          if (std::abs(pairs[i].x) > candidate_half_width() * (1 + 1e-9))
             contact(pairs[i].strip_x) = contact(pairs[i].roller_x) = 1.0;
         std::ostringstream name;
         if (final)

@@ -260,6 +260,23 @@ namespace stripcheck::fem
     Problem            prm;
     Result             result;
     double             aH = 0, pH = 0, h = 0, eps = 0;
+    double             uniform_zone_end = 0; // meshes::Info
+    // The contact candidates' zone: the whole uniform zone at the contact, ceil(1.25 N) cells
+    // (meshes.h), at least 1.25 a_H. At 1.25 a_H alone a coarse level whose uniform zone's
+    // last node fell just beyond 1.25 a_H had its last candidate near a_H (N = 3.96: nodes at
+    // 1.01 and 1.26 a_H), and an order-1 level, whose raw edge lies 6 % out at N = 4, reached
+    // it: frictionless b/a = 10 at N = 8, order 1, lost its error bars (measured 2026-12-22).
+    // Where 1.25 N is a whole number the zone is 1.25 a_H, as before, and the run is the same
+    // to the bit. It is not widened by the contact zone's offset (full model), which moves
+    // the last node out by up to h/2: that changed every centred run in its round-off, and
+    // the fretting test's loop (b/a = 2, N = 8) then took one cut-back more at a reversal in
+    // its third cycle, where several nodes change state at once, and repeated to 2e-7 of W
+    // instead of 1e-12. So an offset mesh at N = 4, order 1 (Mindlin b/a_H = 5: the centring
+    // solves) can still reach the zone's end; the run says so.
+    double candidate_half_width() const
+    {
+      return std::max(1.25 * aH, uniform_zone_end);
+    }
     // Under mpirun -np N > 1 every rank builds the same serial Triangulation and DoFs; with
     // the direct solver each rank assembles and factorises its own cells (cell_rank,
     // SplitCholesky), with AMG-CG every rank the whole system (matrices on MPI_COMM_SELF) and
@@ -320,7 +337,7 @@ namespace stripcheck::fem
     void output_history(const std::string &dir, const std::string &stem, bool steps) const;
     using State = internal::HistoryState;
     Vector<double> field(const State &s);    // the displacement field of a state
-    std::vector<std::size_t> candidates;     // pair indices with |x| <= 1.25 a_H
+    std::vector<std::size_t> candidates;     // pair indices with |x| <= candidate_half_width()
     std::vector<types::global_dof_index> roller_y_dofs, roller_x_dofs;
     Vector<double>           unit_tangential_load;
     Vector<double>           unit_moment_load; // far traction of a unit couple (d/dx0 of the unit normal force at x0) // far traction of a unit +x contact force on the roller

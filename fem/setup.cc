@@ -59,6 +59,7 @@ namespace stripcheck::fem
     mesh_info = meshes::build(s, *tria);
     dof_handler.reinit(*tria);
     h         = mesh_info.element_size;
+    uniform_zone_end = mesh_info.uniform_zone_end;
     eps       = prm.penalty_factor * prm.strip.youngs_modulus() / h;
   }
 

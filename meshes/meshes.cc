@@ -353,6 +353,7 @@ namespace stripcheck::meshes
 
     Info info;
     info.element_size   = h;
+    info.uniform_zone_end = n_uniform * h;
     info.strip_length   = xs[nx_s];
     info.roller_size    = xs[n_r];
     info.n_cells        = tria.n_active_cells();

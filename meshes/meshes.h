@@ -98,6 +98,8 @@ namespace stripcheck::meshes
     double       roller_size    = 0; // half-plane: the square's side; disc: R
     double       hub_radius     = 0; // disc: r_h
     double       contact_zone_end = 0; // disc: the paired rim ends at |x| = this (roller_bottom)
+    double       uniform_zone_end = 0; // the uniform cells at the contact end at |x| = this,
+                                       // ceil(1.25 N) h >= 1.25 a_H (before contact_zone_offset)
     double       largest_roller_cell = 0; // the largest cell diameter of the roller
     unsigned int n_cells        = 0;
     unsigned int n_strip_cells  = 0;

@@ -243,6 +243,31 @@ TEST(Estimates, BemMindlinBarsShrinkWithS)
     }
 }
 
+// Element order 1 keeps its error bars in a thick strip (frictionless b/a_H = 10, N = 8).
+// Its raw edge lies 3 % out at N = 8 and 6 % at the coarsest level, N = 4: when that level's
+// uniform zone ended just beyond 1.25 a_H (N = 3.96: nodes at 1.01 and 1.26 a_H), the
+// candidate zone |x| <= 1.25 a_H ended at 1.01 a_H, the contact reached it, and the run came
+// out without bars (README's element-order table: -6.6e-4 with a bar of 1.7e-3 on
+// 2026-12-16, no bar on 2026-12-22 before the zone became the whole uniform zone). Against the BEM at
+// S = 640, the same load.
+TEST(Estimates, OrderOneKeepsItsBarsInAThickStrip)
+{
+  const Case        c{"order1", "frictionless", 10.0, 0.3, "--set \"fem/element order=1\""};
+  const std::string ref = solve(c, "bem", "--set \"bem/elements per half-width=640\"");
+  const std::string got = solve(c, "fem", "");
+  for (const std::string key : {"a_over_aH", "pmax_over_pH"})
+    {
+      const double v = summary_number(got, key), e = summary_number(got, key + "_error");
+      const double t = summary_number(ref, key), te = summary_number(ref, key + "_error");
+      ASSERT_TRUE(std::isfinite(e)) << key << ": no error bar\n" << got;
+      std::cout << key << ": FEM order 1 " << v << " +- " << e << ", BEM " << t << " +- " << te << "\n";
+      EXPECT_LE(std::abs(v - t), e + te) << key;
+      // The 0.1 % in a/a_H and p_max/p_H, met at order 1 with N = 8 (-6.6e-4, -4.4e-5).
+      EXPECT_LE(std::abs(v - t), 1e-3 * t) << key;
+    }
+  EXPECT_EQ(got.find("not estimated"), std::string::npos) << got;
+}
+
 // The FEM's summary lists the levels its estimate extrapolates over (coarsest first, the run
 // last), so a reader can redo it: a/a_H is the mean of the two edges' first-order
 // extrapolations over the two finest (the run and its next level), p_max/p_H the second-order
