@@ -972,6 +972,16 @@ namespace stripcheck::bem
           };
           bool found = false;
           std::optional<std::pair<Config, State>> static_zone; // M0's zone, once solved
+          auto solve_static_zone = [&]() -> const std::pair<Config, State> & {
+            if (!static_zone)
+              {
+                Config c = make(M0, false);
+                State  s = solve_symmetric_config(t, c, f, solver);
+                ++n_solves;
+                static_zone.emplace(std::move(c), std::move(s));
+              }
+            return *static_zone;
+          };
           if (prev_state && M0 < S)
             {
               // The advance a Coulomb increment asks for (note 8, step 5), not the largest
@@ -994,10 +1004,7 @@ namespace stripcheck::bem
                     return true;
                 return false;
               };
-              static_zone.emplace(make(M0, false), State{});
-              auto &[c0, s0] = *static_zone;
-              s0 = solve_symmetric_config(t, c0, f, solver);
-              ++n_solves;
+              const auto &[c0, s0] = solve_static_zone();
               int target = M0;
               if (wants_more(s0, c0, M0))
                 {
@@ -1036,13 +1043,7 @@ namespace stripcheck::bem
             {
               // The static zone (solved already by the consistent search), receded from while
               // it fails.
-              if (!static_zone)
-                {
-                  static_zone.emplace(make(M0, false), State{});
-                  static_zone->second = solve_symmetric_config(t, static_zone->first, f, solver);
-                  ++n_solves;
-                }
-              const auto &[c0, s0] = *static_zone;
+              const auto &[c0, s0] = solve_static_zone();
               found = valid(s0, M0);
               best = {s0, c0, M0, false, M0, 0, 0, 0};
               for (int M = M0 - 1; M >= 0 && !found; --M)

@@ -262,7 +262,7 @@ namespace stripcheck::fem
     double             aH = 0, pH = 0, h = 0, eps = 0;
     double             uniform_zone_end = 0; // meshes::Info
     // The contact candidates' zone: the whole uniform zone at the contact, ceil(1.25 N) cells
-    // (meshes.h), at least 1.25 a_H. At 1.25 a_H alone a coarse level whose uniform zone's
+    // (meshes.h), so at least 1.25 a_H. At 1.25 a_H alone a coarse level whose uniform zone's
     // last node fell just beyond 1.25 a_H had its last candidate near a_H (N = 3.96: nodes at
     // 1.01 and 1.26 a_H), and an order-1 level, whose raw edge lies 6 % out at N = 4, reached
     // it: frictionless b/a = 10 at N = 8, order 1, lost its error bars (measured 2026-12-22).
@@ -273,10 +273,7 @@ namespace stripcheck::fem
     // its third cycle, where several nodes change state at once, and repeated to 2e-7 of W
     // instead of 1e-12. So an offset mesh at N = 4, order 1 (Mindlin b/a_H = 5: the centring
     // solves) can still reach the zone's end; the run says so.
-    double candidate_half_width() const
-    {
-      return std::max(1.25 * aH, uniform_zone_end);
-    }
+    double candidate_half_width() const { return uniform_zone_end; }
     // Under mpirun -np N > 1 every rank builds the same serial Triangulation and DoFs; with
     // the direct solver each rank assembles and factorises its own cells (cell_rank,
     // SplitCholesky), with AMG-CG every rank the whole system (matrices on MPI_COMM_SELF) and

@@ -596,13 +596,11 @@ namespace stripcheck::app
           // The solve not used as the level's value: the last but one where the last was used
           // as solved, the farther of the two where the pass interpolated.
           const Solve &a = solves[0][solves[0].size() - 2], &b = solves[0].back();
-          m.next_level_other_pmax = std::abs(a.level.pmax - m.run[0].pmax) > std::abs(b.level.pmax - m.run[0].pmax)
-                                      ? a.level.pmax
-                                      : b.level.pmax;
-          m.next_level_other_centre =
-            std::abs(a.level.centre() - m.run[0].centre()) > std::abs(b.level.centre() - m.run[0].centre())
-              ? a.level.centre()
-              : b.level.centre();
+          auto farther = [](double from_a, double from_b, double used) {
+            return std::abs(from_a - used) > std::abs(from_b - used) ? from_a : from_b;
+          };
+          m.next_level_other_pmax   = farther(a.level.pmax, b.level.pmax, m.run[0].pmax);
+          m.next_level_other_centre = farther(a.level.centre(), b.level.centre(), m.run[0].centre());
         }
       return m;
     }
@@ -775,9 +773,10 @@ namespace stripcheck::app
     // the same final load, the true error taken as at least the BEM's own bar) this bar
     // covers all 86 at 1.11x or more, median 5.7x; the second-order remainder alone fell
     // short in 10 (0.36-0.98x), the first-order one in 8 (measured 2026-12-22).
-    double centred_d_error(const EstimateBasis &in, const std::vector<std::pair<double, double>> &d_levels)
+    double centred_d_error(const EstimateBasis &in, const std::vector<std::pair<double, double>> &d_levels,
+                           const compare::Estimate &d_second_order)
     {
-      const compare::Estimate second = with_floor(compare::richardson(d_levels, 2.0));
+      const compare::Estimate second = with_floor(d_second_order);
       const compare::Estimate first  = compare::richardson_first_order(d_levels);
       double                  placement = 0.0;
       if (std::isfinite(in.levels.next_level_other_centre))
@@ -814,8 +813,8 @@ namespace stripcheck::app
           // second-order remainder alone fell short in 6 of the 50, 0.4-0.82x, as in sliding
           // in 5 of 55; measured 2026-12-22).
           // Elsewhere d's first-order extrapolation is the extrapolated edges' difference.
-          e.value = in.centred ? -compare::richardson(d_levels, 2.0).value / a.value
-                               : -0.5 * (in.er.value - in.el.value) / a.value;
+          const compare::Estimate d_second_order = compare::richardson(d_levels, 2.0);
+          e.value = in.centred ? -d_second_order.value / a.value : -0.5 * (in.er.value - in.el.value) / a.value;
           // Where every contact node slips (sliding), e's own sequence is first order like the
           // edges': d = (A_R - A_L)/2 on each level, whose Richardson is the edges'
           // difference (linear), with the remainder and floor of d itself. The two edges'
@@ -835,7 +834,7 @@ namespace stripcheck::app
           if (e_own_sequence)
             e.error = with_floor(compare::richardson_first_order(d_levels)).error / a.value;
           else if (in.centred)
-            e.error = centred_d_error(in, d_levels) / a.value;
+            e.error = centred_d_error(in, d_levels, d_second_order) / a.value;
           else
             e.error = 0.5 * (in.er.error + in.el.error) / a.value;
           e.error += std::abs(e.value) * a.error / a.value;

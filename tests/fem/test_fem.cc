@@ -290,12 +290,7 @@ namespace
     s << f.rdbuf();
     return s.str();
   }
-  fs::path scratch(const std::string &name)
-  {
-    const fs::path d = stripcheck::testing::scratch_root() / "fem" / name;
-    fs::create_directories(d.parent_path());
-    return d;
-  }
+  fs::path scratch(const std::string &name) { return stripcheck::testing::scratch("fem/" + name); }
   RunResult run(const std::string &args)
   {
     const fs::path    o = scratch("stdout.txt"), e = scratch("stderr.txt");
