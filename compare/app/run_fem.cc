@@ -670,6 +670,17 @@ namespace stripcheck::app
       }
     };
 
+    // Element orders 3-4: p_max's second-order extrapolation is not known to be asymptotic,
+    // so its bar is at least the whole correction. The order 2 was measured for order-2
+    // elements (and the BEM); at orders 3-4 the peak's raw error falls erratically, at
+    // orders 3-9 (frictionless b/a = 10, nu = 0.49, order 3: +4.3e-5, +8.9e-5, +3.2e-5,
+    // +1.2e-5, +3.6e-6, +3.1e-7, -1.9e-6 at N = 4, 5, 6, 8, 10, 12, 16 against the BEM at
+    // S = 640), and the three levels can still line up as a clean second-order sequence:
+    // at N = 8 the extrapolation moved the value by -4.4e-5, to 3.2e-5 from the truth,
+    // with a bar of 1.9e-5 (the one bar short of 48 at the defaults, b/a 0.05-10, nu 0 and
+    // 0.49, orders 2-4; measured 2026-12-22). With the correction in it the bar is 4.4e-5.
+    bool higher_order_pmax(const Scene &scene) { return scene.fem_element_order >= 3; }
+
     // p_max/p_H into t (its raw value is the run's profile's).
     PmaxTerms estimate_pmax(const EstimateBasis &in, compare::TractionProfile &t)
     {
@@ -681,7 +692,7 @@ namespace stripcheck::app
                                                                  {1.0 / in.N0, t.pmax_over_pH()}},
                                                                 2.0));
       compare::Estimate &p = t.pmax_over_pH_estimate;
-      if (in.pre_asymptotic) // see estimate_errors
+      if (in.pre_asymptotic || higher_order_pmax(in.scene)) // see estimate_errors and higher_order_pmax
         p.error = std::max(p.error, std::abs(p.value - p.raw));
       // The nodal peak's sampling error: an off-centre peak (sliding, mindlin, fretting) falls
       // between nodes, and the largest nodal value lies below it by up to |p''| h^2/8, in a
@@ -957,6 +968,10 @@ namespace stripcheck::app
         << (in.pre_asymptotic ? " and, the coarsest level's element size exceeding b (not yet asymptotic), at least "
                                 "the whole correction"
                               : "")
+        << (!in.pre_asymptotic && higher_order_pmax(in.scene)
+              ? "; p_max's at least its whole correction (at element orders above 2 its second-order "
+                "extrapolation is not known to be asymptotic)"
+              : "")
         << (e_own_sequence ? "; e's bar from e's own sequence, (a_right - a_left)/2 on each level" : "")
         << "; stick boundaries" << (in.scene.regime == "frictional" ? " (located with the margin's exponent fitted)" : "")
         << ": max(a node spacing, first-order change from the next level)"

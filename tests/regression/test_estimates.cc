@@ -77,6 +77,11 @@ TEST(Estimates, TrueErrorsLieWithinTheErrorBarsHeavy)
     {"fl-b1-nu049", "frictionless", 0.923, 0.49, ""},
     {"fl-b3", "frictionless", 3 * 0.987, 0.3, ""},
     {"fl-b20", "frictionless", 20.0, 0.3, ""},
+    // Element order 3 in a thick, nearly incompressible strip: its p_max's three levels (N = 4,
+    // 5, 8) lined up as a clean second-order sequence that overshot the truth, and the bar
+    // (1.9e-5) fell short of the true error (3.2e-5) until the bar at orders 3-4 counted the
+    // whole correction (4.9e-5; 2026-12-22).
+    {"fl-b10-nu049-order3", "frictionless", 10.0, 0.49, "--set \"fem/element order=3\""},
     {"sl-b05", "sliding", 0.5 * 0.855, 0.3, "--set \"load/friction coefficient=0.3\""},
     // A thick strip's small e/a (-0.0038): at N = 8 the FEM's e/a was 1.6 % off, and the
     // automatic N refines it to 1 % of |e/a| (N = 32, bar 1.1x the true error; 2026-12-17).
