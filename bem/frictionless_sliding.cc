@@ -91,7 +91,19 @@ namespace stripcheck::bem
       double phi1 = t1 + std::log(s1.a_over_aH) - target;
       unsigned int it = 2;
       const unsigned int max_it = 60;
-      while (std::abs(phi1) > 1e-13 && it < max_it)
+      // The best iterate so far, and how many iterations since it improved: at fine S the
+      // solve's round-off in ln A (about 1e-12 at S = 640) can exceed the 1e-13 aimed at, and
+      // the secant then wanders at that level (sliding b/a = 0.5's load at S = 640: 60
+      // iterations at a residual of 9.5e-13). A stagnated iteration keeps its best iterate
+      // when that is at most 1e-10 in ln(b/a_H), a millionth of the discretisation error of
+      // a/a_H at any S the scenes allow (about 0.115/S >= 1.8e-4); its residual is
+      // reported (size_residual).
+      Solution     best = s1;
+      double       best_phi = std::abs(phi1) < std::abs(phi0) ? phi1 : phi0;
+      if (std::abs(phi0) < std::abs(phi1))
+        best = s0;
+      unsigned int n_stalled = 0;
+      while (std::abs(phi1) > 1e-13 && it < max_it && n_stalled < 6)
         {
           double t2 = (phi1 != phi0) ? t1 - phi1 * (t1 - t0) / (phi1 - phi0) : t1 - phi1;
           // Safeguard: the slope is known to lie in (0.5, 2); outside, take a fixed-point step.
@@ -104,13 +116,21 @@ namespace stripcheck::bem
           s1 = solve_at(std::exp(t1));
           phi1 = t1 + std::log(s1.a_over_aH) - target;
           ++it;
+          if (std::abs(phi1) < std::abs(best_phi))
+            {
+              best     = s1;
+              best_phi = phi1;
+              n_stalled = 0;
+            }
+          else
+            ++n_stalled;
         }
-      if (!(std::abs(phi1) <= 1e-13))
+      if (!(std::abs(best_phi) <= 1e-13) && !(n_stalled > 0 && std::abs(best_phi) <= 1e-10))
         throw NoConvergence("iteration on b/a for the prescribed normal load did not settle", it,
-                            std::abs(phi1));
-      s1.n_size_iterations = it;
-      s1.size_residual = std::abs(std::expm1(phi1));
-      return s1;
+                            std::abs(best_phi));
+      best.n_size_iterations = it;
+      best.size_residual = std::abs(std::expm1(best_phi));
+      return best;
     }
   } // namespace
 
