@@ -99,6 +99,11 @@ namespace stripcheck::compare
     /// sampling error goes into the error bar instead).
     bool   locate_peak_between_nodes = false;
     double pmax_over_pH() const;
+    /// b/a at the run's load, from the best a/a_H: b/a_H is exact at a given load, so
+    /// b/a = (b/a_H)/(a/a_H), the value b_over_a a_raw/a_best and the error value
+    /// a_error/a_best (first order). raw: b_over_a, the run's own (the BEM's is the scene's
+    /// b/a exactly where the scene gives b/a: the load is the one found for it at the run's S).
+    Estimate b_over_a_estimate() const;
     /// The solver-specific scalar `key` of extra_numbers, or `fallback` when absent.
     double extra(const std::string &key, double fallback = 0.0) const;
     double qmax_over_pH() const; // max |q|/p_H

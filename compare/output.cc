@@ -26,6 +26,20 @@ namespace stripcheck::compare
     return p_over_pH.empty() ? 0.0 : *std::max_element(p_over_pH.begin(), p_over_pH.end());
   }
 
+  Estimate TractionProfile::b_over_a_estimate() const
+  {
+    Estimate e;
+    e.raw   = b_over_a;
+    e.value = b_over_a;
+    const Estimate &a = a_over_aH_estimate;
+    if (a.estimated() && a.value > 0 && a_over_aH > 0)
+      {
+        e.value = b_over_a * a_over_aH / a.value;
+        e.error = e.value * a.error / a.value;
+      }
+    return e;
+  }
+
   double TractionProfile::extra(const std::string &key, double fallback) const
   {
     for (const auto &[k, v] : extra_numbers)
@@ -156,7 +170,6 @@ namespace stripcheck::compare
     s << "  \"solver\": \"" << p.solver << "\",\n";
     s << "  \"regime\": \"" << p.regime << "\",\n";
     auto num = [&](const std::string &k, double v) { s << "  \"" << k << "\": " << json_number(v) << ",\n"; };
-    num("b_over_a", p.b_over_a);
     // Headline keys hold the best estimate; _raw the run's own resolution; _error |value -
     // exact| (JSON null where the run could not estimate it).
     auto est = [&](const std::string &k, const Estimate &e, double raw) {
@@ -165,6 +178,7 @@ namespace stripcheck::compare
       num(k + "_raw", raw);
       s << "  \"" << k << "_error\": " << (has ? json_number(e.error) : std::string("null")) << ",\n";
     };
+    est("b_over_a", p.b_over_a_estimate(), p.b_over_a);
     est("a_over_aH", p.a_over_aH_estimate, p.a_over_aH);
     est("pmax_over_pH", p.pmax_over_pH_estimate, p.pmax_over_pH());
     est("e_over_a", p.e_over_a_estimate, p.e_over_a);

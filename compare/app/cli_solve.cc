@@ -102,11 +102,20 @@ namespace stripcheck::app::cli
     folder.commit();
     print_warnings(profile.warnings);
 
+    // The best estimate with its error bar and the run's own value, as in summary.json.
+    auto with_bar = [](const compare::Estimate &e, double raw) {
+      std::ostringstream o;
+      if (e.estimated())
+        o << e.value << " +- " << e.error << " (raw " << raw << ")";
+      else
+        o << raw << " (no error bar)";
+      return o.str();
+    };
     std::cout << "stripcheck solve " << args.scene << " (" << profile.solver << ", " << profile.regime << ")\n"
-              << "  b/a          = " << profile.b_over_a << "\n"
-              << "  a/a_H        = " << profile.a_over_aH << "\n"
-              << "  p_max/p_H    = " << profile.pmax_over_pH() << "\n"
-              << "  e/a          = " << profile.e_over_a << "\n"
+              << "  b/a          = " << with_bar(profile.b_over_a_estimate(), profile.b_over_a) << "\n"
+              << "  a/a_H        = " << with_bar(profile.a_over_aH_estimate, profile.a_over_aH) << "\n"
+              << "  p_max/p_H    = " << with_bar(profile.pmax_over_pH_estimate, profile.pmax_over_pH()) << "\n"
+              << "  e/a          = " << with_bar(profile.e_over_a_estimate, profile.e_over_a) << "\n"
               << "  q_max/p_H    = " << profile.qmax_over_pH() << "\n"
               << "  max |q|/p    = " << profile.max_q_over_p() << "\n"
               << "  stick zones  = ";
