@@ -207,6 +207,29 @@ TEST(Load, PrescribedLoadReproducesTheSize)
     }
 }
 
+TEST(Load, PrescribedLoadSettlesAtRoundOffOnFineGrids)
+{
+  // At S = 640 the solve's round-off in ln A (about 1e-12) can exceed the iteration's aim of
+  // 1e-13, and the secant wanders there: this sliding load (met by chance in a sweep) failed
+  // at S = 640 with "did not settle" after 60 iterations at 9.5e-13 until a stagnated
+  // iteration kept its best iterate (at most 1e-10; 2026-12-22).
+  for (unsigned int S : {160u, 320u, 640u}) // the run and its error-bar levels
+    {
+      Problem p;
+      p.regime                  = Regime::sliding;
+      p.friction_coefficient    = 0.3;
+      p.elements_per_half_width = S;
+      p.size                    = {ContactSize::Kind::b_over_hertz_half_width, 0.5147429362695509};
+      const Solution s = solve(p);
+      EXPECT_LE(s.size_residual, 1e-10) << S;
+      EXPECT_LE(s.n_size_iterations, 60u) << S;
+      // The b/a it found gives that load: the direct solve there has the same a/a_H.
+      Problem d = p;
+      d.size    = {ContactSize::Kind::b_over_a, s.b_over_a};
+      EXPECT_NEAR(solve(d).a_over_aH * s.b_over_a, 0.5147429362695509, 1e-10 * 0.5147429362695509) << S;
+    }
+}
+
 TEST(Hertz, RelationsSatisfyTheHertzEquations)
 {
   // Note 4: 2(1-nu) p0/(mu a) = 1/R and P = pi a p0 / 2, for arbitrary inputs.
