@@ -93,16 +93,15 @@ namespace stripcheck::bem
       const unsigned int max_it = 60;
       // The best iterate so far, and how many iterations since it improved: at fine S the
       // solve's round-off in ln A (about 1e-12 at S = 640) can exceed the 1e-13 aimed at, and
-      // the secant then wanders at that level (sliding b/a = 0.5's load at S = 640: 60
-      // iterations at a residual of 9.5e-13). A stagnated iteration keeps its best iterate
-      // when that is at most 1e-10 in ln(b/a_H), a millionth of the discretisation error of
-      // a/a_H at any S the scenes allow (about 0.115/S >= 1.8e-4); its residual is
-      // reported (size_residual).
-      Solution     best = s1;
-      double       best_phi = std::abs(phi1) < std::abs(phi0) ? phi1 : phi0;
-      if (std::abs(phi0) < std::abs(phi1))
-        best = s0;
-      unsigned int n_stalled = 0;
+      // the secant then wanders at that level (sliding, b/a_H = 0.51474 at S = 640: 60
+      // iterations at a residual of 9.5e-13). An iteration that has stopped improving keeps
+      // its best iterate when that is at most 1e-10 in ln(b/a_H), under a millionth of the
+      // discretisation error of a/a_H at any S the scenes allow (about 0.115/S >= 1.8e-4);
+      // its residual is reported (size_residual).
+      const bool   first_best = std::abs(phi0) < std::abs(phi1);
+      Solution     best       = first_best ? s0 : s1;
+      double       best_phi   = first_best ? phi0 : phi1;
+      unsigned int n_stalled  = 0;
       while (std::abs(phi1) > 1e-13 && it < max_it && n_stalled < 6)
         {
           double t2 = (phi1 != phi0) ? t1 - phi1 * (t1 - t0) / (phi1 - phi0) : t1 - phi1;
