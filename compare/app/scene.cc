@@ -86,10 +86,11 @@ namespace stripcheck::app
                         "starts the march at 1.5 x the target instead (summary.json: march_start_b_over_a).");
       prm.declare_entry("load ratio step", "0", Double(),
                         "mindlin, fretting: the increment of Q/(fP) (each quarter cycle of fretting "
-                        "in equal steps no larger), 1e-4 <= step <= 0.5. 0: automatic, min(0.02, 3.2/S), "
-                        "so that a stick boundary moves by at most about three node spacings a step "
-                        "(at S = 320 the step 0.02 broke thin strips' stick zone into 11 to 37 zones); "
-                        "the echo shows the step used.");
+                        "in equal steps no larger), 1e-4 <= step <= 0.5. 0: automatic, min(0.02, 3.2/S) "
+                        "in mindlin, so that a stick boundary moves by at most about three node spacings "
+                        "a step (at S = 320 the step 0.02 broke thin strips' stick zone into 11 to 37 "
+                        "zones), and min(0.02, 0.8/S) in fretting, whose cycles broke it at S = 160 with "
+                        "0.02 and 0.01; the echo shows the step used.");
       prm.declare_entry("b over a step", "0", Double(),
                         "History regimes: relative growth of the contact half-width a per "
                         "load step, 0.001 <= step <= 0.2. 0: automatic, 0.04 in mindlin and "
@@ -650,7 +651,13 @@ namespace stripcheck::app
         // of each other (measured 2026-12-22). So the step keeps the move at 3.2 spacings:
         // unchanged (0.02) up to S = 160, the automatic S's cap in these regimes. The error
         // estimate's levels (S/2, S/4) keep the run's step.
-        s.load_ratio_step = std::min(0.02, 3.2 / s.elements_per_half_width);
+        // Fretting 4x finer, 0.8 spacings: its cycles broke the stick zone at S = 160 with the
+        // step 0.02 (b/a = 0.5, f = 0.3, Q*/fP = 0.6: 8 zones; b/a = 1: 2), at 0.01 still at b/a
+        // = 0.5 (2 zones), at 0.005 into none; whole at S = 40 and 80 with 0.02, and at S = 320
+        // with 0.0025 (measured 2026-12-22). So 0.02 up to S = 40 (the automatic S is 24 at
+        // b/a >= 0.5), 0.005 at 160.
+        const double spacings = s.regime == "fretting" ? 0.8 : 3.2;
+        s.load_ratio_step     = std::min(0.02, spacings / s.elements_per_half_width);
         prm.enter_subsection("bem");
         prm.set("load ratio step", s.load_ratio_step);
         prm.leave_subsection();

@@ -385,6 +385,34 @@ TEST(Cli, BemLoadRatioStepFollowsSHeavy)
   EXPECT_TRUE(step_echoed(solve_at(160), "0.02"));
 }
 
+// Fretting's automatic Q/(fP) step is 4x finer, min(0.02, 0.8/S): its cycles broke the stick
+// zone at S = 160 with the step 0.02 (b/a = 0.5, f = 0.3, Q*/fP = 0.6: 8 zones) and 0.01 (2),
+// not with 0.005 (measured 2026-12-22).
+TEST(Cli, BemFrettingLoadRatioStepFollowsSHeavy)
+{
+  auto zones_at = [](const std::string &step) {
+    const fs::path out = scratch("bem-fretting-q-step-" + step);
+    fs::remove_all(out);
+    const RunResult r = run("solve " + default_scene + " --solver bem --out " + out.string() +
+                            " --set regime=fretting --set \"load/b over a=0.5\" --set \"load/friction coefficient=0.3\""
+                            " --set \"load/tangential load ratio=0.6\" --set \"bem/elements per half-width=160\""
+                            " --set \"bem/error estimate=false\" --set \"bem/load ratio step=" + step + "\"");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const std::string summary = slurp(out / "summary.json");
+    const auto        at      = summary.find("\"stick_zones\"");
+    const std::string line    = summary.substr(at, summary.find('\n', at) - at);
+    if (step == "0")
+      {
+        EXPECT_NE(slurp(out / "parameters.prm").find("set load ratio step "), std::string::npos);
+        EXPECT_TRUE(std::regex_search(slurp(out / "parameters.prm"), std::regex("set load ratio step +=  *0.005 ")))
+          << slurp(out / "parameters.prm");
+      }
+    return std::count(line.begin(), line.end(), '[') - 1; // [[x1, x2], ...]
+  };
+  EXPECT_GT(zones_at("0.02"), 1); // the old automatic step at S = 160 breaks the zone
+  EXPECT_EQ(zones_at("0"), 1);
+}
+
 // The BEM's frictional stick boundary converges with S (issue 11, item 3): the march sticks a
 // slipping node once its slip would oppose its traction, and its automatic b/a step follows S
 // (min(0.01, 0.8/S)), so the boundary's change per doubling falls. Measured at b/a = 1,
