@@ -27,6 +27,8 @@ namespace stripcheck::app::cli
     Comparison   c     = compare_scene(scene);
     if (scene.fem_automatic_resolution) // the echo and the report give the N the FEM used
       scene = with_fem_resolution(scene, c.fem.extra("elements_per_hertz_half_width"));
+    if (c.bem.extra("load_ratio_step_halvings") > 0) // the echo gives the Q/(fP) step the BEM used
+      scene = with_bem_load_ratio_step(scene, c.bem.extra("load_ratio_step"));
     compare::check_finite(c.bem);
     compare::check_finite(c.fem);
     c.bem.warnings = run_warnings(scene, c.bem);

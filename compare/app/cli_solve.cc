@@ -71,7 +71,11 @@ namespace stripcheck::app::cli
           scene = with_fem_resolution(scene, profile.extra("elements_per_hertz_half_width"));
       }
     else
-      profile = run_bem(scene);
+      {
+        profile = run_bem(scene);
+        if (profile.extra("load_ratio_step_halvings") > 0) // the echo gives the Q/(fP) step used
+          scene = with_bem_load_ratio_step(scene, profile.extra("load_ratio_step"));
+      }
     compare::check_finite(profile);
     profile.warnings = run_warnings(scene, profile);
 

@@ -278,11 +278,12 @@ namespace stripcheck::app
 
   compare::TractionProfile run_bem(const Scene &scene)
   {
-    bem::Problem  p  = bem_problem(scene);
+    const bem::Problem p_scene = bem_problem(scene);
+    bem::Problem       p       = p_scene;
     const auto    t0 = std::chrono::steady_clock::now();
     double        load_miss = 0;
     bem::Solution s  = solve_at_final_load(p, load_miss);
-    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    auto elapsed = [&]() { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     if (!(s.b_over_a >= 0.01 && s.b_over_a <= 1e6))
       {
         std::ostringstream m;
@@ -290,7 +291,29 @@ namespace stripcheck::app
           << ", outside [0.01, 1e6], the range over which the strip kernels are verified";
         throw InputError(m.str());
       }
-    compare::TractionProfile t = bem_profile(scene, s, dt);
+    compare::TractionProfile t = bem_profile(scene, s, elapsed());
+    // An automatic Q/(fP) step is halved while the run breaks its stick zone (Scene::
+    // bem_automatic_load_ratio_step): several zones where the regime has one mean the step
+    // was too coarse for the mesh (Mindlin f = 2, b/a = 1 at S = 320: 113 zones at 0.01, one
+    // at 0.005 and 0.0025, e/a -0.1454971 and -0.1454969; measured 2026-12-22). A fixed step
+    // is the scene's, and run_warnings says when it breaks the zone. The error bars' levels
+    // take the step found.
+    const bool q_regime = p.regime == bem::Regime::mindlin || p.regime == bem::Regime::fretting;
+    unsigned int n_halvings = 0;
+    while (scene.bem_automatic_load_ratio_step && q_regime && t.stick_zones.size() > 1 && n_halvings < 3)
+      {
+        p                 = p_scene;
+        p.load_ratio_step = 0.5 * scene.load_ratio_step / (1u << n_halvings);
+        ++n_halvings;
+        s = solve_at_final_load(p, load_miss);
+        t = bem_profile(scene, s, elapsed());
+      }
+    const double dt = elapsed(); // the run's own solves (and any halvings)
+    if (scene.bem_automatic_load_ratio_step && q_regime)
+      {
+        t.extra_numbers.emplace_back("load_ratio_step", p.load_ratio_step);
+        t.extra_numbers.emplace_back("load_ratio_step_halvings", n_halvings);
+      }
     if (load_miss != 0)
       t.warnings.push_back("BEM: the final load misses the scene's by " + compare::json_number(-2.0 * load_miss) +
                            " (relative) after aiming the normal loading (mindlin/fretting: the load drifts "
@@ -472,6 +495,9 @@ namespace stripcheck::app
       << "; stick boundaries: max(" << (node_by_node ? "1.5 node spacings" : "half a node spacing")
       << ", first-order change from S/2)"
       << (history ? "; plus the march's step error (S/2 at twice the b/a step against S/2)" : "");
+    if (n_halvings > 0)
+      m << "; the automatic Q/(fP) step halved " << (n_halvings == 1 ? std::string("once") : std::to_string(n_halvings) + " times") << ", to "
+        << p.load_ratio_step << ", where the stick zone broke";
     t.error_estimate_method = m.str();
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     t.extra_numbers.emplace_back("error_estimate_seconds", total - dt);

@@ -656,8 +656,11 @@ namespace stripcheck::app
         // = 0.5 (2 zones), at 0.005 into none; whole at S = 40 and 80 with 0.02, and at S = 320
         // with 0.0025 (measured 2026-12-22). So 0.02 up to S = 40 (the automatic S is 24 at
         // b/a >= 0.5), 0.005 at 160.
+        // Where the run still breaks its stick zone (Mindlin f = 2, b/a = 1 at S = 320: 113
+        // zones at 0.01, one at 0.005), run_bem halves the step.
         const double spacings = s.regime == "fretting" ? 0.8 : 3.2;
         s.load_ratio_step     = std::min(0.02, spacings / s.elements_per_half_width);
+        s.bem_automatic_load_ratio_step = true;
         prm.enter_subsection("bem");
         prm.set("load ratio step", s.load_ratio_step);
         prm.leave_subsection();
@@ -728,6 +731,22 @@ namespace stripcheck::app
     prm.parse_input_from_string(scene.resolved_prm);
     prm.enter_subsection("fem");
     prm.set("elements per hertz half-width", N); // load increments 0 stays: max(40, 4N) at this N
+    prm.leave_subsection();
+    std::ostringstream out;
+    prm.print_parameters(out, ParameterHandler::PRM);
+    s.resolved_prm = out.str();
+    return s;
+  }
+
+  Scene with_bem_load_ratio_step(const Scene &scene, double load_ratio_step)
+  {
+    Scene s           = scene;
+    s.load_ratio_step = load_ratio_step;
+    ParameterHandler prm;
+    declare(prm);
+    prm.parse_input_from_string(scene.resolved_prm);
+    prm.enter_subsection("bem");
+    prm.set("load ratio step", load_ratio_step);
     prm.leave_subsection();
     std::ostringstream out;
     prm.print_parameters(out, ParameterHandler::PRM);

@@ -42,6 +42,9 @@ namespace stripcheck::app
     double initial_b_over_a = 20.0;   // history regimes: where the march starts
     double b_over_a_step = 0.01;      // history regimes: relative growth of a per step
     double load_ratio_step = 0.02;    // mindlin, fretting: increment of Q/(fP)
+    // The entry's 0: min(0.02, 3.2/S) (fretting 0.8/S), halved by run_bem while the run
+    // breaks its stick zone (several zones where the regime has one), at most 3 times.
+    bool   bem_automatic_load_ratio_step = false;
 
     // subsection fem (the finite-element model; see fem/fem.h)
     unsigned int fem_element_order = 2;                // Lagrange degree 1..4
@@ -146,6 +149,9 @@ namespace stripcheck::app
   /// The scene as run with N elements per a_H (an automatic N resolved): N set, the automatic
   /// load increments at that N, and the echo (resolved_prm) saying so.
   Scene with_fem_resolution(const Scene &scene, double elements_per_hertz_half_width);
+  /// The scene with the BEM's Q/(fP) step the run used (run_bem halves an automatic one while
+  /// the stick zone breaks), for the echo.
+  Scene with_bem_load_ratio_step(const Scene &scene, double load_ratio_step);
 
   /// A complete scene file with every entry, its default, allowed values and meaning.
   std::string default_scene_text();

@@ -413,6 +413,29 @@ TEST(Cli, BemFrettingLoadRatioStepFollowsSHeavy)
   EXPECT_EQ(zones_at("0"), 1);
 }
 
+// Where the automatic Q/(fP) step still breaks the stick zone the run halves it: Mindlin
+// f = 2, b/a = 1 at S = 320 broke into 113 zones at 0.01 and keeps one at 0.005 (measured
+// 2026-12-22). The echo and summary.json give the step used.
+TEST(Cli, BemHalvesAnAutomaticQStepThatBreaksTheStickZoneHeavy)
+{
+  const fs::path out = scratch("bem-q-step-halved");
+  fs::remove_all(out);
+  const RunResult r = run("solve " + default_scene + " --solver bem --out " + out.string() +
+                          " --set regime=mindlin --set \"load/b over a=1\" --set \"load/friction coefficient=2\""
+                          " --set \"load/tangential load ratio=0.5\" --set \"bem/elements per half-width=320\""
+                          " --set \"bem/error estimate=false\"");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string summary = slurp(out / "summary.json");
+  EXPECT_EQ(summary_number(summary, "load_ratio_step_halvings"), 1.0);
+  EXPECT_EQ(summary_number(summary, "load_ratio_step"), 0.005);
+  const auto        at   = summary.find("\"stick_zones\"");
+  const std::string line = summary.substr(at, summary.find('\n', at) - at);
+  EXPECT_EQ(std::count(line.begin(), line.end(), '['), 2) << line; // one zone
+  EXPECT_TRUE(std::regex_search(slurp(out / "parameters.prm"), std::regex("set load ratio step +=  *0.005 ")))
+    << slurp(out / "parameters.prm");
+  EXPECT_EQ(summary.find("stick zones where the regime has one"), std::string::npos);
+}
+
 // The BEM's frictional stick boundary converges with S (issue 11, item 3): the march sticks a
 // slipping node once its slip would oppose its traction, and its automatic b/a step follows S
 // (min(0.01, 0.8/S)), so the boundary's change per doubling falls. Measured at b/a = 1,
