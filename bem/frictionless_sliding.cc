@@ -124,7 +124,9 @@ namespace stripcheck::bem
           else
             ++n_stalled;
         }
-      if (!(std::abs(best_phi) <= 1e-13) && !(n_stalled > 0 && std::abs(best_phi) <= 1e-10))
+      if (std::abs(phi1) <= 1e-13)
+        best = s1, best_phi = phi1; // converged: the last iterate, as before the stagnation rule
+      else if (!(n_stalled > 0 && std::abs(best_phi) <= 1e-10))
         throw NoConvergence("iteration on b/a for the prescribed normal load did not settle", it,
                             std::abs(best_phi));
       best.n_size_iterations = it;

@@ -296,17 +296,26 @@ namespace stripcheck::app
     // bem_automatic_load_ratio_step): several zones where the regime has one mean the step
     // was too coarse for the mesh (Mindlin f = 2, b/a = 1 at S = 320: 113 zones at 0.01, one
     // at 0.005 and 0.0025, e/a -0.1454971 and -0.1454969; measured 2026-12-22). A fixed step
-    // is the scene's, and run_warnings says when it breaks the zone. The error bars' levels
-    // take the step found.
+    // is the scene's, and run_warnings says when it breaks the zone. A halving that leaves as
+    // many zones is undone and ends the search: the zone is then broken by the resolution, not
+    // the step (fretting b/a = 2 at S = 20: an isolated stick node at 0.02 and at 0.0025 alike).
+    // The error bars' levels take the step found.
     const bool q_regime = p.regime == bem::Regime::mindlin || p.regime == bem::Regime::fretting;
     unsigned int n_halvings = 0;
     while (scene.bem_automatic_load_ratio_step && q_regime && t.stick_zones.size() > 1 && n_halvings < 3)
       {
-        p                 = p_scene;
-        p.load_ratio_step = 0.5 * scene.load_ratio_step / (1u << n_halvings);
+        bem::Problem ph    = p_scene;
+        ph.load_ratio_step = 0.5 * p.load_ratio_step;
+        double                         miss_h = 0;
+        bem::Solution                  sh     = solve_at_final_load(ph, miss_h);
+        const compare::TractionProfile th     = bem_profile(scene, sh, elapsed());
+        if (th.stick_zones.size() >= t.stick_zones.size())
+          break;
+        p         = ph;
+        s         = std::move(sh);
+        t         = th;
+        load_miss = miss_h;
         ++n_halvings;
-        s = solve_at_final_load(p, load_miss);
-        t = bem_profile(scene, s, elapsed());
       }
     const double dt = elapsed(); // the run's own solves (and any halvings)
     if (scene.bem_automatic_load_ratio_step && q_regime)
