@@ -82,6 +82,14 @@ namespace stripcheck::fem
     unsigned int n_open;    // contact-surface pairs not in the active set
   };
 
+  /// The contact reached the last contact candidate (Problem::contact_zone_factor): an
+  /// eccentric contact, or a coarse mesh's edge, beyond the uniform cells.
+  class CandidateZoneExhausted : public NoConvergence
+  {
+  public:
+    using NoConvergence::NoConvergence;
+  };
+
   /// Isotropic linear elastic material of one body.
   struct Material
   {
@@ -147,6 +155,8 @@ namespace stripcheck::fem
     double       grading_ratio                 = 1.25; // cell growth away from the contact
     double       contact_zone_offset           = 0;    // full model: the contact zone's nodes moved in x
                                                        // by this (meshes::Spec; |offset| <= h/2)
+    double       contact_zone_factor           = 1.25; // the uniform cells and contact candidates reach
+                                                       // |x| >= factor a_H (meshes::Spec::uniform_zone_factor)
 
     ContactMethod method         = ContactMethod::augmented_lagrangian;
     double        penalty_factor = 1e3;   // penalty: eps = factor * E / h (E of the strip)

@@ -542,7 +542,7 @@ namespace stripcheck::fem
               kl = std::min(kl, i);
             }
         if (kr + 1 >= m || (c_.full && kl == 0))
-          throw NoConvergence("the contact reached the end of the candidate zone (its last pair)", 0, 0,
+          throw CandidateZoneExhausted("the contact reached the end of the candidate zone (its last pair)", 0, 0,
                               static_cast<unsigned int>(m), 0);
         out.a_right = bracket(kr, kr + 1);
         out.a_left  = c_.full ? bracket(kl, kl - 1) : out.a_right;

@@ -66,6 +66,7 @@ namespace stripcheck::fem
     s.roller_size_factor            = p.roller_size_factor;
     s.grading_ratio                 = p.grading_ratio;
     s.contact_zone_offset           = p.contact_zone_offset;
+    s.uniform_zone_factor           = p.contact_zone_factor;
     s.full_width = p.regime == Regime::sliding || p.regime == Regime::mindlin || p.regime == Regime::fretting;
     s.roller             = p.roller_model;
     s.roller_radius      = p.roller_radius;

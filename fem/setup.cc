@@ -54,7 +54,7 @@ namespace stripcheck::fem
   {
     meshes::Spec s = mesh_spec(prm);
     if (prm.loading == Problem::Loading::uniform_pressure) // the block as wide as the strip
-      s.roller_size_factor = (1.25 * aH + s.strip_length_factor * s.strip_semi_thickness) / aH;
+      s.roller_size_factor = (s.uniform_zone_factor * aH + s.strip_length_factor * s.strip_semi_thickness) / aH;
     tria = std::make_unique<Triangulation<2>>(); // every rank its own copy (see model_impl.h)
     mesh_info = meshes::build(s, *tria);
     dof_handler.reinit(*tria);

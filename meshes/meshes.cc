@@ -78,10 +78,11 @@ namespace stripcheck::meshes
     }
 
     // Spec::contact_zone_offset's weight at distance d from the contact centre in x, or from
-    // the contact face in depth: 1 within 1.25 a_H, falling linearly to 0 at 2.5 a_H.
+    // the contact face in depth: 1 within 1.25 a_H (Spec::uniform_zone_factor a_H), falling
+    // linearly to 0 at twice that.
     double offset_weight(const Spec &s, double d)
     {
-      return std::clamp(2.0 - std::abs(d) / (1.25 * s.hertz_half_width), 0.0, 1.0);
+      return std::clamp(2.0 - std::abs(d) / (s.uniform_zone_factor * s.hertz_half_width), 0.0, 1.0);
     }
   } // namespace
 
@@ -105,8 +106,12 @@ namespace stripcheck::meshes
             s.roller_size_factor, "must be >= 2");
     require(std::isfinite(s.grading_ratio) && s.grading_ratio > 1 && s.grading_ratio <= 2, "grading ratio",
             s.grading_ratio, "must satisfy 1 < q <= 2");
+    require(std::isfinite(s.uniform_zone_factor) && s.uniform_zone_factor >= 1.25 && s.uniform_zone_factor <= 4,
+            "uniform zone factor", s.uniform_zone_factor, "must satisfy 1.25 <= factor <= 4");
     if (s.roller == Roller::disc)
       {
+        require(s.uniform_zone_factor == 1.25, "uniform zone factor", s.uniform_zone_factor,
+                "must be 1.25 for the disc roller (its paired rim)");
         require(std::isfinite(s.roller_radius) && s.roller_radius > 0, "roller radius", s.roller_radius,
                 "must be > 0 for the disc roller");
         require(s.hertz_half_width <= 0.25 * s.roller_radius, "a_H/R", s.hertz_half_width / s.roller_radius,
@@ -136,8 +141,9 @@ namespace stripcheck::meshes
     const double b  = s.strip_semi_thickness;
     const double aH = s.hertz_half_width;
     const double h  = aH / s.elements_per_hertz_half_width;
-    const auto   n_uniform = static_cast<unsigned int>(std::ceil(1.25 * s.elements_per_hertz_half_width - 1e-9));
-    const double strip_length = 1.25 * aH + s.strip_length_factor * b;
+    const double zone      = s.uniform_zone_factor;
+    const auto   n_uniform = static_cast<unsigned int>(std::ceil(zone * s.elements_per_hertz_half_width - 1e-9));
+    const double strip_length = zone * aH + s.strip_length_factor * b;
     const double roller_size  = s.roller_size_factor * aH;
 
     const bool   disc = s.roller == Roller::disc;

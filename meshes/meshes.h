@@ -88,6 +88,12 @@ namespace stripcheck::meshes
     /// error estimate places its coarser levels with it: both edges of an eccentric
     /// contact at the fractions of an element they have on the run's mesh.)
     double contact_zone_offset = 0;
+    /// The uniform cells at the contact (the FEM's contact candidates) reach |x| =
+    /// ceil(factor N) h >= factor a_H about the roller axis, and the full model's
+    /// contact_zone_offset acts within factor a_H (tapering to none at 2 factor a_H). 1.25
+    /// holds any centred contact (a <= a_H); an eccentric one can need more (the FEM's front
+    /// end widens it for sliding at large f). 1.25 <= factor <= 4.
+    double uniform_zone_factor = 1.25;
   };
 
   /// The mesh as built: actual sizes (the far boundaries fall on the graded grid).

@@ -76,6 +76,7 @@ namespace stripcheck::app
     p.strip_length_factor           = scene.fem_strip_length_factor;
     p.roller_size_factor            = scene.fem_roller_size_factor;
     p.grading_ratio                 = scene.fem_grading_ratio;
+    p.contact_zone_factor           = scene.fem_contact_zone_factor;
     p.roller_model = scene.fem_roller_model == "disc" ? meshes::Roller::disc : meshes::Roller::half_plane;
     p.hub_radius_factor = scene.fem_hub_radius_factor;
     p.method                        = parse_method(scene.fem_contact_method);
@@ -1232,8 +1233,13 @@ namespace stripcheck::app
     return c;
   }
 
-  FemRun run_fem_once(const Scene &scene, double P, double centre_hint_over_aH = std::nan(""))
+  // One run and its error bars at the scene's zone. zone_exhausted: set where a coarser level's
+  // contact reached the last candidate (the bars are then not estimated); far_edge_over_aH:
+  // the run's farther edge from the roller axis.
+  FemRun run_fem_once_in_zone(const Scene &scene, double P, double centre_hint_over_aH, bool &zone_exhausted,
+                              double &far_edge_over_aH)
   {
+    zone_exhausted = false;
     FemRun run;
     const auto t0 = std::chrono::steady_clock::now();
     fem::Problem problem = fem_problem(scene, P);
@@ -1254,6 +1260,11 @@ namespace stripcheck::app
       }
     const fem::Result &r = run.model->run();
     run.profile          = fem_profile(scene, r);
+    if (scene.fem_contact_zone_factor > 1.25)
+      run.profile.extra_numbers.emplace_back("contact_zone_factor", scene.fem_contact_zone_factor);
+    far_edge_over_aH     = (r.full_model ? std::max(r.contact_half_width_left, r.contact_half_width_right)
+                                         : r.contact_half_width) /
+                       r.hertz_half_width;
     // The model's run (start-up excluded), timed as each coarser level's: the cost growth
     // between them predicts what a finer N would take (compare's "unresolved" notes). The
     // step check's march is the estimate's, not the run's (serial: it ran after the run's).
@@ -1280,16 +1291,46 @@ namespace stripcheck::app
           }
         catch (const fem::NoConvergence &e)
           {
+            zone_exhausted = dynamic_cast<const fem::CandidateZoneExhausted *>(&e) != nullptr;
             run.profile.error_estimate_method = std::string("not estimated: a coarser level did not converge (") +
                                                 e.what() + ")";
           }
         if (centre.centred)
           run.profile.error_estimate_method = centre.note + "; " + run.profile.error_estimate_method;
+        if (scene.fem_contact_zone_factor > 1.25)
+          run.profile.error_estimate_method = "the uniform cells widened to |x| >= " +
+                                              compare::json_number(scene.fem_contact_zone_factor) +
+                                              " a_H (a coarser level's contact reached the last candidate at 1.25 "
+                                              "a_H); " +
+                                              run.profile.error_estimate_method;
         run.profile.extra_numbers.emplace_back(
           "error_estimate_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
         run.profile.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       }
     return run;
+  }
+
+  // The run at the scene's zone (1.25 a_H about the roller axis), widened once where a coarser
+  // level's contact reached the zone's last candidate: an eccentric contact's far edge lies at
+  // (1 + |e|/a) a, and a level at about N/2 places it up to a fraction of its element h_c
+  // further out. Sliding f = 2, b/a = 1 (e/a = -0.29, far edge 1.21 a_H) had no error bars
+  // for that; f = 1.5 (1.15 a_H) had them (measured 2026-12-22). The widened zone reaches the
+  // run's far edge plus two elements of a level at N/2 (4 a_H/N), and the run is solved again
+  // on it so that it and its levels share their meshes (the half-plane roller only: the
+  // disc's paired rim is 1.25 a_H).
+  FemRun run_fem_once(const Scene &scene, double P, double centre_hint_over_aH = std::nan(""))
+  {
+    bool   exhausted = false;
+    double far_edge  = 0;
+    FemRun run       = run_fem_once_in_zone(scene, P, centre_hint_over_aH, exhausted, far_edge);
+    if (!exhausted || scene.fem_roller_model != "half-plane" || !(far_edge > 0))
+      return run;
+    Scene wide                   = scene;
+    wide.fem_contact_zone_factor = std::min(
+      4.0, std::max(scene.fem_contact_zone_factor + 0.25, far_edge + 4.0 / scene.fem_elements_per_hertz_half_width));
+    bool   still     = false;
+    FemRun widened   = run_fem_once_in_zone(wide, P, centre_hint_over_aH, still, far_edge);
+    return widened;
   }
 
   // The larger of the a/a_H and p_max/p_H error bars (< 0: not estimated).
@@ -1354,9 +1395,12 @@ namespace stripcheck::app
     // The contact centre over a_H for the next run's mesh (run_fem_once: mesh_centre): the
     // last run's extrapolated one, (a_r - a_l)/2 = -e a.
     double centre_hint = std::nan("");
+    // A zone widened by a run (run_fem_once) is kept for the finer ones.
+    double zone = scene.fem_contact_zone_factor;
     for (;;)
       {
-        const Scene sN = with_fem_resolution(scene, N);
+        Scene sN                   = with_fem_resolution(scene, N);
+        sN.fem_contact_zone_factor = zone;
         log << (n_runs > 0 ? ", " : "") << "N = " << N;
         if (n_runs == 0)
           run = run_fem_once(sN, P);
@@ -1375,6 +1419,7 @@ namespace stripcheck::app
             }
         ++n_runs;
         used             = sN;
+        zone             = std::max(zone, run.profile.extra("contact_zone_factor", zone));
         if (run.profile.e_over_a_estimate.estimated() && run.profile.a_over_aH_estimate.estimated())
           centre_hint = -run.profile.e_over_a_estimate.value * run.profile.a_over_aH_estimate.value;
         const double bar = largest_bar(run.profile);

@@ -59,6 +59,10 @@ namespace stripcheck::app
     double fem_roller_size_factor = 32;                // meshed roller square side = factor a_H
     double fem_grading_ratio = 1.25;                   // cell growth away from the contact
     bool   fem_centre_mesh = true;                     // mindlin, fretting: nodes symmetric about the contact centre
+    // Not an entry: the FEM's uniform cells reach |x| >= factor a_H (fem::Problem::
+    // contact_zone_factor); run_fem_once widens it where an eccentric contact reached the last
+    // candidate.
+    double fem_contact_zone_factor = 1.25;
     std::string fem_roller_model = "half-plane";       // | disc (fem/fem.h Problem::roller_model)
     double fem_hub_radius_factor = 0.1;                // disc: r_h/R
     std::string fem_contact_method = "augmented lagrangian"; // | penalty

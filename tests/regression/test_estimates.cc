@@ -348,3 +348,33 @@ TEST(Estimates, FrictionalStickBoundaryBarsCoverTheFineBemHeavy)
         }
     }
 }
+
+// Large friction in sliding: e/a = -0.30 puts the contact's far edge at 1.21 a_H, and the
+// FEM's coarse levels reached the last contact candidate (1.25 a_H about the roller axis), so
+// the run had no error bars until the uniform cells widened for it (run_fem_once, 2026-12-22:
+// at the automatic N = 20 the bars are a/a_H 2.4e-4, p_max/p_H 1.2e-3, e/a 3.3e-4, 14-35x
+// the true errors). At the defaults the bars exist, cover the BEM at S = 640 and meet the
+// targets.
+TEST(Estimates, EccentricSlidingKeepsItsErrorBarsHeavy)
+{
+  const Case        c   = {"sl-b1-f2", "sliding", 0.93, 0.3, "--set \"load/friction coefficient=2\""};
+  const std::string ref = solve(c, "bem", "--set \"bem/elements per half-width=640\"");
+  const std::string got = solve(c, "fem", "--set \"fem/elements per hertz half-width=0\"", "-defaults");
+  EXPECT_GT(summary_number(got, "contact_zone_factor"), 1.25) << got;
+  EXPECT_EQ(summary_number(got, "target_met"), 1.0) << got;
+  for (const std::string key : {"a_over_aH", "pmax_over_pH", "e_over_a"})
+    {
+      const double v = summary_number(got, key), e = summary_number(got, key + "_error");
+      const double t = summary_number(ref, key), te = summary_number(ref, key + "_error");
+      ASSERT_TRUE(std::isfinite(e) && e > 0) << key << ": no error bar\n" << got;
+      EXPECT_LE(std::abs(v - t), e + te + 1e-9) << key;
+      if (key != "e_over_a")
+        {
+          EXPECT_LE(e, 2e-3) << key;
+        }
+      else
+        {
+          EXPECT_LE(std::abs(v - t), 0.01 * std::abs(t)) << "e/a within 1 %";
+        }
+    }
+}
