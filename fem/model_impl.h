@@ -261,8 +261,9 @@ namespace stripcheck::fem
     Result             result;
     double             aH = 0, pH = 0, h = 0, eps = 0;
     double             uniform_zone_end = 0; // meshes::Info
-    // The contact candidates' zone: the whole uniform zone at the contact, ceil(1.25 N) cells
-    // (meshes.h), so at least 1.25 a_H. At 1.25 a_H alone a coarse level whose uniform zone's
+    // The contact candidates' zone: the whole uniform zone at the contact, ceil(f N) cells
+    // (meshes.h; f = Problem::contact_zone_factor, 1.25 unless the front end widened it), so
+    // at least f a_H. At 1.25 a_H alone a coarse level whose uniform zone's
     // last node fell just beyond 1.25 a_H had its last candidate near a_H (N = 3.96: nodes at
     // 1.01 and 1.26 a_H), and an order-1 level, whose raw edge lies 6 % out at N = 4, reached
     // it: frictionless b/a = 10 at N = 8, order 1, lost its error bars (measured 2026-12-22).
@@ -272,7 +273,8 @@ namespace stripcheck::fem
     // the fretting test's loop (b/a = 2, N = 8) then took one cut-back more at a reversal in
     // its third cycle, where several nodes change state at once, and repeated to 2e-7 of W
     // instead of 1e-12. So an offset mesh at N = 4, order 1 (Mindlin b/a_H = 5: the centring
-    // solves) can still reach the zone's end; the run says so.
+    // solves) can still reach the zone's end: it throws CandidateZoneExhausted, and the front
+    // end solves the run again with a wider zone (run_fem_once).
     double candidate_half_width() const { return uniform_zone_end; }
     // Under mpirun -np N > 1 every rank builds the same serial Triangulation and DoFs; with
     // the direct solver each rank assembles and factorises its own cells (cell_rank,

@@ -273,6 +273,29 @@ TEST(Estimates, OrderOneKeepsItsBarsInAThickStrip)
   EXPECT_EQ(got.find("not estimated"), std::string::npos) << got;
 }
 
+// Order 1 on the mesh centred on the contact in a thick strip (Mindlin b/a_H = 5, nu = 0,
+// N = 8): the offset moved the uniform zone's last node inside, the centring solves at N = 4
+// and the levels reached the last candidate, and the run had no bars; since the FEM widens
+// its uniform cells for it (run_fem_once, 2026-12-22) it is centred and has them: a/a_H
+// -6.4e-4 from the BEM at S = 320 (bar 1.5e-3), p_max/p_H 1.9e-4 (5.1e-3), e/a 8.9e-6
+// (3.5e-5).
+TEST(Estimates, OrderOneKeepsItsBarsOnTheCentredMeshInAThickStripHeavy)
+{
+  const Case        c{"order1-centred", "mindlin", 5.0, 0.0,
+               "--set \"load/tangential load ratio=0.5\" --set \"fem/element order=1\""};
+  const std::string ref = solve(c, "bem", "--set \"bem/elements per half-width=320\"");
+  const std::string got = solve(c, "fem", "");
+  EXPECT_EQ(got.find("not estimated"), std::string::npos) << got;
+  EXPECT_NE(got.find("the contact centre from"), std::string::npos) << got; // centred
+  for (const std::string key : {"a_over_aH", "pmax_over_pH", "e_over_a"})
+    {
+      const double v = summary_number(got, key), e = summary_number(got, key + "_error");
+      const double t = summary_number(ref, key), te = summary_number(ref, key + "_error");
+      ASSERT_TRUE(std::isfinite(e)) << key << ": no error bar\n" << got;
+      EXPECT_LE(std::abs(v - t), e + te) << key;
+    }
+}
+
 // The FEM's summary lists the levels its estimate extrapolates over (coarsest first, the run
 // last), so a reader can redo it: a/a_H is the mean of the two edges' first-order
 // extrapolations over the two finest (the run and its next level), p_max/p_H the second-order
