@@ -679,7 +679,8 @@ namespace stripcheck::app
     // S = 640), and the three levels can still line up as a clean second-order sequence:
     // at N = 8 the extrapolation moved the value by -4.4e-5, to 3.2e-5 from the truth,
     // with a bar of 1.9e-5 (the one bar short of 48 at the defaults, b/a 0.05-10, nu 0 and
-    // 0.49, orders 2-4; measured 2026-12-22). With the correction in it the bar is 4.4e-5.
+    // 0.49, orders 2-4; measured 2026-12-22). With the correction in it the bar is 4.9e-5
+    // (the correction and the levels' placement term).
     bool higher_order_pmax(const Scene &scene) { return scene.fem_element_order >= 3; }
 
     // p_max/p_H into t (its raw value is the run's profile's).
@@ -1328,9 +1329,8 @@ namespace stripcheck::app
     Scene wide                   = scene;
     wide.fem_contact_zone_factor = std::min(
       4.0, std::max(scene.fem_contact_zone_factor + 0.25, far_edge + 4.0 / scene.fem_elements_per_hertz_half_width));
-    bool   still     = false;
-    FemRun widened   = run_fem_once_in_zone(wide, P, centre_hint_over_aH, still, far_edge);
-    return widened;
+    bool still = false; // a second exhaustion leaves the run without bars, said in its method text
+    return run_fem_once_in_zone(wide, P, centre_hint_over_aH, still, far_edge);
   }
 
   // The larger of the a/a_H and p_max/p_H error bars (< 0: not estimated).
