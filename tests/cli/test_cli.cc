@@ -45,6 +45,20 @@ namespace
   {
     return " --set \"load/b over a=0\" --set \"load/normal load=" + normal_load_at(b_over_aH, nu) + "\"";
   }
+
+  // The number of zones in summary.json's "stick_zones": [[x1, x2], ...] line.
+  long n_stick_zones(const std::string &summary)
+  {
+    const auto        at   = summary.find("\"stick_zones\"");
+    const std::string line = summary.substr(at, summary.find('\n', at) - at);
+    return static_cast<long>(std::count(line.begin(), line.end(), '[')) - 1;
+  }
+
+  // Whether the output folder's parameters.prm echoes the BEM's Q/(fP) step as `value`.
+  bool load_ratio_step_echoed(const fs::path &out, const std::string &value)
+  {
+    return std::regex_search(slurp(out / "parameters.prm"), std::regex("set load ratio step +=  *" + value + " "));
+  }
 } // namespace
 
 TEST(Cli, PoissonRatioOutsideRange)
@@ -299,9 +313,7 @@ TEST(Cli, TooCoarseIncrementsAreWarned)
   EXPECT_NE(r.err.find("load increments for N = 16 (fewer than 4N)"), std::string::npos) << r.err;
   const std::string summary = slurp(out / "summary.json");
   EXPECT_NE(summary.find("fewer than 4N"), std::string::npos);
-  const auto zones = std::count(summary.begin() + summary.find("\"stick_zones\""),
-                                summary.begin() + summary.find("\n", summary.find("\"stick_zones\"")), '[') - 1;
-  EXPECT_GT(zones, 1) << summary; // measured: 3 zones (one split off at each edge) with 5 steps at N = 16
+  EXPECT_GT(n_stick_zones(summary), 1) << summary; // measured: 3 zones (one split off at each edge) with 5 steps at N = 16
   EXPECT_NE(r.err.find("stick zones where the regime has one"), std::string::npos) << r.err;
   EXPECT_NE(summary.find("stick zones where the regime has one"), std::string::npos);
 }
@@ -341,9 +353,7 @@ TEST(Cli, AnEdgeNodeStuckOnClosingIsNoStickZone)
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string summary = slurp(out / "summary.json");
   EXPECT_EQ(summary_number(summary, "edge_nodes_stuck_on_closing"), 2.0) << summary; // one per edge
-  const auto line = summary.substr(summary.find("\"stick_zones\""), summary.find('\n', summary.find("\"stick_zones\"")) -
-                                                                      summary.find("\"stick_zones\""));
-  EXPECT_EQ(std::count(line.begin(), line.end(), '['), 2) << line; // [[x1, x2]]: one zone
+  EXPECT_EQ(n_stick_zones(summary), 1) << summary;
   EXPECT_EQ(r.err.find("stick zones where the regime has one"), std::string::npos) << r.err;
   // tractions.csv: the node just inside each edge keeps its solver state, stick.
   std::istringstream csv(slurp(out / "tractions.csv"));
@@ -374,15 +384,9 @@ TEST(Cli, BemLoadRatioStepFollowsSHeavy)
     return out;
   };
   const fs::path fine = solve_at(320);
-  auto step_echoed = [](const fs::path &out, const std::string &value) {
-    return std::regex_search(slurp(out / "parameters.prm"), std::regex("set load ratio step +=  *" + value + " "));
-  };
-  EXPECT_TRUE(step_echoed(fine, "0.01")) << slurp(fine / "parameters.prm");
-  const std::string summary = slurp(fine / "summary.json");
-  const auto        at      = summary.find("\"stick_zones\"");
-  const std::string line    = summary.substr(at, summary.find('\n', at) - at);
-  EXPECT_EQ(std::count(line.begin(), line.end(), '['), 2) << line; // [[x1, x2]]: one zone
-  EXPECT_TRUE(step_echoed(solve_at(160), "0.02"));
+  EXPECT_TRUE(load_ratio_step_echoed(fine, "0.01")) << slurp(fine / "parameters.prm");
+  EXPECT_EQ(n_stick_zones(slurp(fine / "summary.json")), 1);
+  EXPECT_TRUE(load_ratio_step_echoed(solve_at(160), "0.02"));
 }
 
 // Fretting's automatic Q/(fP) step is 4x finer, min(0.02, 0.8/S): its cycles broke the stick
@@ -398,16 +402,11 @@ TEST(Cli, BemFrettingLoadRatioStepFollowsSHeavy)
                             " --set \"load/tangential load ratio=0.6\" --set \"bem/elements per half-width=160\""
                             " --set \"bem/error estimate=false\" --set \"bem/load ratio step=" + step + "\"");
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    const std::string summary = slurp(out / "summary.json");
-    const auto        at      = summary.find("\"stick_zones\"");
-    const std::string line    = summary.substr(at, summary.find('\n', at) - at);
     if (step == "0")
       {
-        EXPECT_NE(slurp(out / "parameters.prm").find("set load ratio step "), std::string::npos);
-        EXPECT_TRUE(std::regex_search(slurp(out / "parameters.prm"), std::regex("set load ratio step +=  *0.005 ")))
-          << slurp(out / "parameters.prm");
+        EXPECT_TRUE(load_ratio_step_echoed(out, "0.005")) << slurp(out / "parameters.prm");
       }
-    return std::count(line.begin(), line.end(), '[') - 1; // [[x1, x2], ...]
+    return n_stick_zones(slurp(out / "summary.json"));
   };
   EXPECT_GT(zones_at("0.02"), 1); // the old automatic step at S = 160 breaks the zone
   EXPECT_EQ(zones_at("0"), 1);
@@ -428,11 +427,8 @@ TEST(Cli, BemHalvesAnAutomaticQStepThatBreaksTheStickZoneHeavy)
   const std::string summary = slurp(out / "summary.json");
   EXPECT_EQ(summary_number(summary, "load_ratio_step_halvings"), 1.0);
   EXPECT_EQ(summary_number(summary, "load_ratio_step"), 0.005);
-  const auto        at   = summary.find("\"stick_zones\"");
-  const std::string line = summary.substr(at, summary.find('\n', at) - at);
-  EXPECT_EQ(std::count(line.begin(), line.end(), '['), 2) << line; // one zone
-  EXPECT_TRUE(std::regex_search(slurp(out / "parameters.prm"), std::regex("set load ratio step +=  *0.005 ")))
-    << slurp(out / "parameters.prm");
+  EXPECT_EQ(n_stick_zones(summary), 1) << summary;
+  EXPECT_TRUE(load_ratio_step_echoed(out, "0.005")) << slurp(out / "parameters.prm");
   EXPECT_EQ(summary.find("stick zones where the regime has one"), std::string::npos);
 }
 
