@@ -124,14 +124,15 @@ namespace stripcheck::bem
           else
             ++n_stalled;
         }
-      if (std::abs(phi1) <= 1e-13)
-        best = s1, best_phi = phi1; // converged: the last iterate, as before the stagnation rule
-      else if (!(n_stalled > 0 && std::abs(best_phi) <= 1e-10))
+      // Converged: the last iterate (the best one only where the iteration stalled).
+      const bool converged = std::abs(phi1) <= 1e-13;
+      if (!converged && !(n_stalled > 0 && std::abs(best_phi) <= 1e-10))
         throw NoConvergence("iteration on b/a for the prescribed normal load did not settle", it,
                             std::abs(best_phi));
-      best.n_size_iterations = it;
-      best.size_residual = std::abs(std::expm1(best_phi));
-      return best;
+      Solution &out         = converged ? s1 : best;
+      out.n_size_iterations = it;
+      out.size_residual     = std::abs(std::expm1(converged ? phi1 : best_phi));
+      return out;
     }
   } // namespace
 

@@ -45,11 +45,10 @@ namespace stripcheck::app::cli
       w.push_back(std::string(p.solver == "bem" ? "BEM" : "FEM") + ": " + std::to_string(p.stick_zones.size()) +
                   " stick zones where the regime has one: the load increments are too coarse for the mesh" +
                   (p.solver == "fem" ? " (raise fem/load increments, or set it to 0 for max(40, 4N))"
-                   : scene.regime == "mindlin"
-                     ? " (lower bem/load ratio step, the Q increments, or set it to 0 for min(0.02, 3.2/S))"
-                   : scene.regime == "fretting"
-                     ? " (lower bem/load ratio step, the Q increments, or set it to 0 for min(0.02, 0.8/S))"
-                     : " (lower bem/b over a step)"));
+                   : scene.regime == "mindlin" || scene.regime == "fretting"
+                     ? " (lower bem/load ratio step, the Q increments, or set it to 0 for min(0.02, " +
+                         compare::json_number(automatic_load_ratio_spacings(scene.regime)) + "/S))"
+                     : std::string(" (lower bem/b over a step)")));
     for (const auto &[x1, x2] : p.stick_zones)
       if (node > 0 && x2 - x1 < 3 * node)
         w.push_back(std::string(p.solver == "bem" ? "BEM" : "FEM") + ": a stick zone [" + compare::json_number(x1) +

@@ -658,8 +658,7 @@ namespace stripcheck::app
         // b/a >= 0.5), 0.005 at 160.
         // Where the run still breaks its stick zone (Mindlin f = 2, b/a = 1 at S = 320: 113
         // zones at 0.01, one at 0.005), run_bem halves the step.
-        const double spacings = s.regime == "fretting" ? 0.8 : 3.2;
-        s.load_ratio_step     = std::min(0.02, spacings / s.elements_per_half_width);
+        s.load_ratio_step = std::min(0.02, automatic_load_ratio_spacings(s.regime) / s.elements_per_half_width);
         s.bem_automatic_load_ratio_step = true;
         prm.enter_subsection("bem");
         prm.set("load ratio step", s.load_ratio_step);
@@ -719,6 +718,24 @@ namespace stripcheck::app
     return 128.0 / s.fem_element_order;
   }
 
+  namespace
+  {
+    // The echo (a resolved_prm) with one entry set to the value a run used.
+    std::string echo_with(const std::string &resolved_prm, const std::string &subsection, const std::string &entry,
+                          double value)
+    {
+      ParameterHandler prm;
+      declare(prm);
+      prm.parse_input_from_string(resolved_prm);
+      prm.enter_subsection(subsection);
+      prm.set(entry, value);
+      prm.leave_subsection();
+      std::ostringstream out;
+      prm.print_parameters(out, ParameterHandler::PRM);
+      return out.str();
+    }
+  } // namespace
+
   Scene with_fem_resolution(const Scene &scene, double N)
   {
     Scene s                             = scene;
@@ -726,15 +743,8 @@ namespace stripcheck::app
     s.fem_automatic_resolution          = false;
     if (s.fem_automatic_load_increments)
       s.fem_load_increments = automatic_load_increments(N);
-    ParameterHandler prm;
-    declare(prm);
-    prm.parse_input_from_string(scene.resolved_prm);
-    prm.enter_subsection("fem");
-    prm.set("elements per hertz half-width", N); // load increments 0 stays: max(40, 4N) at this N
-    prm.leave_subsection();
-    std::ostringstream out;
-    prm.print_parameters(out, ParameterHandler::PRM);
-    s.resolved_prm = out.str();
+    // load increments 0 stays in the echo: max(40, 4N) at this N
+    s.resolved_prm = echo_with(scene.resolved_prm, "fem", "elements per hertz half-width", N);
     return s;
   }
 
@@ -742,17 +752,11 @@ namespace stripcheck::app
   {
     Scene s           = scene;
     s.load_ratio_step = load_ratio_step;
-    ParameterHandler prm;
-    declare(prm);
-    prm.parse_input_from_string(scene.resolved_prm);
-    prm.enter_subsection("bem");
-    prm.set("load ratio step", load_ratio_step);
-    prm.leave_subsection();
-    std::ostringstream out;
-    prm.print_parameters(out, ParameterHandler::PRM);
-    s.resolved_prm = out.str();
+    s.resolved_prm    = echo_with(scene.resolved_prm, "bem", "load ratio step", load_ratio_step);
     return s;
   }
+
+  double automatic_load_ratio_spacings(const std::string &regime) { return regime == "fretting" ? 0.8 : 3.2; }
 
   const HalfPlaneErrorLaw half_plane_error_a{0.381, 1.98}, half_plane_error_pmax{0.61, 2.38};
   double fretting_slip_zone_width(double r) { return 1.0 - std::sqrt(1.0 - r); }

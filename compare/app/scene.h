@@ -130,6 +130,9 @@ namespace stripcheck::app
   /// 0.5500 a, the limit 0.5355; S = 160: 0.5360 -> 0.5372), where with 1/2 the change per
   /// doubling falls from S = 40 and with the fitted exponent it does not (measured 2026-12-22).
   double stick_zone_exponent_bound(const std::string &regime);
+  /// The BEM's automatic Q/(fP) step is min(0.02, this/S): node spacings a stick boundary may
+  /// move per step, 3.2 in mindlin and 0.8 in fretting (scene.cc says why).
+  double automatic_load_ratio_spacings(const std::string &regime);
   /// The history regimes (adhesive, frictional, mindlin, fretting): the BEM marches in b/a,
   /// the FEM steps through a load history, and each has stick zones.
   bool is_history_regime(const std::string &regime);
